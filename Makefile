@@ -1,0 +1,65 @@
+# cohort: the two set-up commands.
+#   make run    install what is missing, build, run graphs/demo.yaml
+#   make test   install what is missing, build, run every test (release, then sanitizers)
+# Also: make build, make bench, make asan, make format, make clean.
+
+BUILD      ?= build
+ASAN_BUILD ?= build-asan
+JOBS       ?= $(shell nproc)
+GRAPH      ?= graphs/demo.yaml
+ARGS       ?=
+
+# Debian packages cohort builds and tests with.
+DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config \
+  libeigen3-dev libompl-dev libsimbody-dev libccd-dev cyclonedds-dev cyclonedds-tools \
+  libyaml-cpp-dev nlohmann-json3-dev libzstd-dev liblz4-dev libcli11-dev libgtest-dev \
+  libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 graphviz
+
+CMAKE_LAUNCHER := $(shell command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo -G Ninja)
+
+.PHONY: run test build bench asan deps format clean test-release test-asan
+
+run: build
+	./$(BUILD)/cohort run $(GRAPH) $(ARGS)
+
+test: test-release test-asan
+
+test-release: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
+
+test-asan: asan
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) --timeout 900 -LE no-sanitize
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+asan: deps $(ASAN_BUILD)/CMakeCache.txt
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+
+bench: build
+	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] || continue; echo "== $$b"; "$$b" --benchmark_min_time=0.2 || exit 1; done
+
+$(BUILD)/CMakeCache.txt:
+	cmake --preset release $(GENERATOR) $(CMAKE_LAUNCHER)
+
+$(ASAN_BUILD)/CMakeCache.txt:
+	cmake --preset asan $(GENERATOR) $(CMAKE_LAUNCHER)
+
+# Installs the Debian packages that are missing; needs root (or sudo) only when something is.
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "cohort: installing missing Debian packages:" $$missing; \
+	  if [ "$$(id -u)" = 0 ]; then SUDO=; elif command -v sudo >/dev/null 2>&1; then SUDO=sudo; else \
+	    echo "cohort: these packages are missing and I am not root: $$missing" >&2; \
+	    echo "cohort: run 'make' as root, or: apt-get install $$missing" >&2; exit 1; fi; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+format:
+	@git ls-files '*.h' '*.cpp' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)

@@ -1,0 +1,35 @@
+// Formation mode: track the target (cost 18) or follow a leader (cost 19).
+#pragma once
+
+#include <cstdint>
+
+#include "framework/core/msg.h"
+
+namespace cohort::msgs {
+
+enum class FormationMode : std::int32_t {
+  Track = 0,   ///< a target is seen: cost (18)
+  Follow = 1,  ///< no target: followers use cost (19), the leader searches
+};
+
+/// The mode a robot acts in now.
+struct Mode {
+  std::int32_t robot_id = 0;
+  FormationMode mode = FormationMode::Track;
+  std::int32_t leader_id = 0;  ///< meaningful in Follow
+  double stamp = 0;            ///< [s]
+  COHORT_MESSAGE("cohort::msgs::Mode", robot_id, mode, leader_id, stamp)
+};
+
+/// A switch between modes, published when it happens.
+struct ModeSwitch {
+  std::int32_t robot_id = 0;
+  double time = 0;  ///< [s]
+  FormationMode from = FormationMode::Track;
+  FormationMode to = FormationMode::Track;
+  std::int32_t leader_id = 0;
+  FixedString<47> reason;  ///< e.g. "target lost", "leader silent"
+  COHORT_MESSAGE("cohort::msgs::ModeSwitch", robot_id, time, from, to, leader_id, reason)
+};
+
+}  // namespace cohort::msgs

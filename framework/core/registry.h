@@ -1,0 +1,49 @@
+// Registry: component type names to factories, and the schema each type declares.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/core/component.h"
+
+namespace cohort {
+
+/// A constructed component together with what it declared.
+struct Instance {
+  std::unique_ptr<Component> component;
+  ComponentSchema schema;
+  std::vector<ParamProblem> problems;  ///< parameter problems the component found itself
+};
+
+class Registry {
+ public:
+  using Factory = std::function<std::unique_ptr<Component>(Builder&)>;
+
+  /// Registers T, which must be constructible from Builder&. `doc` is a one-line summary.
+  template <class T>
+  void add(const std::string& type, const std::string& doc) {
+    add(type, doc, [](Builder& b) { return std::make_unique<T>(b); });
+  }
+  void add(const std::string& type, const std::string& doc, Factory f);
+
+  bool has(const std::string& type) const { return entries_.count(type) != 0; }
+  /// Type names, sorted.
+  std::vector<std::string> types() const;
+  /// The schema of a type, read by constructing it with default parameters.
+  const ComponentSchema& schema(const std::string& type) const;
+  /// Constructs a component with validated parameter values.
+  Instance make(const std::string& type, const ParamValues& values) const;
+
+ private:
+  struct Entry {
+    std::string doc;
+    Factory factory;
+    mutable std::unique_ptr<ComponentSchema> schema;  // filled on first use
+  };
+  std::map<std::string, Entry> entries_;
+};
+
+}  // namespace cohort
