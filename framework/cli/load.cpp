@@ -1,0 +1,17 @@
+#include "framework/cli/load.h"
+
+#include <iostream>
+
+namespace cohort {
+
+std::optional<GraphSpec> load_or_report(const std::string& path, const Registry& reg, const LoadOptions& opts) {
+  Diagnostics diag;
+  auto spec = load_graph(path, reg, opts, diag);
+  if (!diag.ok()) {
+    diag.print(std::cerr);
+    std::cerr << path << ": " << diag.size() << (diag.size() == 1 ? " error" : " errors") << "\n";
+  }
+  return spec;
+}
+
+}  // namespace cohort

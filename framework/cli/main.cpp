@@ -1,0 +1,37 @@
+// cohort: run, check and inspect component graphs.
+#include <iostream>
+
+#include "framework/cli/commands.h"
+#include "framework/cli/version.h"
+
+int main(int argc, char** argv) {
+  cohort::Registry reg;
+  cohort::register_all_components(reg);
+
+  CLI::App app{"cohort: a component framework for multi-robot formation control"};
+  app.name("cohort");
+  app.set_version_flag("--version", std::string("cohort ") + cohort::kVersion);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  int exit_code = cohort::kOk;
+  cohort::add_run_command(app, reg, exit_code);
+  cohort::add_check_command(app, reg, exit_code);
+  cohort::add_components_command(app, reg, exit_code);
+  cohort::add_graph_command(app, reg, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message to stderr
+    return cohort::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "cohort: error: " << e.what() << "\n";
+    return cohort::kFailure;
+  }
+  return exit_code;
+}

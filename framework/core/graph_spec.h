@@ -1,0 +1,61 @@
+// A wired graph as data: what the loader (framework/graph) produces from a graph file after
+// validation and what the executor (framework/exec) runs. Free of YAML on purpose, so a graph can
+// also be built in code or from a recording's metadata.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "framework/core/params.h"
+
+namespace cohort {
+
+/// A place in a graph file, for messages users read.
+struct SourceLoc {
+  std::string file;
+  int line = 0;    ///< 1-based, 0 when unknown
+  int column = 0;  ///< 1-based, 0 when unknown
+  std::string str() const;
+};
+
+enum class ClockMode {
+  Simulated,  ///< one logical time, as fast as possible or paced; deterministic
+  Wall,       ///< paced to real time; ticks that are missed are skipped
+};
+
+struct ClockSpec {
+  ClockMode mode = ClockMode::Simulated;
+  std::int64_t step_ns = 1000000;   ///< tick [ns]
+  double duration_s = 10.0;         ///< run length [s]; 0 means until stopped
+  std::uint64_t seed = 1;           ///< graph seed; each instance derives its own
+};
+
+struct ComponentSpec {
+  std::string name;
+  std::string type;
+  double rate_hz = 0;        ///< step rate [Hz] (resolved: the graph's or the component's default)
+  std::string process;       ///< process tag for split runs, "" = the main process
+  ParamValues params;        ///< as set in the graph (defaults are not filled in)
+  SourceLoc loc;
+};
+
+struct ConnectionSpec {
+  std::string from_component, from_port;
+  std::string to_component, to_port;
+  SourceLoc loc;
+};
+
+struct GraphSpec {
+  std::string file;                     ///< the top-level graph file
+  std::vector<std::string> files;       ///< every file read, top-level first
+  std::string source_text;              ///< text of the top-level file, for recording metadata
+  std::vector<std::string> overrides;   ///< --set lines applied, in order
+  ClockSpec clock;
+  std::vector<ComponentSpec> components;
+  std::vector<ConnectionSpec> connections;
+
+  const ComponentSpec* component(const std::string& name) const;
+};
+
+}  // namespace cohort

@@ -1,0 +1,251 @@
+// Reading graph files: includes with argument substitution, structure checks.
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "framework/graph/raw_graph.h"
+
+namespace cohort {
+namespace {
+
+namespace fs = std::filesystem;
+
+using Env = std::map<std::string, YamlNode>;
+
+std::string names_of(const Env& env) {
+  if (env.empty()) return "(none)";
+  std::string s;
+  for (const auto& [k, v] : env) s += (s.empty() ? "" : ", ") + k;
+  return s;
+}
+
+/// Replaces ${name} in every scalar. A scalar that is exactly ${name} takes the argument's node
+/// (so a list can be passed); inside longer text the argument must be a scalar.
+YamlNode substitute(const YamlNode& n, const Env& env, Diagnostics& diag) {
+  if (n.kind == YamlNode::Seq) {
+    YamlNode out = n;
+    out.items.clear();
+    for (const auto& item : n.items) out.items.push_back(substitute(item, env, diag));
+    return out;
+  }
+  if (n.kind == YamlNode::Map) {
+    YamlNode out = n;
+    out.entries.clear();
+    for (const auto& [k, v] : n.entries) out.entries.emplace_back(k, substitute(v, env, diag));
+    return out;
+  }
+  if (n.kind != YamlNode::Scalar || n.text.find("${") == std::string::npos) return n;
+
+  const std::string& t = n.text;
+  if (t.size() > 3 && t.compare(0, 2, "${") == 0 && t.back() == '}' && t.find("${", 2) == std::string::npos) {
+    const std::string name = t.substr(2, t.size() - 3);
+    auto it = env.find(name);
+    if (it == env.end()) {
+      diag.error(n.loc, "unknown argument '${" + name + "}'; arguments here: " + names_of(env));
+      return n;
+    }
+    return it->second;
+  }
+  YamlNode out = n;
+  out.text.clear();
+  std::size_t i = 0;
+  while (i < t.size()) {
+    const std::size_t open = t.find("${", i);
+    if (open == std::string::npos) {
+      out.text += t.substr(i);
+      break;
+    }
+    out.text += t.substr(i, open - i);
+    const std::size_t close = t.find('}', open);
+    if (close == std::string::npos) {
+      diag.error(n.loc, "unterminated '${' in '" + t + "'");
+      return n;
+    }
+    const std::string name = t.substr(open + 2, close - open - 2);
+    auto it = env.find(name);
+    if (it == env.end()) {
+      diag.error(n.loc, "unknown argument '${" + name + "}'; arguments here: " + names_of(env));
+    } else if (!it->second.is_scalar()) {
+      diag.error(n.loc, "argument '" + name + "' is " + it->second.kind_name() + " and cannot be part of text");
+    } else {
+      out.text += it->second.text;
+    }
+    i = close + 1;
+  }
+  out.plain = n.plain;
+  return out;
+}
+
+class Reader {
+ public:
+  Reader(RawGraph& out, Diagnostics& diag) : out_(out), diag_(diag) {}
+
+  void read(const std::string& path, const std::string* text, const Env& with, const SourceLoc& from,
+            bool top) {
+    std::error_code ec;
+    const fs::path canon = fs::weakly_canonical(fs::path(path), ec);
+    const std::string key = ec ? path : canon.string();
+    if (stack_.count(key)) {
+      diag_.error(from, "include cycle: '" + path + "' includes itself");
+      return;
+    }
+    YamlNode root;
+    std::string file_text;
+    if (text) {
+      file_text = *text;
+      if (!parse_yaml(file_text, path, root, diag_)) return;
+    } else if (!parse_yaml_file(path, from, root, &file_text, diag_)) {
+      return;
+    }
+    out_.files.push_back(path);
+    if (top) out_.source_text = file_text;
+    if (root.kind == YamlNode::Null) {
+      diag_.error({path, 1, 1}, "the graph file is empty; expected a mapping with 'components'");
+      return;
+    }
+    if (!root.is_map()) {
+      diag_.error(root.loc, std::string("a graph file must be a mapping of clock, components, connections; found ") +
+                                root.kind_name());
+      return;
+    }
+    stack_.insert(key);
+    static const std::set<std::string> known = {"clock", "args", "include", "components", "connections",
+                                                "description"};
+    for (const auto& [k, v] : root.entries)
+      if (!known.count(k.text))
+        diag_.error(k.loc, "unknown key '" + k.text +
+                               "'; expected one of: clock, args, include, components, connections, description");
+
+    const Env env = bind_args(root, with, from, top, path);
+    if (const YamlNode* clock = root.get("clock")) {
+      if (top) out_.clock = *clock;
+      else diag_.error(clock->loc, "'clock' may only be set in the top-level graph file");
+    }
+    if (const YamlNode* inc = root.get("include")) read_includes(*inc, env, path);
+    if (const YamlNode* comps = root.get("components")) read_components(substitute(*comps, env, diag_));
+    if (const YamlNode* conns = root.get("connections")) read_connections(substitute(*conns, env, diag_));
+    stack_.erase(key);
+  }
+
+ private:
+  Env bind_args(const YamlNode& root, const Env& with, const SourceLoc& from, bool top, const std::string& path) {
+    const YamlNode* args = root.get("args");
+    if (!args) return with;
+    if (!args->is_map()) {
+      diag_.error(args->loc, "'args' must be a mapping of argument names to defaults (null = required)");
+      return with;
+    }
+    Env env;
+    for (const auto& [k, def] : args->entries) {
+      auto it = with.find(k.text);
+      if (it != with.end()) env[k.text] = it->second;
+      else if (def.kind != YamlNode::Null) env[k.text] = def;
+      else if (!top) diag_.error(from, "including '" + path + "' needs argument '" + k.text + "'");
+      else diag_.error(k.loc, "argument '" + k.text + "' has no default and nothing sets it");
+    }
+    for (const auto& [name, v] : with)
+      if (!args->get(name)) {
+        std::string known;
+        for (const auto& [k, d] : args->entries) known += (known.empty() ? "" : ", ") + k.text;
+        diag_.error(v.loc, "'" + path + "' takes no argument '" + name + "'; it takes: " + known);
+      }
+    return env;
+  }
+
+  void read_includes(const YamlNode& inc, const Env& env, const std::string& path) {
+    if (!inc.is_seq()) {
+      diag_.error(inc.loc, "'include' must be a list of {file: ..., with: {...}}");
+      return;
+    }
+    for (const auto& item0 : inc.items) {
+      const YamlNode item = substitute(item0, env, diag_);
+      const YamlNode* file = item.is_map() ? item.get("file") : (item.is_scalar() ? &item : nullptr);
+      if (!file || !file->is_scalar()) {
+        diag_.error(item.loc, "an include needs 'file: path/to/graph.yaml'");
+        continue;
+      }
+      Env with;
+      if (item.is_map()) {
+        for (const auto& [k, v] : item.entries)
+          if (k.text != "file" && k.text != "with")
+            diag_.error(k.loc, "unknown key '" + k.text + "' in include; expected file, with");
+        if (const YamlNode* w = item.get("with")) {
+          if (!w->is_map()) diag_.error(w->loc, "'with' must be a mapping of argument values");
+          else
+            for (const auto& [k, v] : w->entries) with[k.text] = v;
+        }
+      }
+      const fs::path target = fs::path(path).parent_path() / file->text;
+      read(target.lexically_normal().string(), nullptr, with, file->loc, false);
+    }
+  }
+
+  void read_components(const YamlNode& comps) {
+    if (!comps.is_seq()) {
+      diag_.error(comps.loc, "'components' must be a list of {name, type, rate, params}");
+      return;
+    }
+    for (const auto& c : comps.items) {
+      if (!c.is_map()) {
+        diag_.error(c.loc, std::string("a component must be a mapping with name and type; found ") + c.kind_name());
+        continue;
+      }
+      RawComponent rc;
+      rc.loc = c.loc;
+      for (const auto& [k, v] : c.entries) {
+        if (k.text == "name") rc.name = v;
+        else if (k.text == "type") rc.type = v;
+        else if (k.text == "rate") rc.rate = v;
+        else if (k.text == "process") rc.process = v;
+        else if (k.text == "params") {
+          if (v.kind == YamlNode::Null) continue;
+          if (!v.is_map()) diag_.error(v.loc, "'params' must be a mapping of parameter names to values");
+          else rc.params = v.entries;
+        } else {
+          diag_.error(k.loc, "unknown key '" + k.text + "' in component; expected name, type, rate, params, process");
+        }
+      }
+      if (rc.name.kind == YamlNode::Null) diag_.error(c.loc, "component without 'name'");
+      if (rc.type.kind == YamlNode::Null) diag_.error(c.loc, "component without 'type'");
+      out_.components.push_back(std::move(rc));
+    }
+  }
+
+  void read_connections(const YamlNode& conns) {
+    if (!conns.is_seq()) {
+      diag_.error(conns.loc, "'connections' must be a list of {from: a.port, to: b.port}");
+      return;
+    }
+    for (const auto& c : conns.items) {
+      if (!c.is_map()) {
+        diag_.error(c.loc, "a connection must be {from: component.output, to: component.input}");
+        continue;
+      }
+      RawConnection rc;
+      rc.loc = c.loc;
+      for (const auto& [k, v] : c.entries) {
+        if (k.text == "from") rc.from = v;
+        else if (k.text == "to") rc.to = v;
+        else diag_.error(k.loc, "unknown key '" + k.text + "' in connection; expected from, to");
+      }
+      if (rc.from.kind == YamlNode::Null) diag_.error(c.loc, "connection without 'from: component.output'");
+      if (rc.to.kind == YamlNode::Null) diag_.error(c.loc, "connection without 'to: component.input'");
+      out_.connections.push_back(std::move(rc));
+    }
+  }
+
+  RawGraph& out_;
+  Diagnostics& diag_;
+  std::set<std::string> stack_;
+};
+
+}  // namespace
+
+bool read_raw_graph(const std::string& path, const std::string* text, RawGraph& out, Diagnostics& diag) {
+  const std::size_t before = diag.size();
+  out.file = path;
+  Reader(out, diag).read(path, text, {}, SourceLoc{path, 0, 0}, true);
+  return diag.size() == before;
+}
+
+}  // namespace cohort

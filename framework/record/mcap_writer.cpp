@@ -1,0 +1,259 @@
+#include "framework/record/mcap_writer.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+namespace cohort::record {
+
+#ifndef COHORT_VERSION
+#define COHORT_VERSION "unknown"
+#endif
+
+const char* cohort_version() { return COHORT_VERSION; }
+
+McapWriter::McapWriter(const std::string& path, WriterOptions options)
+    : path_(path), options_(std::move(options)), compressor_(options_.compression, options_.zstd_level) {
+  if (options_.chunk_size == 0) options_.chunk_size = 1;
+  if (options_.library.empty()) options_.library = std::string("cohort ") + cohort_version();
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) fail("cannot create");
+  chunk_.reserve(options_.chunk_size + 4096);
+  out_.bytes(kMagic, kMagicSize);
+  write_header(out_, Header{options_.profile, options_.library});
+  flush_out(true);  // a file that exists always starts with a readable Header
+}
+
+McapWriter::~McapWriter() {
+  try {
+    finish();
+  } catch (...) {  // NOLINT(bugprone-empty-catch): a destructor must not throw; finish() reports
+  }
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void McapWriter::fail(const std::string& what) const {
+  throw RecordError("recording " + path_ + ": " + what + ": " + std::strerror(errno));
+}
+
+std::uint16_t McapWriter::add_schema(const std::string& name, const std::string& encoding,
+                                     const std::string& data) {
+  if (schemas_.size() >= 0xFFFF) throw std::invalid_argument("recording " + path_ + ": too many schemas");
+  Schema s{static_cast<std::uint16_t>(schemas_.size() + 1), name, encoding, data};
+  write_schema(out_, s);
+  schemas_.push_back(std::move(s));
+  stats_.schema_count = static_cast<std::uint16_t>(schemas_.size());
+  return schemas_.back().id;
+}
+
+std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string& topic,
+                                      const std::string& message_encoding,
+                                      const std::map<std::string, std::string>& metadata) {
+  if (channels_.size() >= 0xFFFF) throw std::invalid_argument("recording " + path_ + ": too many channels");
+  if (schema_id > schemas_.size())
+    throw std::invalid_argument("recording " + path_ + ": channel " + topic + " names schema " +
+                                std::to_string(schema_id) + ", which was never added");
+  ChannelState c;
+  c.channel = Channel{static_cast<std::uint16_t>(channels_.size() + 1), schema_id, topic, message_encoding,
+                      metadata};
+  write_channel(out_, c.channel);
+  channels_.push_back(std::move(c));
+  stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
+  return channels_.back().channel.id;
+}
+
+std::uint16_t McapWriter::add_channel(const std::string& topic, const MsgType* type) {
+  if (type == nullptr) throw std::invalid_argument("recording " + path_ + ": channel " + topic + " has no type");
+  auto it = type_schemas_.find(type->name);
+  std::uint16_t schema = 0;
+  if (it != type_schemas_.end()) {
+    schema = it->second;
+  } else {
+    schema = add_schema(type->name, "omgidl", type->idl ? type->idl() : std::string());
+    type_schemas_.emplace(type->name, schema);
+  }
+  return add_channel(schema, topic, "cdr");
+}
+
+void McapWriter::write(std::uint16_t channel, std::uint64_t log_time, std::uint64_t publish_time,
+                       const void* data, std::size_t n) {
+  if (channel == 0 || channel > channels_.size())
+    throw std::invalid_argument("recording " + path_ + ": message on channel " + std::to_string(channel) +
+                                ", which was never added");
+  if (finished_) throw std::logic_error("recording " + path_ + ": write after finish()");
+  ChannelState& c = channels_[channel - 1];
+  if (chunk_.empty()) {
+    chunk_start_time_ = log_time;
+    chunk_end_time_ = log_time;
+  } else {
+    chunk_start_time_ = std::min(chunk_start_time_, log_time);
+    chunk_end_time_ = std::max(chunk_end_time_, log_time);
+  }
+  if (c.index.empty()) {
+    chunk_channels_.push_back(channel);
+  } else if (log_time < c.index.back().first) {
+    c.sorted = false;
+  }
+  c.index.emplace_back(log_time, chunk_.size());
+  write_message(chunk_, channel, c.next_sequence++, log_time, publish_time, data, n);
+  ++c.count;
+
+  if (stats_.message_count == 0) {
+    stats_.message_start_time = log_time;
+    stats_.message_end_time = log_time;
+  } else {
+    stats_.message_start_time = std::min(stats_.message_start_time, log_time);
+    stats_.message_end_time = std::max(stats_.message_end_time, log_time);
+  }
+  ++stats_.message_count;
+
+  if (chunk_.size() >= options_.chunk_size) close_chunk();
+}
+
+void McapWriter::add_metadata(const Metadata& m) {
+  if (finished_) throw std::logic_error("recording " + path_ + ": metadata after finish()");
+  MetadataIndex idx;
+  idx.offset = position();
+  idx.length = write_metadata(out_, m);
+  idx.name = m.name;
+  metadata_indexes_.push_back(std::move(idx));
+  ++stats_.metadata_count;
+}
+
+void McapWriter::close_chunk() {
+  if (chunk_.empty()) return;
+  ChunkIndex ci;
+  ci.message_start_time = chunk_start_time_;
+  ci.message_end_time = chunk_end_time_;
+  ci.chunk_start_offset = position();
+  ci.compression = mcap_name(options_.compression);
+  ci.uncompressed_size = chunk_.size();
+
+  const std::size_t at = out_.size();
+  out_.u8(static_cast<std::uint8_t>(Op::Chunk));
+  out_.u64(0);  // content length, patched below
+  out_.u64(chunk_start_time_);
+  out_.u64(chunk_end_time_);
+  out_.u64(chunk_.size());
+  out_.u32(crc32(chunk_.data(), chunk_.size()));
+  out_.str(ci.compression);
+  const std::size_t size_at = out_.size();
+  out_.u64(0);  // compressed size, patched below
+  ci.compressed_size = compressor_.compress(chunk_.data(), chunk_.size(), out_);
+  out_.patch_u64(size_at, ci.compressed_size);
+  ci.chunk_length = out_.size() - at;
+  out_.patch_u64(at + 1, ci.chunk_length - kRecordPrefix);
+
+  const std::uint64_t index_start = position();
+  for (std::uint16_t id : chunk_channels_) {
+    ChannelState& c = channels_[id - 1];
+    if (!c.sorted) std::stable_sort(c.index.begin(), c.index.end(),
+                                    [](const auto& a, const auto& b) { return a.first < b.first; });
+    ci.message_index_offsets[id] = position();
+    out_.u8(static_cast<std::uint8_t>(Op::MessageIndex));
+    out_.u64(2 + 4 + 16 * c.index.size());
+    out_.u16(id);
+    out_.u32(static_cast<std::uint32_t>(16 * c.index.size()));
+    for (const auto& [t, off] : c.index) {
+      out_.u64(t);
+      out_.u64(off);
+    }
+    c.index.clear();
+    c.sorted = true;
+  }
+  ci.message_index_length = position() - index_start;
+  chunk_channels_.clear();
+  chunk_.clear();
+  chunk_indexes_.push_back(std::move(ci));
+  stats_.chunk_count = static_cast<std::uint32_t>(chunk_indexes_.size());
+  flush_out(true);
+}
+
+void McapWriter::flush() {
+  if (finished_) return;
+  close_chunk();
+  flush_out(true);
+}
+
+void McapWriter::flush_out(bool data_section) {
+  if (out_.empty()) return;
+  if (data_section) data_crc_.update(out_.data(), out_.size());
+  write_all(out_.data(), out_.size());
+  file_pos_ += out_.size();
+  out_.clear();
+}
+
+void McapWriter::write_all(const std::uint8_t* p, std::size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd_, p, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      fail("write failed");
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+}
+
+const Statistics& McapWriter::statistics() const {
+  stats_.channel_message_counts.clear();
+  for (const auto& c : channels_) stats_.channel_message_counts[c.channel.id] = c.count;
+  return stats_;
+}
+
+void McapWriter::finish() {
+  if (finished_) return;
+  finished_ = true;  // even if writing fails below: the file is done either way
+  close_chunk();
+  flush_out(true);
+  write_data_end(out_, data_crc_.value());
+  flush_out(false);
+  write_summary();
+  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) fail("fsync failed");
+  if (::close(fd_) != 0) {
+    fd_ = -1;
+    fail("close failed");
+  }
+  fd_ = -1;
+}
+
+void McapWriter::write_summary() {
+  const std::uint64_t summary_start = position();
+  std::vector<SummaryOffset> groups;
+  auto group = [&](Op op, auto&& write_all_records) {
+    const std::uint64_t start = position();
+    write_all_records();
+    if (position() > start) groups.push_back({static_cast<std::uint8_t>(op), start, position() - start});
+  };
+  group(Op::Schema, [&] {
+    for (const auto& s : schemas_) write_schema(out_, s);
+  });
+  group(Op::Channel, [&] {
+    for (const auto& c : channels_) write_channel(out_, c.channel);
+  });
+  group(Op::Statistics, [&] { write_statistics(out_, statistics()); });
+  group(Op::MetadataIndex, [&] {
+    for (const auto& m : metadata_indexes_) write_metadata_index(out_, m);
+  });
+  group(Op::ChunkIndex, [&] {
+    for (const auto& c : chunk_indexes_) write_chunk_index(out_, c);
+  });
+  const std::uint64_t offsets_start = position();
+  for (const auto& g : groups) write_summary_offset(out_, g);
+
+  Footer f;
+  f.summary_start = summary_start;
+  f.summary_offset_start = offsets_start;
+  const std::size_t footer_at = out_.size();
+  write_footer(out_, f);
+  // The summary CRC covers everything from summary_start up to the footer's summary_crc field.
+  const std::size_t crc_len = footer_at + kRecordPrefix + 16;
+  out_.patch_u32(crc_len, crc32(out_.data(), crc_len));
+  out_.bytes(kMagic, kMagicSize);
+  flush_out(false);
+}
+
+}  // namespace cohort::record

@@ -1,0 +1,124 @@
+// McapWriter: writes an MCAP file (https://mcap.dev/spec) with chunks, indexes and a summary.
+//
+// Layout: magic, Header, then the data section: Schema, Channel and Metadata records outside
+// chunks as they are added (so a lost chunk never hides a channel), Chunk records each followed
+// by one Message Index per channel in it, Data End with the data-section CRC. Then the summary
+// (Schemas, Channels, Statistics, Metadata Indexes, Chunk Indexes), one Summary Offset per group,
+// the Footer with the summary CRC, and the magic again.
+//
+// Not thread-safe: one thread writes (the Recorder gives it a thread of its own).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "framework/core/msg_type.h"
+#include "framework/record/byte_buffer.h"
+#include "framework/record/compression.h"
+#include "framework/record/crc32.h"
+#include "framework/record/mcap_records.h"
+
+namespace cohort::record {
+
+/// An I/O failure on a recording, with the file name and the system's reason.
+class RecordError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// cohort's version, as stored in recordings ("0.1.0").
+const char* cohort_version();
+
+struct WriterOptions {
+  Compression compression = Compression::Zstd;
+  int zstd_level = 3;                  ///< 1 (fastest) .. 19 (smallest)
+  std::size_t chunk_size = 1u << 20;   ///< a chunk is written once its records reach this [bytes]
+  std::string profile;                 ///< MCAP profile; "" is none
+  std::string library;                 ///< Header library; "" means "cohort <version>"
+};
+
+class McapWriter {
+ public:
+  /// Creates (or truncates) path and writes the magic and Header. Throws RecordError.
+  McapWriter(const std::string& path, WriterOptions options = {});
+  /// Finishes the file if finish() was not called; errors are lost then, so call finish().
+  ~McapWriter();
+  McapWriter(const McapWriter&) = delete;
+  McapWriter& operator=(const McapWriter&) = delete;
+
+  /// Adds a schema; returns its id (from 1).
+  std::uint16_t add_schema(const std::string& name, const std::string& encoding, const std::string& data);
+  /// Adds a channel on schema_id (0: none); returns its id (from 1). Channels may be added at any
+  /// time before their first message.
+  std::uint16_t add_channel(std::uint16_t schema_id, const std::string& topic,
+                            const std::string& message_encoding,
+                            const std::map<std::string, std::string>& metadata = {});
+  /// Adds a channel for a cohort message type: schema encoding `omgidl` holding type->idl(),
+  /// message encoding `cdr`; channels of the same type share one schema.
+  std::uint16_t add_channel(const std::string& topic, const MsgType* type);
+
+  /// Appends a message of n bytes on channel (its sequence number counts from 0 per channel).
+  /// log_time and publish_time are [ns]. Throws std::invalid_argument for an unknown channel and
+  /// RecordError when the disk write of a full chunk fails.
+  void write(std::uint16_t channel, std::uint64_t log_time, std::uint64_t publish_time, const void* data,
+             std::size_t n);
+  /// Adds a Metadata record (indexed in the summary).
+  void add_metadata(const Metadata& m);
+
+  /// Writes the open chunk and everything pending to the file now: a crash after this loses
+  /// nothing written before it.
+  void flush();
+  /// Closes the file: last chunk, Data End, summary, footer. Idempotent. Throws RecordError.
+  void finish();
+  bool finished() const { return finished_; }
+
+  const std::string& path() const { return path_; }
+  /// Statistics of everything written so far (as the summary will hold them).
+  const Statistics& statistics() const;
+  /// Chunk indexes of the chunks written so far, in file order.
+  const std::vector<ChunkIndex>& chunk_indexes() const { return chunk_indexes_; }
+  /// Bytes the file holds once everything pending is written (the next record's offset).
+  std::uint64_t position() const { return file_pos_ + out_.size(); }
+  /// Uncompressed bytes in the chunk being built.
+  std::size_t open_chunk_bytes() const { return chunk_.size(); }
+
+ private:
+  struct ChannelState {
+    Channel channel;
+    std::uint32_t next_sequence = 0;
+    std::uint64_t count = 0;  // messages written
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> index;  // (log_time, offset) in open chunk
+    bool sorted = true;                                            // index in log_time order
+  };
+  void close_chunk();
+  void write_summary();
+  void flush_out(bool data_section);
+  void write_all(const std::uint8_t* p, std::size_t n);
+  [[noreturn]] void fail(const std::string& what) const;
+
+  std::string path_;
+  WriterOptions options_;
+  int fd_ = -1;
+  bool finished_ = false;
+  std::uint64_t file_pos_ = 0;  // bytes already handed to the OS
+  ByteBuffer out_;              // records waiting to be written, in file order
+  Crc32 data_crc_;              // over every data-section byte written so far
+
+  std::vector<Schema> schemas_;                       // id = index + 1
+  std::map<std::string, std::uint16_t> type_schemas_;  // message type name -> schema id
+  std::vector<ChannelState> channels_;                // id = index + 1
+  std::vector<MetadataIndex> metadata_indexes_;
+  std::vector<ChunkIndex> chunk_indexes_;
+  mutable Statistics stats_;  // channel_message_counts filled in by statistics()
+
+  Compressor compressor_;
+  ByteBuffer chunk_;  // uncompressed records of the open chunk
+  std::uint64_t chunk_start_time_ = 0;
+  std::uint64_t chunk_end_time_ = 0;
+  std::vector<std::uint16_t> chunk_channels_;  // channels with messages in the open chunk
+};
+
+}  // namespace cohort::record
