@@ -35,6 +35,9 @@ function(cohort_test name)
   target_compile_definitions(${name} PRIVATE COHORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              COHORT_BINARY_DIR="${PROJECT_BINARY_DIR}")
   cohort_warnings(${name})
+  # GCC 12 reports false stringop-overflow errors in std::vector initializer lists at -O2/-O3
+  # (GCC bug 107138); test tables are full of those.
+  target_compile_options(${name} PRIVATE -Wno-stringop-overflow)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()

@@ -42,7 +42,9 @@ YamlNode substitute(const YamlNode& n, const Env& env, Diagnostics& diag) {
     auto it = env.find(name);
     if (it == env.end()) {
       diag.error(n.loc, "unknown argument '${" + name + "}'; arguments here: " + names_of(env));
-      return n;
+      YamlNode bad = n;
+      bad.poisoned = true;
+      return bad;
     }
     return it->second;
   }
@@ -59,14 +61,18 @@ YamlNode substitute(const YamlNode& n, const Env& env, Diagnostics& diag) {
     const std::size_t close = t.find('}', open);
     if (close == std::string::npos) {
       diag.error(n.loc, "unterminated '${' in '" + t + "'");
-      return n;
+      YamlNode bad = n;
+      bad.poisoned = true;
+      return bad;
     }
     const std::string name = t.substr(open + 2, close - open - 2);
     auto it = env.find(name);
     if (it == env.end()) {
       diag.error(n.loc, "unknown argument '${" + name + "}'; arguments here: " + names_of(env));
+      out.poisoned = true;
     } else if (!it->second.is_scalar()) {
       diag.error(n.loc, "argument '" + name + "' is " + it->second.kind_name() + " and cannot be part of text");
+      out.poisoned = true;
     } else {
       out.text += it->second.text;
     }
@@ -116,7 +122,12 @@ class Reader {
         diag_.error(k.loc, "unknown key '" + k.text +
                                "'; expected one of: clock, args, include, components, connections, description");
 
+    const std::size_t errors_before = diag_.size();
     const Env env = bind_args(root, with, from, top, path);
+    if (diag_.size() != errors_before) {  // its contents would only repeat the argument errors
+      stack_.erase(key);
+      return;
+    }
     if (const YamlNode* clock = root.get("clock")) {
       if (top) out_.clock = *clock;
       else diag_.error(clock->loc, "'clock' may only be set in the top-level graph file");

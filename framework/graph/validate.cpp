@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <set>
 
 #include "framework/core/schedule.h"
 #include "framework/graph/raw_graph.h"
@@ -44,6 +45,7 @@ std::string shown(const YamlNode& n) {
 
 /// Converts a node to a value of the spec's kind; on failure reports where and returns false.
 bool to_value(const YamlNode& n, const ParamSpec& spec, ParamValue& out, Diagnostics& diag) {
+  if (n.poisoned) return false;
   auto bad = [&](const SourceLoc& loc, const std::string& what) {
     diag.error(loc, "parameter '" + spec.name + "' expects " + what + ", got " + shown(n));
     return false;
@@ -281,6 +283,7 @@ class Validator {
 
   void read_params(const RawComponent& rc, const ComponentSchema& schema, ComponentSpec& cs) {
     bool ok = true;
+    given_.clear();
     std::vector<std::string> names;
     for (const auto& p : schema.params) names.push_back(p.name);
     std::map<std::string, SourceLoc> where;
@@ -294,6 +297,7 @@ class Validator {
         ok = false;
         continue;
       }
+      given_.insert(k.text);
       ParamValue value;
       if (!to_value(v, *p, value, diag_)) {
         ok = false;
@@ -309,7 +313,7 @@ class Validator {
       where[k.text] = v.loc;
     }
     for (const auto& p : schema.params)
-      if (p.required() && !cs.params.count(p.name)) {
+      if (p.required() && !cs.params.count(p.name) && !given_.count(p.name)) {
         diag_.error(rc.loc, "component '" + cs.name + "' (" + schema.type + ") needs parameter '" + p.name + "' (" +
                                 to_string(p.kind) + (p.range_text().empty() ? "" : ", " + p.range_text()) +
                                 (p.unit.empty() ? "" : ", " + p.unit) + "): " + p.doc);
@@ -339,7 +343,12 @@ class Validator {
     }
     cs.rate_hz = rate;
     const double ticks = 1.0 / (rate * step_s);
-    if (ticks < 1 - 1e-9 || std::fabs(ticks - std::round(ticks)) > 1e-6 * ticks) {
+    if (ticks < 1 - 1e-9) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "%s %g Hz of '%s' is faster than the clock allows: the step is %g ms, so at most %g Hz",
+                    origin.c_str(), rate, cs.name.c_str(), step_s * 1e3, 1.0 / step_s);
+      diag_.error(loc, buf);
+    } else if (std::fabs(ticks - std::round(ticks)) > 1e-6 * ticks) {
       char buf[256];
       std::snprintf(buf, sizeof buf,
                     "%s %g Hz of '%s' gives a period of %g ms, which is not a whole multiple of the clock step "
@@ -391,6 +400,7 @@ class Validator {
   void read_connections() {
     std::map<std::pair<int, int>, SourceLoc> fed;  // (component, input) -> first connection
     for (const auto& rc : raw_.connections) {
+      if (rc.to.is_scalar()) attempted_.insert(rc.to.text);
       Endpoint from, to;
       const bool a = rc.from.kind != YamlNode::Null && endpoint(rc.from, true, from);
       const bool b = rc.to.kind != YamlNode::Null && endpoint(rc.to, false, to);
@@ -425,7 +435,8 @@ class Validator {
       const ComponentSchema* s = schemas_[i];
       if (!s) continue;
       for (std::size_t p = 0; p < s->inputs.size(); ++p)
-        if (s->inputs[p].need == Need::Required && !fed_.count({static_cast<int>(i), static_cast<int>(p)}))
+        if (s->inputs[p].need == Need::Required && !fed_.count({static_cast<int>(i), static_cast<int>(p)}) &&
+            !attempted_.count(out_.components[i].name + "." + s->inputs[p].name))
           diag_.error(out_.components[i].loc, "required input '" + out_.components[i].name + "." + s->inputs[p].name +
                                                   "' (" + s->inputs[p].type->name + ") is not connected");
     }
@@ -455,6 +466,8 @@ class Validator {
   std::vector<std::pair<int, int>> edges_;
   std::vector<SourceLoc> edge_locs_;
   std::map<std::pair<int, int>, SourceLoc> fed_;
+  std::set<std::string> given_;      // parameters of the current component that the graph set
+  std::set<std::string> attempted_;  // "component.input" targets of connections, valid or not
 };
 
 }  // namespace

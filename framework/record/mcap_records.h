@@ -172,4 +172,21 @@ bool parse_metadata_index(const std::uint8_t* p, std::size_t n, MetadataIndex& o
 bool parse_summary_offset(const std::uint8_t* p, std::size_t n, SummaryOffset& out);
 bool parse_data_end(const std::uint8_t* p, std::size_t n, std::uint32_t& data_section_crc);
 
+/// Calls f(opcode, content, content_size, record_offset) for every record in n bytes at p (a
+/// chunk's records); f returns false to stop. Returns false if f stopped or the bytes do not split
+/// exactly into whole records.
+template <class F>
+bool for_each_record(const std::uint8_t* p, std::size_t n, F&& f) {
+  std::size_t at = 0;
+  while (at < n) {
+    if (n - at < kRecordPrefix) return false;
+    std::uint64_t len = 0;
+    std::memcpy(&len, p + at + 1, 8);
+    if (len > n - at - kRecordPrefix) return false;
+    if (!f(p[at], p + at + kRecordPrefix, static_cast<std::size_t>(len), at)) return false;
+    at += kRecordPrefix + static_cast<std::size_t>(len);
+  }
+  return true;
+}
+
 }  // namespace cohort::record

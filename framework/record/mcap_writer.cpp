@@ -212,7 +212,6 @@ void McapWriter::finish() {
   write_data_end(out_, data_crc_.value());
   flush_out(false);
   write_summary();
-  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) fail("fsync failed");
   if (::close(fd_) != 0) {
     fd_ = -1;
     fail("close failed");

@@ -1,0 +1,4 @@
+include:
+  - file: with_clock.inc.yaml
+components:
+  - {name: a, type: constant}

@@ -1,0 +1,2 @@
+include:
+  - file: include_cycle.yaml

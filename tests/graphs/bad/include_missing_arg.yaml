@@ -1,0 +1,3 @@
+include:
+  - file: ../good/team/member.yaml
+    with: {gain: 2.0}

@@ -1,0 +1,4 @@
+components:
+  - name: w
+    type: widget
+    params: {speed: 2.0}

@@ -1,0 +1,5 @@
+components:
+  - name: w
+    type: widget
+    params:
+      count: 2.5

@@ -1,0 +1,6 @@
+components:
+  - name: w
+    type: widget
+    params:
+      count: 1
+      speed: 7.5

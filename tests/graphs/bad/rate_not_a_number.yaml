@@ -1,0 +1,2 @@
+components:
+  - {name: src, type: constant, rate: fast}

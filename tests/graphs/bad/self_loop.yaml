@@ -1,0 +1,4 @@
+components:
+  - {name: s, type: sum}
+connections:
+  - {from: s.out, to: s.in}

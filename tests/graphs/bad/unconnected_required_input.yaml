@@ -1,0 +1,4 @@
+components:
+  - {name: src, type: constant}
+  - name: g
+    type: gain

@@ -1,0 +1,4 @@
+components:
+  - {name: a, type: constant}
+conections:
+  - {from: a.out, to: b.in}

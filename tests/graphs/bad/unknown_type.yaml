@@ -1,0 +1,3 @@
+components:
+  - name: pos
+    type: integrater

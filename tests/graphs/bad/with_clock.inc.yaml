@@ -1,0 +1,3 @@
+clock: {step: 0.01}
+components:
+  - {name: b, type: constant}
