@@ -1,0 +1,119 @@
+#include "components/leader_planner/leader_planner.h"
+
+#include <algorithm>
+
+namespace cohort {
+
+LeaderPlanner::LeaderPlanner(Builder& b)
+    : team_(b.input<msgs::TeamStates>("team", "states of the team's robots")),
+      mode_(b.input<msgs::Mode>("mode", "this robot's mode and leader")),
+      obstacles_(b.input<msgs::Obstacles>("obstacles", "disc obstacles to plan around", Need::Optional)),
+      area_in_(
+          b.input<msgs::SearchArea>("area", "replaces the `area` parameter while running", Need::Optional)),
+      path_(b.output<msgs::Path>("path", "collision-free path through the next search points, on change")),
+      waypoint_(b.output<msgs::Waypoint>("waypoint", "search point headed for, every step while leading")),
+      memory_(b.state<Memory>("memory", {}, "search pattern, progress and current path")) {
+  b.doc(
+      "Search planner of the leader in target absence: lawnmower over a preset area, OMPL RRT-Connect "
+      "paths around disc and box obstacles (libccd), replanning when blocked or the area changes.");
+  b.rate(20);
+  b.feedthrough(true);
+  id_ = static_cast<std::int32_t>(b.integer("id", std::nullopt, 1, 1000, "this robot's id"));
+  const std::vector<double> area = b.reals("area", std::vector<double>{-6.0, -4.0, 6.0, 4.0}, "m", -1e3, 1e3,
+                                           "area to search: [x_min, y_min, x_max, y_max]");
+  if (area.size() != 4 || !(area[0] < area[2]) || !(area[1] < area[3]))
+    b.problem("area", "expected [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
+  else
+    area_ = {{area[0], area[1]}, {area[2], area[3]}};
+  b.text("pattern", std::string("lawnmower"), {"lawnmower"},
+         "search pattern (lawnmower: lanes along the longer side, see search_pattern.h)");
+  config_.spacing = b.real("spacing", 3.0, "m", 0.1, 100.0, "largest distance between lawnmower lanes");
+  const std::vector<double> margin = b.reals("margin", std::vector<double>{1.2, 1.2}, "m", 0.0, 100.0,
+                                             "inset of the lanes from the area's edges: [x, y]");
+  if (margin.size() != 2)
+    b.problem("margin", "expected [x, y]");
+  else
+    config_.margin = {margin[0], margin[1]};
+  const double radius = b.real("footprint", 0.25, "m", 0.0, 5.0, "radius of the robot's disc footprint");
+  const double clearance = b.real("clearance", 0.15, "m", 0.0, 5.0, "extra distance kept from obstacles");
+  footprint_ = radius + clearance;
+  const Table boxes = b.table("boxes", Table{}, 5, "m, m, m, m, rad", -1e3, 1e3,
+                              "static box obstacles: [centre x, centre y, half length, half width, yaw]");
+  for (const auto& row : boxes) {
+    if (row[2] <= 0 || row[3] <= 0) {
+      b.problem("boxes", "box half lengths must be positive");
+      break;
+    }
+    boxes_.push_back({{row[0], row[1]}, row[2], row[3], row[4]});
+  }
+  config_.reach_tolerance =
+      b.real("reach_tolerance", 0.4, "m", 0.01, 10.0, "a search point is reached within");
+  config_.horizon = static_cast<int>(b.integer("horizon", 2, 1, 16, "search-pattern legs each path covers"));
+  config_.deviation =
+      b.real("deviation", 1.0, "m", 0.05, 100.0, "distance from the path that forces a replan");
+  config_.bounds_margin =
+      b.real("bounds_margin", 1.0, "m", 0.0, 100.0, "how far beyond the area a path may go around obstacles");
+  config_.max_iterations = static_cast<int>(
+      b.integer("max_iterations", 5000, 10, 1000000, "RRT-Connect iterations per leg before giving up"));
+  config_.range = b.real("range", 0.0, "m", 0.0, 100.0, "RRT-Connect edge length (0: OMPL's default)");
+  config_.retry_after = b.real("retry_after", 0.5, "s", 0.0, 60.0, "wait after a failed replan");
+}
+
+void LeaderPlanner::step(Context& ctx) const {
+  Memory& mem = ctx.state(memory_);
+  const msgs::Mode* mode = ctx.get(mode_);
+  const bool leading = mode && mode->mode == msgs::FormationMode::Follow && mode->leader_id == id_;
+  if (!leading) {
+    if (mem.active) planner::reset_search(mem.search);
+    mem.active = false;
+    return;
+  }
+  const msgs::TeamStates* team = ctx.get(team_);
+  const msgs::RobotState* me = team ? team->find(id_) : nullptr;
+  if (!me) {
+    ctx.warn("leader_planner: own state missing from team");
+    return;
+  }
+  mem.active = true;
+
+  planner::ObstacleMap map(footprint_);
+  for (const auto& box : boxes_) map.add(box);
+  if (const msgs::Obstacles* obs = ctx.get(obstacles_))
+    for (const auto& d : obs->discs) map.add(planner::DiscObstacle{{d.center.x, d.center.y}, d.radius});
+
+  planner::Rect area = area_;
+  if (const msgs::SearchArea* a = ctx.get(area_in_)) {
+    if (a->min.x < a->max.x && a->min.y < a->max.y)
+      area = {{a->min.x, a->min.y}, {a->max.x, a->max.y}};
+    else
+      ctx.warn("leader_planner: empty search area on input ignored");
+  }
+
+  const planner::P2 robot{me->pose.x, me->pose.y};
+  const planner::SearchStep r =
+      planner::search_step(mem.search, config_, map, area, robot, ctx.time(), ctx.seed());
+  if (r.skipped) ctx.warn("leader_planner: search point unreachable, skipped");
+  if (r.failed) ctx.warn("leader_planner: no collision-free path to the next search point");
+
+  const planner::SearchState& s = mem.search;
+  if (r.replanned) {
+    msgs::Path& p = ctx.write(path_);
+    p.robot_id = id_;
+    p.revision = s.revision;
+    p.stamp = ctx.time();
+    p.points.clear();
+    for (const auto& q : s.path) p.points.push_back({q.x, q.y});
+  }
+  if (!s.pattern.empty()) {
+    msgs::Waypoint& w = ctx.write(waypoint_);
+    const planner::P2 q = s.pattern[std::min(s.next, s.pattern.size() - 1)];
+    w.robot_id = id_;
+    w.position = {q.x, q.y};
+    w.index = static_cast<std::int32_t>(s.next);
+    w.count = static_cast<std::int32_t>(s.pattern.size());
+    w.sweep = s.sweep;
+    w.stamp = ctx.time();
+  }
+}
+
+}  // namespace cohort

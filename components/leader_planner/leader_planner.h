@@ -1,0 +1,43 @@
+// leader_planner: while this robot leads a search (mode Follow, leader_id == id), walks a search
+// pattern over the area and publishes a collision-free path through its next points (OMPL
+// RRT-Connect where the straight way is blocked; see search_planner.h and ompl_planner.h).
+// Otherwise it publishes nothing, and a later lead starts a fresh search from where the robot is.
+#pragma once
+
+#include "components/leader_planner/search_planner.h"
+#include "components/msgs/mode.h"
+#include "components/msgs/path.h"
+#include "components/msgs/robot.h"
+#include "components/msgs/world.h"
+#include "framework/core/context.h"
+
+namespace cohort {
+
+class LeaderPlanner : public Component {
+ public:
+  explicit LeaderPlanner(Builder& b);
+  void step(Context& ctx) const override;
+
+  /// What the planner keeps between steps.
+  struct Memory {
+    bool active = false;  ///< leading a search now
+    planner::SearchState search;
+  };
+
+ private:
+  InputPort<msgs::TeamStates> team_;
+  InputPort<msgs::Mode> mode_;
+  InputPort<msgs::Obstacles> obstacles_;
+  InputPort<msgs::SearchArea> area_in_;
+  OutputPort<msgs::Path> path_;
+  OutputPort<msgs::Waypoint> waypoint_;
+  StateHandle<Memory> memory_;
+
+  std::int32_t id_ = 0;
+  planner::Rect area_;  ///< area from the parameters [m]
+  planner::SearchConfig config_;
+  double footprint_ = 0.25;                  ///< robot disc plus clearance [m]
+  std::vector<planner::BoxObstacle> boxes_;  ///< static boxes from the parameters
+};
+
+}  // namespace cohort

@@ -1,0 +1,184 @@
+#include "components/leader_planner/search_planner.h"
+
+#include <limits>
+
+namespace cohort::planner {
+namespace {
+
+LawnmowerSpec spec_of(const SearchConfig& c, const Rect& area) {
+  return {area, c.spacing, c.margin};
+}
+
+Rect grown(const Rect& r, double m) {
+  return {{r.min.x - m, r.min.y - m}, {r.max.x + m, r.max.y + m}};
+}
+
+// Starts a new pass over the area from where the robot is.
+void new_pattern(SearchState& s, const SearchConfig& c, const Rect& area, P2 robot) {
+  s.area = area;
+  s.pattern = lawnmower(spec_of(c, area), robot);
+  s.next = 0;
+}
+
+// Moves on to the next pattern point; a finished pattern starts the next pass from the robot.
+void advance(SearchState& s, const SearchConfig& c, P2 robot) {
+  if (++s.next >= s.pattern.size()) {
+    ++s.sweep;
+    new_pattern(s, c, s.area, robot);
+  }
+}
+
+// Skips the pattern points already within reach.
+bool advance_reached(SearchState& s, const SearchConfig& c, P2 robot) {
+  bool moved = false;
+  for (std::size_t guard = 0; guard <= 2 * s.pattern.size() + 2; ++guard) {
+    if (s.pattern.empty() || dist(robot, s.pattern[s.next]) > c.reach_tolerance) break;
+    moved = true;
+    advance(s, c, robot);
+  }
+  return moved;
+}
+
+// The part of the path still ahead of the robot is collision-free.
+bool path_ahead_free(const SearchState& s, const ObstacleMap& map, P2 robot) {
+  double d;
+  const std::size_t k = nearest_segment(s.path, robot, d);
+  if (k + 1 >= s.path.size()) return map.point_free(s.path.back());
+  // From a footprint already touching an obstacle (pushed there), only the way out can be judged.
+  if (map.point_free(robot) && !map.segment_free(robot, s.path[k + 1])) return false;
+  for (std::size_t i = k + 1; i + 1 < s.path.size(); ++i)
+    if (!map.segment_free(s.path[i], s.path[i + 1])) return false;
+  return true;
+}
+
+void append(Polyline& path, const Polyline& leg, std::size_t max_points) {
+  for (const P2& p : leg) {
+    if (!path.empty() && dist(path.back(), p) < 1e-9) continue;
+    if (path.size() >= max_points) return;
+    path.push_back(p);
+  }
+}
+
+// No path for now: drop the old one (so the follower stops rather than drive into what blocks
+// it) and wait before trying again, so an unreachable pattern cannot eat every step.
+SearchStep& fail(SearchState& s, const SearchConfig& c, double now, SearchStep& out) {
+  out.failed = true;
+  if (!s.path.empty()) {
+    s.path.clear();
+    ++s.revision;
+    out.replanned = true;
+  }
+  s.retry_at = now + c.retry_after;
+  return out;
+}
+
+}  // namespace
+
+std::size_t nearest_segment(const Polyline& path, P2 p, double& distance) {
+  distance = std::numeric_limits<double>::infinity();
+  if (path.empty()) return 0;
+  if (path.size() == 1) {
+    distance = dist(path[0], p);
+    return 0;
+  }
+  std::size_t best = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double d = segment_distance(p, path[i], path[i + 1]);
+    if (d < distance) {
+      distance = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+void reset_search(SearchState& s) {
+  s.pattern.clear();
+  s.path.clear();
+  s.next = 0;
+}
+
+SearchStep search_step(SearchState& s, const SearchConfig& c, const ObstacleMap& map, const Rect& area,
+                       P2 robot, double now, std::uint64_t seed) {
+  SearchStep out;
+  if (s.pattern.empty()) {
+    new_pattern(s, c, area, robot);
+    out.reason = "new search";
+  } else if (area != s.area) {
+    new_pattern(s, c, area, robot);
+    out.reason = "area changed";
+  }
+  if (s.pattern.empty()) return out;  // nothing to search (empty area)
+  if (advance_reached(s, c, robot) && !out.reason) out.reason = "waypoint reached";
+
+  if (!out.reason && now < s.retry_at) return out;  // the last attempt failed: wait a little
+  if (!out.reason) {
+    double off;
+    nearest_segment(s.path, robot, off);
+    if (s.path.empty())
+      out.reason = "no path";
+    else if (off > c.deviation)
+      out.reason = "off path";
+    else if (!path_ahead_free(s, map, robot))
+      out.reason = "path blocked";
+    else
+      return out;
+  }
+
+  // A footprint touching an obstacle first steps out to the nearest free point.
+  Polyline path{robot};
+  P2 from = robot;
+  if (!map.point_free(robot)) {
+    P2 free;
+    if (!map.nearest_free(robot, 0.05, c.escape_radius, free)) return fail(s, c, now, out);
+    path.push_back(free);
+    from = free;
+  }
+
+  const Rect bounds = grown(s.area, c.bounds_margin);
+  int legs = 0, attempts = 0;
+  std::size_t idx = s.next;
+  while (legs < c.horizon && attempts < c.max_attempts) {
+    ++attempts;
+    PlanRequest req;
+    req.start = from;
+    req.goal = s.pattern[idx];
+    req.bounds = bounds;
+    req.seed = plan_seed(seed, s.plans++);
+    req.max_iterations = c.max_iterations;
+    req.range = c.range;
+    PlanResult r = plan_path(map, req);
+    if (r.status == PlanStatus::InvalidGoal) {
+      // The pattern point lies in an obstacle: search from the nearest free point instead.
+      P2 moved;
+      if (map.nearest_free(req.goal, 0.1, c.escape_radius, moved)) {
+        s.pattern[idx] = moved;
+        req.goal = moved;
+        req.seed = plan_seed(seed, s.plans++);
+        r = plan_path(map, req);
+      }
+    }
+    if (r.status == PlanStatus::Planned) ++out.ompl_plans;
+    if (!r.ok()) {
+      if (legs > 0) break;  // keep the legs found so far
+      // The first leg is unreachable for now: give the point up and head for the next one.
+      ++out.skipped;
+      advance(s, c, robot);
+      idx = s.next;
+      continue;
+    }
+    append(path, r.path, c.max_points);
+    from = r.path.back();
+    ++legs;
+    if (++idx >= s.pattern.size()) break;  // the path ends with the pattern
+  }
+  s.ompl_plans += static_cast<std::uint64_t>(out.ompl_plans);
+  if (legs == 0) return fail(s, c, now, out);
+  s.path = std::move(path);
+  s.retry_at = 0;
+  ++s.revision;
+  out.replanned = true;
+  return out;
+}
+
+}  // namespace cohort::planner

@@ -1,0 +1,73 @@
+#include "components/mode_switch/mode_switch.h"
+
+#include <vector>
+
+namespace cohort {
+namespace {
+
+msgs::FormationMode to_msg(modes::Mode m) {
+  return m == modes::Mode::Track ? msgs::FormationMode::Track : msgs::FormationMode::Follow;
+}
+
+}  // namespace
+
+ModeSwitch::ModeSwitch(Builder& b)
+    : target_(b.input<msgs::TargetEstimate>("target", "this robot's fused target estimate", Need::Optional)),
+      team_(b.input<msgs::TeamStates>("team", "states of the team's robots")),
+      mode_(b.output<msgs::Mode>("mode", "mode and leader this robot acts in, every step")),
+      switches_(b.output<msgs::ModeSwitch>("switches", "one event per change of mode or leader")),
+      state_(b.state<modes::ModeState>("machine", {}, "mode, sightings and team liveness")) {
+  b.doc(
+      "Target / leader mode switch: leaves Track when no robot has seen the target for t_lost, returns "
+      "after t_found of visibility; the leader is `leader` while live, else the lowest live id.");
+  b.rate(100);
+  b.feedthrough(true);
+  config_.id = static_cast<std::int32_t>(b.integer("id", std::nullopt, 1, 1000, "this robot's id"));
+  config_.leader = static_cast<std::int32_t>(
+      b.integer("leader", std::nullopt, 1, 1000, "preferred leader's id when the target is absent"));
+  config_.t_lost = b.real("t_lost", 1.0, "s", 0.0, 60.0, "no sighting for this long leaves Track");
+  config_.t_found = b.real("t_found", 0.5, "s", 0.0, 60.0, "visible this long returns to Track");
+  config_.t_leader =
+      b.real("t_leader", 0.5, "s", 0.001, 60.0, "a robot whose state is silent this long is dead");
+  const std::string initial =
+      b.text("initial", std::string("track"), {"track", "follow"}, "mode before anything is known");
+  config_.initial = initial == "follow" ? modes::Mode::Follow : modes::Mode::Track;
+}
+
+void ModeSwitch::step(Context& ctx) const {
+  modes::ModeState& s = ctx.state(state_);
+  const double now = ctx.time();
+
+  modes::TargetView view;
+  const msgs::TargetEstimate* est = ctx.get(target_);
+  if (est) {
+    view.visible = est->visible;
+    view.seen_at = est->stamp - est->time_since_seen;
+  }
+  std::vector<modes::MemberView> members;
+  const msgs::TeamStates* team = ctx.get(team_);
+  if (team) {
+    members.reserve(team->robots.size());
+    for (const auto& r : team->robots) members.push_back({r.id, r.stamp});
+  }
+
+  const modes::Transition t =
+      modes::update(s, config_, now, ctx.period(), est ? &view : nullptr, team ? &members : nullptr);
+
+  msgs::Mode& m = ctx.write(mode_);
+  m.robot_id = config_.id;
+  m.mode = to_msg(s.mode);
+  m.leader_id = s.leader;
+  m.stamp = now;
+  if (t.changed) {
+    msgs::ModeSwitch& e = ctx.write(switches_);
+    e.robot_id = config_.id;
+    e.time = now;
+    e.from = to_msg(t.from);
+    e.to = to_msg(t.to);
+    e.leader_id = t.leader;
+    e.reason.assign(t.reason);
+  }
+}
+
+}  // namespace cohort
