@@ -3,5 +3,6 @@
 cohort_library(cohort_core SOURCES core/params.cpp core/component.cpp core/context.cpp core/registry.cpp
                core/testing.cpp core/graph_spec.cpp core/schedule.cpp)
 add_subdirectory(graph)
+add_subdirectory(record)
 add_subdirectory(exec)
 add_subdirectory(cli)

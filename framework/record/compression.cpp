@@ -142,7 +142,8 @@ bool Decompressor::decompress(std::string_view compression, const std::uint8_t* 
       out_pos += out_len;
       if (hint == 0) break;  // frame complete
       if (in_len == 0 && out_len == 0) {
-        error = in_pos >= n ? "lz4: the frame ends early" : "lz4: decompresses to more than the declared size";
+        error =
+            in_pos >= n ? "lz4: the frame ends early" : "lz4: decompresses to more than the declared size";
         out.clear();
         return false;
       }

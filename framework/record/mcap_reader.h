@@ -33,11 +33,11 @@ struct ReaderOptions {
 
 /// What a problem in a file is about.
 enum class IssueKind {
-  Truncated,       ///< the file ends inside a record (or without footer)
-  BadChunk,        ///< a chunk failed its CRC, decompression or parsing, and was skipped
-  BadRecord,       ///< a record outside chunks is malformed, or a length is impossible
-  SummaryUnusable, ///< footer or summary missing or broken: the file was scanned instead
-  BadDataCrc,      ///< the data section does not match the Data End CRC
+  Truncated,        ///< the file ends inside a record (or without footer)
+  BadChunk,         ///< a chunk failed its CRC, decompression or parsing, and was skipped
+  BadRecord,        ///< a record outside chunks is malformed, or a length is impossible
+  SummaryUnusable,  ///< footer or summary missing or broken: the file was scanned instead
+  BadDataCrc,       ///< the data section does not match the Data End CRC
 };
 
 /// A problem found in a file, with the offset it is at; `text` is meant for people.
@@ -49,9 +49,9 @@ struct Issue {
 
 /// Which messages MessageCursor yields.
 struct ReadOptions {
-  std::uint64_t start = 0;                                          ///< earliest log_time [ns]
-  std::uint64_t end = std::numeric_limits<std::uint64_t>::max();   ///< latest log_time [ns], inclusive
-  std::vector<std::uint16_t> channels;                              ///< empty: every channel
+  std::uint64_t start = 0;                                        ///< earliest log_time [ns]
+  std::uint64_t end = std::numeric_limits<std::uint64_t>::max();  ///< latest log_time [ns], inclusive
+  std::vector<std::uint16_t> channels;                            ///< empty: every channel
 };
 
 class McapReader;
@@ -141,13 +141,16 @@ class McapReader {
 
  private:
   friend class MessageCursor;
+  void reset();
   bool start(std::unique_ptr<Source> src, const std::string& name, ReaderOptions options);
   bool read_summary(std::string& why);
   void scan(bool collect, std::vector<Issue>& found);
   // Reads, decompresses and checks the chunk at offset; on success `out` holds its records.
-  bool load_chunk(std::uint64_t offset, std::uint64_t length, std::uint32_t ordinal, ByteBuffer& out,
-                  ChunkHeader& header, std::string& why);
-  void add_issue(std::vector<Issue>& to, IssueKind kind, std::uint64_t offset, std::string text);
+  bool load_chunk(std::uint64_t offset, std::uint64_t length, ByteBuffer& out, ChunkHeader& header,
+                  std::string& why);
+  // The same for a Chunk record's content already in memory.
+  bool decode_chunk(const std::uint8_t* content, std::size_t n, ByteBuffer& out, ChunkHeader& header,
+                    std::string& why);
   void report_bad_chunk(std::uint64_t offset, std::uint32_t ordinal, const std::string& why);
 
   std::string name_;

@@ -22,11 +22,10 @@ std::size_t end(ByteBuffer& b, std::size_t at) {
 }  // namespace
 
 std::string op_name(std::uint8_t op) {
-  static const char* const names[] = {nullptr,           "Header",        "Footer",        "Schema",
-                                      "Channel",         "Message",       "Chunk",         "Message Index",
-                                      "Chunk Index",     "Attachment",    "Attachment Index",
-                                      "Statistics",      "Metadata",      "Metadata Index",
-                                      "Summary Offset",  "Data End"};
+  static const char* const names[] = {
+      nullptr,    "Header",         "Footer",         "Schema",     "Channel",          "Message",
+      "Chunk",    "Message Index",  "Chunk Index",    "Attachment", "Attachment Index", "Statistics",
+      "Metadata", "Metadata Index", "Summary Offset", "Data End"};
   if (op >= 1 && op <= 0x0F) return names[op];
   char buf[24];
   std::snprintf(buf, sizeof buf, "opcode 0x%02X", op);

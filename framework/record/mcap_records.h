@@ -90,10 +90,10 @@ struct ChunkHeader {
 };
 
 struct ChunkIndex {
-  std::uint64_t message_start_time = 0;  ///< [ns]
-  std::uint64_t message_end_time = 0;    ///< [ns]
-  std::uint64_t chunk_start_offset = 0;  ///< file offset of the Chunk record
-  std::uint64_t chunk_length = 0;        ///< whole record, prefix included [bytes]
+  std::uint64_t message_start_time = 0;                          ///< [ns]
+  std::uint64_t message_end_time = 0;                            ///< [ns]
+  std::uint64_t chunk_start_offset = 0;                          ///< file offset of the Chunk record
+  std::uint64_t chunk_length = 0;                                ///< whole record, prefix included [bytes]
   std::map<std::uint16_t, std::uint64_t> message_index_offsets;  ///< channel -> file offset
   std::uint64_t message_index_length = 0;                        ///< [bytes]
   std::string compression;

@@ -13,7 +13,9 @@ namespace cohort::record {
 #define COHORT_VERSION "unknown"
 #endif
 
-const char* cohort_version() { return COHORT_VERSION; }
+const char* cohort_version() {
+  return COHORT_VERSION;
+}
 
 McapWriter::McapWriter(const std::string& path, WriterOptions options)
     : path_(path), options_(std::move(options)), compressor_(options_.compression, options_.zstd_level) {
@@ -57,8 +59,8 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
     throw std::invalid_argument("recording " + path_ + ": channel " + topic + " names schema " +
                                 std::to_string(schema_id) + ", which was never added");
   ChannelState c;
-  c.channel = Channel{static_cast<std::uint16_t>(channels_.size() + 1), schema_id, topic, message_encoding,
-                      metadata};
+  c.channel =
+      Channel{static_cast<std::uint16_t>(channels_.size() + 1), schema_id, topic, message_encoding, metadata};
   write_channel(out_, c.channel);
   channels_.push_back(std::move(c));
   stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
@@ -66,7 +68,8 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
 }
 
 std::uint16_t McapWriter::add_channel(const std::string& topic, const MsgType* type) {
-  if (type == nullptr) throw std::invalid_argument("recording " + path_ + ": channel " + topic + " has no type");
+  if (type == nullptr)
+    throw std::invalid_argument("recording " + path_ + ": channel " + topic + " has no type");
   auto it = type_schemas_.find(type->name);
   std::uint16_t schema = 0;
   if (it != type_schemas_.end()) {
@@ -150,8 +153,9 @@ void McapWriter::close_chunk() {
   const std::uint64_t index_start = position();
   for (std::uint16_t id : chunk_channels_) {
     ChannelState& c = channels_[id - 1];
-    if (!c.sorted) std::stable_sort(c.index.begin(), c.index.end(),
-                                    [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (!c.sorted)
+      std::stable_sort(c.index.begin(), c.index.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
     ci.message_index_offsets[id] = position();
     out_.u8(static_cast<std::uint8_t>(Op::MessageIndex));
     out_.u64(2 + 4 + 16 * c.index.size());

@@ -34,10 +34,10 @@ const char* cohort_version();
 
 struct WriterOptions {
   Compression compression = Compression::Zstd;
-  int zstd_level = 3;                  ///< 1 (fastest) .. 19 (smallest)
-  std::size_t chunk_size = 1u << 20;   ///< a chunk is written once its records reach this [bytes]
-  std::string profile;                 ///< MCAP profile; "" is none
-  std::string library;                 ///< Header library; "" means "cohort <version>"
+  int zstd_level = 3;                 ///< 1 (fastest) .. 19 (smallest)
+  std::size_t chunk_size = 1u << 20;  ///< a chunk is written once its records reach this [bytes]
+  std::string profile;                ///< MCAP profile; "" is none
+  std::string library;                ///< Header library; "" means "cohort <version>"
 };
 
 class McapWriter {
@@ -89,9 +89,9 @@ class McapWriter {
   struct ChannelState {
     Channel channel;
     std::uint32_t next_sequence = 0;
-    std::uint64_t count = 0;  // messages written
+    std::uint64_t count = 0;                                     // messages written
     std::vector<std::pair<std::uint64_t, std::uint64_t>> index;  // (log_time, offset) in open chunk
-    bool sorted = true;                                            // index in log_time order
+    bool sorted = true;                                          // index in log_time order
   };
   void close_chunk();
   void write_summary();
@@ -107,9 +107,9 @@ class McapWriter {
   ByteBuffer out_;              // records waiting to be written, in file order
   Crc32 data_crc_;              // over every data-section byte written so far
 
-  std::vector<Schema> schemas_;                       // id = index + 1
+  std::vector<Schema> schemas_;                        // id = index + 1
   std::map<std::string, std::uint16_t> type_schemas_;  // message type name -> schema id
-  std::vector<ChannelState> channels_;                // id = index + 1
+  std::vector<ChannelState> channels_;                 // id = index + 1
   std::vector<MetadataIndex> metadata_indexes_;
   std::vector<ChunkIndex> chunk_indexes_;
   mutable Statistics stats_;  // channel_message_counts filled in by statistics()

@@ -1,0 +1,47 @@
+#include "framework/record/byte_ring.h"
+
+#include <cstring>
+
+namespace cohort::record {
+
+ByteRing::ByteRing(std::size_t capacity) {
+  std::size_t c = 64 * 1024;
+  while (c < capacity) c *= 2;
+  capacity_ = c;
+  // new[] aligns to 16 bytes on every platform cohort builds for, so entry headers are aligned.
+  buffer_.reset(new std::uint8_t[c]);
+}
+
+bool ByteRing::try_put(std::uint8_t kind, std::uint16_t channel, std::int64_t time, const void* data,
+                       std::size_t n) {
+  if (n > max_payload()) return false;
+  const std::size_t need = entry_bytes(n);
+  std::lock_guard<std::mutex> lock(producers_);
+  if (closed_.load(std::memory_order_relaxed)) return false;
+  const std::uint64_t head = head_.load(std::memory_order_relaxed);
+  const std::size_t at = static_cast<std::size_t>(head & (capacity_ - 1));
+  const std::size_t to_end = capacity_ - at;
+  const std::size_t total = need <= to_end ? need : to_end + need;  // pad to the end if it does not fit
+  if (head + total - cached_tail_ > capacity_) {
+    cached_tail_ = tail_.load(std::memory_order_acquire);
+    if (head + total - cached_tail_ > capacity_) return false;
+  }
+  std::uint8_t* p = buffer_.get() + at;
+  if (need > to_end) {
+    RingEntry pad{static_cast<std::uint32_t>(to_end - sizeof(RingEntry)), 0, kPad, 0, 0};
+    std::memcpy(p, &pad, sizeof pad);
+    p = buffer_.get();
+  }
+  RingEntry e{static_cast<std::uint32_t>(n), channel, kind, 0, time};
+  std::memcpy(p, &e, sizeof e);
+  if (n != 0) std::memcpy(p + sizeof e, data, n);
+  head_.store(head + total, std::memory_order_release);
+  return true;
+}
+
+void ByteRing::close() {
+  std::lock_guard<std::mutex> lock(producers_);
+  closed_.store(true, std::memory_order_release);
+}
+
+}  // namespace cohort::record
