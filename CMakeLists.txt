@@ -13,6 +13,7 @@ endif()
 
 option(COHORT_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(COHORT_BENCH "Build the benchmarks" ON)
+option(COHORT_MINIMAL "Build only the framework and the basic components (for framework work)" OFF)
 
 include(cmake/cohort.cmake)
 

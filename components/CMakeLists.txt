@@ -6,6 +6,9 @@ cohort_library(cohort_msgs DEPS cohort_core)
 # cohort_<name> with a function register_<name>(Registry&) and appends cohort_<name> to
 # COHORT_COMPONENT_LIBS (PARENT_SCOPE); a pure library (metrics) does not.
 set(COHORT_COMPONENT_FAMILIES basic metrics nmpfc omni_plant vision estimator leader_planner mode_switch)
+if(COHORT_MINIMAL)  # framework work: only the basic components
+  set(COHORT_COMPONENT_FAMILIES basic)
+endif()
 set(COHORT_COMPONENT_LIBS "")
 foreach(family ${COHORT_COMPONENT_FAMILIES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)

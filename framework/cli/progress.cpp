@@ -21,12 +21,13 @@ void Progress::update(double sim_s, double wall_s) {
     draw(sim_s, wall_s);
     return;
   }
-  if (total_ <= 0) return;
-  while (next_tenth_ <= 10 && sim_s >= total_ * next_tenth_ / 10.0) {
-    std::fprintf(out_, "progress: %.2f / %.2f s simulated (x%.1f real time)\n", sim_s, total_,
-                 wall_s > 0 ? sim_s / wall_s : 0.0);
-    ++next_tenth_;
-  }
+  // Plain lines for logs: one per tenth of the run, at most one a second, so short runs stay quiet.
+  if (total_ <= 0 || sim_s < total_ * next_tenth_ / 10.0) return;
+  while (next_tenth_ <= 10 && sim_s >= total_ * next_tenth_ / 10.0) ++next_tenth_;
+  if (wall_s - last_line_wall_ < 1.0) return;
+  last_line_wall_ = wall_s;
+  std::fprintf(out_, "progress: %.2f / %.2f s simulated (x%.1f real time)\n", sim_s, total_,
+               wall_s > 0 ? sim_s / wall_s : 0.0);
 }
 
 void Progress::finish(double sim_s, double wall_s) {

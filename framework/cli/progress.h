@@ -20,6 +20,7 @@ class Progress {
   bool tty_;
   std::FILE* out_;
   int next_tenth_ = 1;
+  double last_line_wall_ = 0;
   bool drawn_ = false;
 };
 

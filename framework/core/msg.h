@@ -23,6 +23,7 @@ struct FixedString {
 
   FixedString() = default;
   FixedString(std::string_view s) { assign(s); }  // NOLINT(google-explicit-constructor)
+  FixedString(const char* s) { assign(s); }       // NOLINT(google-explicit-constructor)
   /// Copies s, cutting it at N characters.
   void assign(std::string_view s) {
     const std::size_t n = s.size() < N ? s.size() : N;

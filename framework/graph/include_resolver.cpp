@@ -1,4 +1,5 @@
 // Reading graph files: includes with argument substitution, structure checks.
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -103,7 +104,7 @@ class Reader {
     } else if (!parse_yaml_file(path, from, root, &file_text, diag_)) {
       return;
     }
-    out_.files.push_back(path);
+    if (std::find(out_.files.begin(), out_.files.end(), path) == out_.files.end()) out_.files.push_back(path);
     if (top) out_.source_text = file_text;
     if (root.kind == YamlNode::Null) {
       diag_.error({path, 1, 1}, "the graph file is empty; expected a mapping with 'components'");

@@ -472,8 +472,13 @@ void McapReader::scan(bool collect, std::vector<Issue>& found) {
           for (const auto& [c, t] : msgs) count_message(c, t);
           kept_messages += msgs.size();
           ChunkIndex ci;
-          ci.message_start_time = h.message_start_time;
-          ci.message_end_time = h.message_end_time;
+          // The time range the messages really span: the cursor orders and seeks by it.
+          ci.message_start_time = msgs.empty() ? h.message_start_time : msgs.front().second;
+          ci.message_end_time = msgs.empty() ? h.message_end_time : msgs.front().second;
+          for (const auto& [c, t] : msgs) {
+            ci.message_start_time = std::min(ci.message_start_time, t);
+            ci.message_end_time = std::max(ci.message_end_time, t);
+          }
           ci.chunk_start_offset = pos;
           ci.chunk_length = rec.size();
           ci.compression = h.compression;

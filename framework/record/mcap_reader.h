@@ -74,12 +74,15 @@ class MessageCursor {
   };
   struct Pending {
     std::uint64_t log_time;
-    std::uint64_t order;  // (block, position in block): ties broken by file order
+    std::uint64_t block_offset;  // with `index`, breaks ties between equal times by file order
+    std::uint64_t index;         // position of the message in its block
     std::shared_ptr<const ByteBuffer> buffer;
     std::size_t at;  // offset of the Message record's content in buffer
     std::size_t len;
     bool operator>(const Pending& o) const {
-      return log_time != o.log_time ? log_time > o.log_time : order > o.order;
+      if (log_time != o.log_time) return log_time > o.log_time;
+      if (block_offset != o.block_offset) return block_offset > o.block_offset;
+      return index > o.index;
     }
   };
   MessageCursor(McapReader* reader, ReadOptions options, std::vector<Block> blocks);

@@ -35,7 +35,6 @@ void MessageCursor::load(std::size_t b) {
   const Block& block = blocks_[b];
   if (block.end < options_.start || block.start > options_.end) return;
   auto buf = std::make_shared<ByteBuffer>();
-  const std::uint64_t base = static_cast<std::uint64_t>(b) << 32;
   if (block.chunk) {
     ChunkHeader h;
     std::string why;
@@ -51,7 +50,7 @@ void MessageCursor::load(std::size_t b) {
           Message m;
           if (!parse_message(p, n, m)) return false;
           if (wanted(m.channel_id, m.log_time))
-            found.push_back({m.log_time, base | k, nullptr, static_cast<std::size_t>(p - buf->data()), n});
+            found.push_back({m.log_time, block.offset, k, nullptr, static_cast<std::size_t>(p - buf->data()), n});
           ++k;
           return true;
         });
@@ -73,7 +72,7 @@ void MessageCursor::load(std::size_t b) {
   if (!reader_->src_->read(block.offset, buf->size(), buf->data())) return;
   Message m;
   if (!parse_message(buf->data() + kRecordPrefix, n, m) || !wanted(m.channel_id, m.log_time)) return;
-  pending_.push({m.log_time, base, std::move(buf), kRecordPrefix, n});
+  pending_.push({m.log_time, block.offset, 0, std::move(buf), kRecordPrefix, n});
 }
 
 }  // namespace cohort::record

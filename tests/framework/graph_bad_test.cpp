@@ -79,6 +79,8 @@ std::vector<Case> cases() {
   };
 }
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file; }
+
 class BadGraph : public ::testing::TestWithParam<Case> {};
 
 TEST_P(BadGraph, ReportsWhereAndWhat) {

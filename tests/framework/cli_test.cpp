@@ -1,0 +1,128 @@
+// End to end through the `cohort` binary: exit codes, messages, outputs.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+const std::string kCohort = std::string(COHORT_BINARY_DIR) + "/cohort";
+const std::string kSrc = COHORT_SOURCE_DIR;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+Result run(const std::string& args) {
+  // ctest runs tests in parallel processes: every call gets its own file.
+  static int calls = 0;
+  const std::string err_file =
+      ::testing::TempDir() + "cohort_cli_stderr_" + std::to_string(getpid()) + "_" + std::to_string(++calls) + ".txt";
+  const std::string cmd = kCohort + " " + args + " 2>" + err_file;
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_file);
+  std::stringstream ss;
+  ss << e.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(Cli, RunsASmallGraphAndTracesItsOutputs) {
+  const std::string trace = ::testing::TempDir() + std::to_string(getpid()) + "team_trace.jsonl";
+  const Result r = run("run " + kSrc + "/graphs/examples/integrator.yaml --set rate.value=2 --set jitter.sigma=0 --trace " + trace);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("5.000 s simulated"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << "no progress bar when stderr is not a terminal";
+  const std::string t = read(trace);
+  // 2.0 until 2.5 s, then -0.5; the integrator sees the previous tick (see the scheduling rules).
+  EXPECT_NE(t.find("{\"t\":5.000000000,\"topic\":\"position.out\",\"msg\":{\"value\":3.75"), std::string::npos);
+}
+
+TEST(Cli, SameSeedSameTraceByteForByte) {
+  const std::string a = ::testing::TempDir() + std::to_string(getpid()) + "trace_a.jsonl", b = ::testing::TempDir() + std::to_string(getpid()) + "trace_b.jsonl",
+                    c = ::testing::TempDir() + std::to_string(getpid()) + "trace_c.jsonl";
+  const std::string g = kSrc + "/graphs/examples/integrator.yaml -q --trace ";
+  ASSERT_EQ(run("run " + g + a).code, 0);
+  ASSERT_EQ(run("run " + g + b).code, 0);
+  ASSERT_EQ(run("run " + g + c + " --seed 8").code, 0);
+  EXPECT_EQ(read(a), read(b));
+  EXPECT_NE(read(a), read(c));
+  EXPECT_GT(read(a).size(), 10000u);
+}
+
+TEST(Cli, BadGraphExitsTwoWithEveryErrorOnStderr) {
+  const Result r = run("run " + kSrc + "/tests/graphs/bad/multiple_errors.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find("multiple_errors.yaml:5:21: error: unknown component type 'gian'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("multiple_errors.yaml:3:39: error: rate 300 Hz"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("multiple_errors.yaml:4:21: error: unknown component type 'widget'"), std::string::npos);
+  EXPECT_NE(r.err.find("multiple_errors.yaml: 5 errors"), std::string::npos) << r.err;
+}
+
+TEST(Cli, CheckValidatesSeveralFiles) {
+  const Result ok = run("check " + kSrc + "/graphs/examples/integrator.yaml");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("integrator.yaml: ok (5 components, 4 connections, 1 file)"), std::string::npos) << ok.out;
+  const Result bad = run("check " + kSrc + "/graphs/examples/integrator.yaml " + kSrc + "/tests/graphs/bad/unknown_type.yaml");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("unknown_type.yaml:3:11: error:"), std::string::npos);
+}
+
+TEST(Cli, ComponentsDocumentsPortsAndParameters) {
+  const Result all = run("components");
+  ASSERT_EQ(all.code, 0);
+  EXPECT_NE(all.out.find("integrator"), std::string::npos);
+  const Result one = run("components noise");
+  ASSERT_EQ(one.code, 0);
+  EXPECT_NE(one.out.find("sigma"), std::string::npos);
+  EXPECT_NE(one.out.find("= 1"), std::string::npos);
+  EXPECT_NE(one.out.find("[0, 1e+12]"), std::string::npos);
+  EXPECT_NE(one.out.find("no direct feedthrough"), std::string::npos);
+  const Result unknown = run("components noize");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("did you mean 'noise'?"), std::string::npos);
+}
+
+TEST(Cli, GraphPrintsGraphviz) {
+  const Result r = run("graph " + kSrc + "/graphs/examples/integrator.yaml --dot");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("digraph cohort {", 0), 0u);
+  EXPECT_NE(r.out.find("\"total\" -> \"position\" [label=\"out -> in\"];"), std::string::npos) << r.out;
+}
+
+TEST(Cli, HelpVersionAndUsageErrors) {
+  EXPECT_EQ(run("--version").code, 0);
+  EXPECT_NE(run("--version").out.find("cohort 0."), std::string::npos);
+  const Result h = run("run --help");
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.out.find("--realtime"), std::string::npos);
+  EXPECT_EQ(run("").code, 2);
+  EXPECT_EQ(run("frobnicate").code, 2);
+  EXPECT_EQ(run("run").code, 2);
+  const Result missing = run("run /nonexistent/graph.yaml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("cannot read graph file '/nonexistent/graph.yaml'"), std::string::npos);
+}
