@@ -6,7 +6,8 @@
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc)
-GRAPH      ?= graphs/demo.yaml
+# graphs/demo.yaml is the whole formation story; until it exists the first example runs.
+GRAPH      ?= $(if $(wildcard graphs/demo.yaml),graphs/demo.yaml,graphs/examples/integrator.yaml)
 ARGS       ?=
 
 # Debian packages cohort builds and tests with.
