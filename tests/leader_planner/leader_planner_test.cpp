@@ -1,0 +1,158 @@
+// The leader_planner component through the Harness: when it plans, what it publishes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "components/leader_planner/leader_planner.h"
+#include "framework/core/testing.h"
+
+using namespace cohort;
+
+namespace {
+
+msgs::TeamStates team_at(double x, double y, double t = 0) {
+  msgs::TeamStates team;
+  for (int id = 1; id <= 3; ++id) {
+    msgs::RobotState r;
+    r.id = id;
+    r.pose = {id == 2 ? x : 0.0, id == 2 ? y : 3.0 * id - 6, 0};
+    r.stamp = t;
+    team.robots.push_back(r);
+  }
+  return team;
+}
+
+msgs::Mode mode(msgs::FormationMode m, int leader) {
+  msgs::Mode x;
+  x.robot_id = 2;
+  x.mode = m;
+  x.leader_id = leader;
+  return x;
+}
+
+double min_clearance(const msgs::Path& p, double cx, double cy, double r) {
+  double best = 1e9;
+  for (std::uint32_t i = 0; i + 1 < p.points.size(); ++i) {
+    const double ax = p.points[i].x, ay = p.points[i].y;
+    const double dx = p.points[i + 1].x - ax, dy = p.points[i + 1].y - ay;
+    const double l2 = dx * dx + dy * dy;
+    double t = l2 > 0 ? ((cx - ax) * dx + (cy - ay) * dy) / l2 : 0;
+    t = std::fmin(1, std::fmax(0, t));
+    best = std::fmin(best, std::hypot(ax + t * dx - cx, ay + t * dy - cy) - r);
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(LeaderPlannerComponent, PlansOnlyWhileThisRobotLeadsASearch) {
+  auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}});
+  h.set("team", team_at(4.3, -3.1));
+  h.set("mode", mode(msgs::FormationMode::Track, 2));
+  h.step(0.0);
+  EXPECT_EQ(h.out<msgs::Path>("path"), nullptr);
+  h.set("mode", mode(msgs::FormationMode::Follow, 1));  // someone else leads
+  h.step();
+  EXPECT_EQ(h.out<msgs::Path>("path"), nullptr);
+  EXPECT_EQ(h.out<msgs::Waypoint>("waypoint"), nullptr);
+
+  h.set("mode", mode(msgs::FormationMode::Follow, 2));
+  h.step();
+  const msgs::Path* p = h.out<msgs::Path>("path");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->robot_id, 2);
+  EXPECT_EQ(p->revision, 1u);
+  ASSERT_EQ(p->points.size(), 3u);
+  EXPECT_DOUBLE_EQ(p->points[0].x, 4.3);
+  EXPECT_DOUBLE_EQ(p->points[1].x, 4.8);  // nearest lane end of the default field
+  EXPECT_DOUBLE_EQ(p->points[1].y, -2.8);
+  const msgs::Waypoint* w = h.out<msgs::Waypoint>("waypoint");
+  ASSERT_NE(w, nullptr);
+  EXPECT_EQ(w->index, 0);
+  EXPECT_EQ(w->count, 6);
+  // Unchanged inputs: the path is not republished, the waypoint is.
+  h.step();
+  EXPECT_EQ(h.writes("path"), 1u);
+  EXPECT_EQ(h.writes("waypoint"), 2u);
+}
+
+TEST(LeaderPlannerComponent, AvoidsObstaclesFromItsInputAndParameters) {
+  auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}},
+                                       {"boxes", Table{{-2.0, 0.0, 0.8, 0.4, 0.0}}},
+                                       {"footprint", 0.25},
+                                       {"clearance", 0.15}});
+  msgs::Obstacles obs;
+  obs.discs.push_back({{0.0, -2.8}, 0.5});
+  h.set("obstacles", obs);
+  h.set("team", team_at(4.3, -3.1));
+  h.set("mode", mode(msgs::FormationMode::Follow, 2));
+  h.step(0.0);
+  const msgs::Path* p = h.out<msgs::Path>("path");
+  ASSERT_NE(p, nullptr);
+  EXPECT_GT(p->points.size(), 3u);  // a detour around the disc
+  EXPECT_GE(min_clearance(*p, 0.0, -2.8, 0.5), 0.4 - 1e-6);
+  EXPECT_DOUBLE_EQ(p->points[p->points.size() - 1].x, -4.8);
+}
+
+TEST(LeaderPlannerComponent, ANewLeadStartsAFreshSearchAndTheAreaInputReplacesTheParameter) {
+  auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}});
+  h.set("team", team_at(4.3, -3.1));
+  h.set("mode", mode(msgs::FormationMode::Follow, 2));
+  h.step(0.0);
+  h.set("mode", mode(msgs::FormationMode::Track, 2));
+  h.step();
+  h.set("team", team_at(-5.0, 3.5));
+  h.set("mode", mode(msgs::FormationMode::Follow, 2));
+  h.step();
+  const msgs::Path* p = h.out<msgs::Path>("path");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->revision, 2u);
+  EXPECT_DOUBLE_EQ(p->points[1].x, -4.8);  // the corner nearest to the robot now
+  EXPECT_DOUBLE_EQ(p->points[1].y, 2.8);
+
+  msgs::SearchArea a;
+  a.min = {-2, -2};
+  a.max = {2, 2};
+  h.set("area", a);
+  h.step();
+  p = h.out<msgs::Path>("path");
+  EXPECT_EQ(p->revision, 3u);
+  for (std::uint32_t i = 1; i < p->points.size(); ++i) EXPECT_LE(std::fabs(p->points[i].x), 2.0);
+}
+
+TEST(LeaderPlannerComponent, SameSeedSamePaths) {
+  auto run = [](std::uint64_t seed) {
+    auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}}, seed);
+    msgs::Obstacles obs;
+    obs.discs.push_back({{0.0, -2.8}, 0.5});
+    h.set("obstacles", obs);
+    h.set("team", team_at(4.3, -3.1));
+    h.set("mode", mode(msgs::FormationMode::Follow, 2));
+    h.step(0.0);
+    std::vector<double> xs;
+    for (const auto& q : h.out<msgs::Path>("path")->points) xs.push_back(q.x), xs.push_back(q.y);
+    return xs;
+  };
+  EXPECT_EQ(run(3), run(3));
+}
+
+TEST(LeaderPlannerComponent, RejectsBadParameters) {
+  EXPECT_THROW(
+      Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"area", std::vector<double>{1, 0, 0, 1}}}),
+      std::invalid_argument);
+  EXPECT_THROW(Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"area", std::vector<double>{1, 2}}}),
+               std::invalid_argument);
+  EXPECT_THROW(Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"boxes", Table{{0, 0, -1, 1, 0}}}}),
+               std::invalid_argument);
+  EXPECT_THROW(Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"pattern", std::string("spiral")}}),
+               std::invalid_argument);
+}
+
+TEST(LeaderPlannerComponent, WarnsWithoutItsOwnState) {
+  auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{7}}});
+  h.set("team", team_at(0, 0));
+  h.set("mode", mode(msgs::FormationMode::Follow, 7));
+  h.step(0.0);
+  EXPECT_EQ(h.out<msgs::Path>("path"), nullptr);
+  EXPECT_EQ(h.warnings("leader_planner: own state missing from team"), 1u);
+}
