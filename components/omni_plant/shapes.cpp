@@ -1,0 +1,154 @@
+#include "components/omni_plant/shapes.h"
+
+#include <ccd/ccd.h>
+
+#include <cmath>
+
+namespace cohort::geom {
+namespace {
+
+// Half height of the slab every shape is extruded into [m]. Much larger than any planar
+// overlap, so the least penetration is never through the top or the bottom.
+constexpr double kHalfHeight = 5.0;
+
+void support(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
+  const Shape& s = *static_cast<const Shape*>(obj);
+  const double dx = ccdVec3X(dir);
+  const double dy = ccdVec3Y(dir);
+  const double z = ccdVec3Z(dir) >= 0 ? kHalfHeight : -kHalfHeight;
+  double px = s.x;
+  double py = s.y;
+  switch (s.kind) {
+    case Shape::Kind::Disc: {
+      const double n = std::hypot(dx, dy);
+      if (n > 0) {
+        px += s.a * dx / n;
+        py += s.a * dy / n;
+      }
+      break;
+    }
+    case Shape::Kind::Box: {
+      const double c = std::cos(s.theta);
+      const double sn = std::sin(s.theta);
+      const double lx = c * dx + sn * dy;  // direction in the box's own frame
+      const double ly = -sn * dx + c * dy;
+      const double ex = lx >= 0 ? s.a : -s.a;
+      const double ey = ly >= 0 ? s.b : -s.b;
+      px += c * ex - sn * ey;
+      py += sn * ex + c * ey;
+      break;
+    }
+    case Shape::Kind::Segment:
+      if (dx * (s.a - s.x) + dy * (s.b - s.y) > 0) {
+        px = s.a;
+        py = s.b;
+      }
+      break;
+  }
+  ccdVec3Set(out, px, py, z);
+}
+
+void center(const void* obj, ccd_vec3_t* out) {
+  const Shape& s = *static_cast<const Shape*>(obj);
+  ccdVec3Set(out, s.cx(), s.cy(), 0);
+}
+
+ccd_t make_ccd() {
+  ccd_t c;
+  CCD_INIT(&c);
+  c.support1 = support;
+  c.support2 = support;
+  c.center1 = center;
+  c.center2 = center;
+  c.max_iterations = 100;
+  c.mpr_tolerance = 1e-7;
+  return c;
+}
+
+const ccd_t& ccd() {
+  static const ccd_t c = make_ccd();
+  return c;
+}
+
+}  // namespace
+
+Shape Shape::disc(double cx, double cy, double radius) {
+  Shape s;
+  s.kind = Kind::Disc;
+  s.x = cx;
+  s.y = cy;
+  s.a = radius;
+  return s;
+}
+
+Shape Shape::box(double cx, double cy, double sx, double sy, double theta) {
+  Shape s;
+  s.kind = Kind::Box;
+  s.x = cx;
+  s.y = cy;
+  s.a = 0.5 * sx;
+  s.b = 0.5 * sy;
+  s.theta = theta;
+  return s;
+}
+
+Shape Shape::segment(double ax, double ay, double bx, double by) {
+  Shape s;
+  s.kind = Kind::Segment;
+  s.x = ax;
+  s.y = ay;
+  s.a = bx;
+  s.b = by;
+  return s;
+}
+
+double Shape::cx() const {
+  return kind == Kind::Segment ? 0.5 * (x + a) : x;
+}
+double Shape::cy() const {
+  return kind == Kind::Segment ? 0.5 * (y + b) : y;
+}
+
+double Shape::bounding_radius() const {
+  switch (kind) {
+    case Kind::Disc: return a;
+    case Kind::Box: return std::hypot(a, b);
+    case Kind::Segment: return 0.5 * std::hypot(a - x, b - y);
+  }
+  return 0;
+}
+
+bool may_touch(const Shape& a, const Shape& b) {
+  const double r = a.bounding_radius() + b.bounding_radius();
+  const double dx = a.cx() - b.cx();
+  const double dy = a.cy() - b.cy();
+  return dx * dx + dy * dy <= r * r;
+}
+
+bool intersects(const Shape& a, const Shape& b) {
+  if (!may_touch(a, b)) return false;
+  return ccdMPRIntersect(&a, &b, &ccd()) != 0;
+}
+
+std::optional<Contact> penetration(const Shape& a, const Shape& b) {
+  if (!may_touch(a, b)) return std::nullopt;
+  ccd_real_t depth = 0;
+  ccd_vec3_t dir;
+  ccd_vec3_t pos;
+  if (ccdMPRPenetration(&a, &b, &ccd(), &depth, &dir, &pos) != 0) return std::nullopt;
+  Contact c;
+  c.depth = depth;
+  const double n = std::hypot(ccdVec3X(&dir), ccdVec3Y(&dir));
+  if (n > 0) {
+    c.nx = ccdVec3X(&dir) / n;
+    c.ny = ccdVec3Y(&dir) / n;
+  } else {  // coincident centres: any sideways direction separates them
+    c.nx = 1;
+    c.ny = 0;
+  }
+  c.px = ccdVec3X(&pos);
+  c.py = ccdVec3Y(&pos);
+  return c;
+}
+
+}  // namespace cohort::geom
