@@ -1,6 +1,7 @@
 // Scheduler: order within a tick, rates, latest-sample semantics, determinism.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <map>
 
 #include "framework/exec/executor.h"
@@ -230,4 +231,32 @@ TEST(Executor, RealtimePacesTheSimulatedClock) {
   const RunResult r = ex.run(o);
   EXPECT_GE(r.wall_s, 0.19);
   EXPECT_NEAR(r.sim_s, 0.2, 1e-9);
+}
+
+TEST(Executor, WallClockSkipsTicksAStepOverran) {
+  // One step takes 35 ms of a 10 ms clock: the wall clock skips the ticks it missed instead of
+  // falling behind, and the run still ends on time.
+  struct Slow : Component {
+    explicit Slow(Builder& b) { b.feedthrough(false); }
+    void step(Context& ctx) const override {
+      if (ctx.step_index() == 2) {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(35);
+        while (std::chrono::steady_clock::now() < until) {
+        }
+      }
+    }
+  };
+  Registry reg;
+  reg.add<Slow>("slow", "");
+  GraphSpec g;
+  g.clock.mode = ClockMode::Wall;
+  g.clock.step_ns = 10000000;
+  g.clock.duration_s = 0.2;
+  g.components.push_back({"s", "slow", 100, "", {}, {}});
+  Executor ex(g, reg);
+  const RunResult r = ex.run({});
+  EXPECT_GE(r.late_ticks, 2u);
+  EXPECT_EQ(r.ticks + r.late_ticks, 21u);
+  EXPECT_GE(r.wall_s, 0.19);
+  EXPECT_LT(r.wall_s, 0.35);
 }
