@@ -1,0 +1,1 @@
+cohort_bench(planner_bench SOURCES planner_bench.cpp DEPS cohort_leader_planner_algo)
