@@ -20,3 +20,7 @@ foreach(dir ${family_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The graph JSON Schema, checked by an independent implementation (Ajv) on every graph file.
+add_test(NAME graph_schema COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/framework/schema/run_schema_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(graph_schema PROPERTIES LABELS "unit;no-sanitize" TIMEOUT 300)
