@@ -364,9 +364,15 @@ void McapReader::scan(bool collect, std::vector<Issue>& found) {
     const std::uint64_t len = read_u64(prefix + 1);
     const std::uint64_t left = size_ - pos - kRecordPrefix;
     if (len > left) {
-      truncation = "it ends at byte " + std::to_string(size_) + " inside a " + op_name(op) +
-                   " record at offset " + std::to_string(pos) + " that declares " + std::to_string(len) +
-                   " bytes (" + std::to_string(left) + " present)";
+      if (len > size_)
+        truncation = "a " + op_name(op) + " record at offset " + std::to_string(pos) + " declares " +
+                     std::to_string(len) + " bytes, more than the whole file (" + std::to_string(size_) +
+                     " bytes): its length is corrupt, so nothing after it can be read";
+      else
+        truncation = "it ends at byte " + std::to_string(size_) + " inside a " + op_name(op) +
+                     " record at offset " + std::to_string(pos) + " that declares " + std::to_string(len) +
+                     " bytes (" + std::to_string(left) + " present)";
+      if (!in_data) truncation += "; this is in the summary, the data section is complete";
       break;
     }
     const std::uint64_t next = pos + kRecordPrefix + len;

@@ -50,7 +50,8 @@ void MessageCursor::load(std::size_t b) {
           Message m;
           if (!parse_message(p, n, m)) return false;
           if (wanted(m.channel_id, m.log_time))
-            found.push_back({m.log_time, block.offset, k, nullptr, static_cast<std::size_t>(p - buf->data()), n});
+            found.push_back(
+                {m.log_time, block.offset, k, nullptr, static_cast<std::size_t>(p - buf->data()), n});
           ++k;
           return true;
         });

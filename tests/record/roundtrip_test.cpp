@@ -1,0 +1,219 @@
+// Writer and reader agree: every record the writer puts in comes back out, for every compression.
+#include <gtest/gtest.h>
+
+#include "framework/record/crc32.h"
+#include "framework/record/run_metadata.h"
+#include "tests/record/record_fixture.h"
+
+using namespace cohort;
+using namespace cohort::record;
+using namespace cohort::record::testing;
+
+TEST(Crc32, MatchesTheStandardCheckValue) {
+  // The CRC-32 check value of "123456789" is 0xCBF43926 (zlib, PNG, MCAP all use this CRC).
+  EXPECT_EQ(crc32("123456789", 9), 0xCBF43926u);
+  EXPECT_EQ(crc32("", 0), 0u);
+  // Fed in pieces (crossing the 8-byte stride) it gives the same value.
+  const std::string text = "The quick brown fox jumps over the lazy dog";
+  Crc32 c;
+  c.update(text.data(), 5);
+  c.update(text.data() + 5, 17);
+  c.update(text.data() + 22, text.size() - 22);
+  EXPECT_EQ(c.value(), 0x414FA339u);
+  EXPECT_EQ(crc32(text.data(), text.size()), 0x414FA339u);
+}
+
+class RoundTrip : public ::testing::TestWithParam<Compression> {};
+
+TEST_P(RoundTrip, EveryMessageSchemaChannelAndMetadataComesBack) {
+  ScratchDir dir;
+  const std::string path = dir.file("run.mcap");
+  const Metadata run =
+      run_metadata("graphs/demo.yaml", "clock: {mode: simulated}\n", 42, {{"plant.rate", "500"}});
+  const Recording rec = write_recording(path, GetParam(), 600, 2048, {run});
+  ASSERT_GT(rec.chunk_ends.size(), 5u) << "the test wants many chunks";
+
+  McapReader r;
+  ASSERT_TRUE(r.open(path)) << r.error();
+  EXPECT_TRUE(r.indexed());
+  EXPECT_TRUE(r.issues().empty()) << r.issues_text();
+  EXPECT_EQ(r.header().library, std::string("cohort ") + cohort_version());
+
+  // Schemas: one per message type, OMG IDL text from the type itself.
+  ASSERT_EQ(r.schemas().size(), 2u);
+  const Channel* robot1 = r.find_channel("/robot1/state");
+  const Channel* team = r.find_channel("/team/states");
+  ASSERT_NE(robot1, nullptr);
+  ASSERT_NE(team, nullptr);
+  EXPECT_EQ(robot1->message_encoding, "cdr");
+  EXPECT_EQ(r.find_channel("/robot2/state")->schema_id, robot1->schema_id);
+  const Schema& rs = r.schemas().at(robot1->schema_id);
+  EXPECT_EQ(rs.name, "cohort::msgs::RobotState");
+  EXPECT_EQ(rs.encoding, "omgidl");
+  EXPECT_EQ(rs.data, idl_schema<msgs::RobotState>());
+  EXPECT_EQ(r.schemas().at(team->schema_id).data, idl_schema<msgs::TeamStates>());
+
+  // Statistics and chunk indexes.
+  const Statistics& st = r.statistics();
+  EXPECT_EQ(st.message_count, 600u);
+  EXPECT_EQ(st.channel_count, 3u);
+  EXPECT_EQ(st.schema_count, 2u);
+  EXPECT_EQ(st.metadata_count, 1u);
+  EXPECT_EQ(st.chunk_count, rec.chunk_ends.size());
+  EXPECT_EQ(st.message_start_time, rec.sent.front().log_time);
+  EXPECT_EQ(st.message_end_time, rec.sent.back().log_time);
+  EXPECT_EQ(st.channel_message_counts.at(rec.robot1), 200u);
+  EXPECT_EQ(st.channel_message_counts.at(rec.team), 200u);
+  ASSERT_EQ(r.chunk_indexes().size(), rec.chunk_ends.size());
+  for (std::size_t i = 0; i < rec.chunk_ends.size(); ++i) {
+    const ChunkIndex& ci = r.chunk_indexes()[i];
+    EXPECT_EQ(ci.chunk_start_offset + ci.chunk_length, rec.chunk_ends[i].first);
+    EXPECT_EQ(ci.compression, mcap_name(GetParam()));
+    EXPECT_FALSE(ci.message_index_offsets.empty());
+  }
+
+  // Metadata: the run description survives byte for byte.
+  const Metadata* m = r.find_metadata(kRunMetadataName);
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->entries.at("graph"), "clock: {mode: simulated}\n");
+  EXPECT_EQ(m->entries.at("seed"), "42");
+  EXPECT_EQ(m->entries.at("cohort_version"), cohort_version());
+  EXPECT_EQ(run_overrides(*m), (std::map<std::string, std::string>{{"plant.rate", "500"}}));
+
+  // Messages: all of them, in order, byte for byte; and they decode to what was encoded.
+  const auto got = read_all(r);
+  expect_prefix(got, rec.sent, rec.sent.size(), "indexed read");
+  msgs::RobotState s;
+  ASSERT_TRUE(decode_cdr(got[3].bytes.data(), got[3].bytes.size(), s));
+  EXPECT_EQ(s, robot_state(3));
+  msgs::TeamStates t;
+  ASSERT_TRUE(decode_cdr(got[599].bytes.data(), got[599].bytes.size(), t));
+  EXPECT_EQ(t.robots.size(), 599u % 5);
+
+  EXPECT_TRUE(r.verify().empty()) << r.issues_text();
+}
+
+TEST_P(RoundTrip, TheSameFileReadByScanningGivesTheSameMessages) {
+  ScratchDir dir;
+  const std::string path = dir.file("run.mcap");
+  const Recording rec = write_recording(path, GetParam(), 300);
+  // Without the footer's magic the reader must scan; all chunks are complete.
+  auto bytes = read_bytes(path);
+  bytes.back() ^= 0xFF;
+  McapReader r;
+  ASSERT_TRUE(r.open_memory(bytes, "damaged-magic"));
+  EXPECT_FALSE(r.indexed());
+  expect_prefix(read_all(r), rec.sent, rec.sent.size(), "scanned read");
+  EXPECT_EQ(r.statistics().message_count, 300u);
+  EXPECT_EQ(r.channels().size(), 3u);
+  EXPECT_EQ(r.schemas().size(), 2u);
+  EXPECT_EQ(r.chunk_indexes().size(), rec.chunk_ends.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCompressions, RoundTrip,
+                         ::testing::Values(Compression::None, Compression::Lz4, Compression::Zstd),
+                         [](const auto& info) {
+                           return std::string(info.param == Compression::None  ? "none"
+                                              : info.param == Compression::Lz4 ? "lz4"
+                                                                               : "zstd");
+                         });
+
+TEST(Reader, SeeksByTimeAndFiltersByChannel) {
+  ScratchDir dir;
+  const std::string path = dir.file("run.mcap");
+  const Recording rec = write_recording(path, Compression::Lz4, 900);
+  McapReader r;
+  ASSERT_TRUE(r.open(path)) << r.error();
+  ReadOptions o;
+  o.start = rec.sent[400].log_time;
+  o.end = rec.sent[509].log_time;
+  const auto got = read_all(r, o);
+  ASSERT_EQ(got.size(), 110u);
+  EXPECT_EQ(got.front().log_time, rec.sent[400].log_time);
+  EXPECT_EQ(got.back().log_time, rec.sent[509].log_time);
+  EXPECT_EQ(got.front().bytes, rec.sent[400].bytes);
+
+  o.channels = {rec.team};
+  const auto team = read_all(r, o);
+  for (const auto& g : team) EXPECT_EQ(g.channel, rec.team);
+  // Messages 400..509 with i % 3 == 2: 401, 404, ..., 509 -> 37 of them.
+  EXPECT_EQ(team.size(), 37u);
+  // A range between two messages holds none.
+  ReadOptions gap;
+  gap.start = rec.sent[10].log_time + 1;
+  gap.end = rec.sent[11].log_time - 1;
+  EXPECT_TRUE(read_all(r, gap).empty());
+}
+
+TEST(Reader, YieldsMessagesInLogTimeOrderEvenWhenWrittenOutOfOrder) {
+  ScratchDir dir;
+  const std::string path = dir.file("unordered.mcap");
+  {
+    WriterOptions o;
+    o.compression = Compression::None;
+    o.chunk_size = 200;  // several chunks whose time ranges overlap
+    McapWriter w(path, o);
+    const auto a = w.add_schema("raw", "", "");
+    const auto c1 = w.add_channel(a, "/a", "x-raw");
+    const auto c2 = w.add_channel(a, "/b", "x-raw");
+    // times (ns): 50, 10, 30, 30, 20, 40, 10 with payloads naming their write index.
+    const std::uint64_t times[] = {50, 10, 30, 30, 20, 40, 10};
+    for (std::uint8_t i = 0; i < 7; ++i) {
+      const std::vector<std::uint8_t> payload(40, i);
+      w.write(i % 2 ? c2 : c1, times[i], times[i], payload.data(), payload.size());
+    }
+    w.finish();
+  }
+  McapReader r;
+  ASSERT_TRUE(r.open(path)) << r.error();
+  const auto got = read_all(r);
+  ASSERT_EQ(got.size(), 7u);
+  // Sorted by time; equal times keep write order (1 before 6, 2 before 3).
+  const std::uint8_t order[] = {1, 6, 4, 2, 3, 5, 0};
+  for (std::size_t k = 0; k < 7; ++k) EXPECT_EQ(got[k].bytes[0], order[k]) << "position " << k;
+}
+
+TEST(Reader, AFileWithZeroMessagesHasItsChannelsAndNoMessages) {
+  ScratchDir dir;
+  const std::string path = dir.file("empty.mcap");
+  {
+    McapWriter w(path);
+    w.add_channel("/robot1/state", msg_type<msgs::RobotState>());
+    w.finish();
+  }
+  McapReader r;
+  ASSERT_TRUE(r.open(path)) << r.error();
+  EXPECT_TRUE(r.indexed());
+  EXPECT_TRUE(r.issues().empty()) << r.issues_text();
+  EXPECT_EQ(r.statistics().message_count, 0u);
+  EXPECT_EQ(r.statistics().chunk_count, 0u);
+  EXPECT_EQ(r.channels().size(), 1u);
+  EXPECT_TRUE(read_all(r).empty());
+  EXPECT_TRUE(r.verify().empty()) << r.issues_text();
+}
+
+TEST(Reader, AWriterWithNothingAtAllMakesAValidFile) {
+  ScratchDir dir;
+  const std::string path = dir.file("nothing.mcap");
+  { McapWriter w(path); }  // the destructor finishes the file
+  McapReader r;
+  ASSERT_TRUE(r.open(path)) << r.error();
+  EXPECT_TRUE(r.issues().empty()) << r.issues_text();
+  EXPECT_TRUE(r.channels().empty());
+  EXPECT_TRUE(read_all(r).empty());
+  EXPECT_TRUE(r.verify().empty());
+}
+
+TEST(Writer, RejectsUnknownChannelsAndUnwritablePaths) {
+  ScratchDir dir;
+  McapWriter w(dir.file("x.mcap"));
+  const std::uint8_t b = 0;
+  EXPECT_THROW(w.write(1, 0, 0, &b, 1), std::invalid_argument);
+  EXPECT_THROW(w.add_channel(9, "/t", "cdr"), std::invalid_argument);
+  try {
+    McapWriter bad(dir.file("no/such/dir/x.mcap"));
+    FAIL() << "expected RecordError";
+  } catch (const RecordError& e) {
+    EXPECT_NE(std::string(e.what()).find("no/such/dir/x.mcap"), std::string::npos) << e.what();
+  }
+}
