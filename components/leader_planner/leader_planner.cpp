@@ -8,6 +8,7 @@ LeaderPlanner::LeaderPlanner(Builder& b)
     : team_(b.input<msgs::TeamStates>("team", "states of the team's robots")),
       mode_(b.input<msgs::Mode>("mode", "this robot's mode and leader")),
       obstacles_(b.input<msgs::Obstacles>("obstacles", "disc obstacles to plan around", Need::Optional)),
+      boxes_in_(b.input<msgs::Boxes>("boxes", "box obstacles to plan around", Need::Optional)),
       area_in_(
           b.input<msgs::SearchArea>("area", "replaces the `area` parameter while running", Need::Optional)),
       path_(b.output<msgs::Path>("path", "collision-free path through the next search points, on change")),
@@ -37,14 +38,14 @@ LeaderPlanner::LeaderPlanner(Builder& b)
   const double radius = b.real("footprint", 0.25, "m", 0.0, 5.0, "radius of the robot's disc footprint");
   const double clearance = b.real("clearance", 0.15, "m", 0.0, 5.0, "extra distance kept from obstacles");
   footprint_ = radius + clearance;
-  const Table boxes = b.table("boxes", Table{}, 5, "m, m, m, m, rad", -1e3, 1e3,
-                              "static box obstacles: [centre x, centre y, half length, half width, yaw]");
+  const Table boxes = b.table("static_boxes", Table{}, 5, "m, m, m, m, rad", -1e3, 1e3,
+                              "boxes known beforehand, as the plant's: [cx, cy, size_x, size_y, theta]");
   for (const auto& row : boxes) {
     if (row[2] <= 0 || row[3] <= 0) {
-      b.problem("boxes", "box half lengths must be positive");
+      b.problem("static_boxes", "box sizes must be > 0");
       break;
     }
-    boxes_.push_back({{row[0], row[1]}, row[2], row[3], row[4]});
+    boxes_.push_back({{row[0], row[1]}, 0.5 * row[2], 0.5 * row[3], row[4]});
   }
   config_.reach_tolerance =
       b.real("reach_tolerance", 0.4, "m", 0.01, 10.0, "a search point is reached within");
@@ -80,6 +81,9 @@ void LeaderPlanner::step(Context& ctx) const {
   for (const auto& box : boxes_) map.add(box);
   if (const msgs::Obstacles* obs = ctx.get(obstacles_))
     for (const auto& d : obs->discs) map.add(planner::DiscObstacle{{d.center.x, d.center.y}, d.radius});
+  if (const msgs::Boxes* bx = ctx.get(boxes_in_))
+    for (const auto& x : bx->boxes)
+      map.add(planner::BoxObstacle{{x.center.x, x.center.y}, 0.5 * x.size_x, 0.5 * x.size_y, x.theta});
 
   planner::Rect area = area_;
   if (const msgs::SearchArea* a = ctx.get(area_in_)) {

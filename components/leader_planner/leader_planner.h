@@ -5,6 +5,7 @@
 #pragma once
 
 #include "components/leader_planner/search_planner.h"
+#include "components/msgs/boxes.h"
 #include "components/msgs/mode.h"
 #include "components/msgs/path.h"
 #include "components/msgs/robot.h"
@@ -28,6 +29,7 @@ class LeaderPlanner : public Component {
   InputPort<msgs::TeamStates> team_;
   InputPort<msgs::Mode> mode_;
   InputPort<msgs::Obstacles> obstacles_;
+  InputPort<msgs::Boxes> boxes_in_;
   InputPort<msgs::SearchArea> area_in_;
   OutputPort<msgs::Path> path_;
   OutputPort<msgs::Waypoint> waypoint_;

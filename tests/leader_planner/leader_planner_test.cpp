@@ -78,7 +78,7 @@ TEST(LeaderPlannerComponent, PlansOnlyWhileThisRobotLeadsASearch) {
 
 TEST(LeaderPlannerComponent, AvoidsObstaclesFromItsInputAndParameters) {
   auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}},
-                                       {"boxes", Table{{-2.0, 0.0, 0.8, 0.4, 0.0}}},
+                                       {"static_boxes", Table{{-2.0, 0.0, 1.6, 0.8, 0.0}}},
                                        {"footprint", 0.25},
                                        {"clearance", 0.15}});
   msgs::Obstacles obs;
@@ -92,6 +92,33 @@ TEST(LeaderPlannerComponent, AvoidsObstaclesFromItsInputAndParameters) {
   EXPECT_GT(p->points.size(), 3u);  // a detour around the disc
   EXPECT_GE(min_clearance(*p, 0.0, -2.8, 0.5), 0.4 - 1e-6);
   EXPECT_DOUBLE_EQ(p->points[p->points.size() - 1].x, -4.8);
+}
+
+TEST(LeaderPlannerComponent, AvoidsBoxesFromThePlant) {
+  auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}});
+  msgs::Boxes boxes;
+  msgs::Box b;
+  b.center = {2.0, -2.8};
+  b.size_x = 0.6;
+  b.size_y = 1.0;
+  boxes.boxes.push_back(b);
+  h.set("boxes", boxes);
+  h.set("team", team_at(4.3, -3.1));
+  h.set("mode", mode(msgs::FormationMode::Follow, 2));
+  h.step(0.0);
+  const msgs::Path* p = h.out<msgs::Path>("path");
+  ASSERT_NE(p, nullptr);
+  // Sample the path densely: every point keeps footprint + clearance (0.4 m) from the box.
+  double closest = 1e9;
+  for (std::uint32_t i = 0; i + 1 < p->points.size(); ++i)
+    for (int k = 0; k <= 1000; ++k) {
+      const double x = p->points[i].x + (p->points[i + 1].x - p->points[i].x) * k / 1000.0;
+      const double y = p->points[i].y + (p->points[i + 1].y - p->points[i].y) * k / 1000.0;
+      const double u = std::fmax(std::fabs(x - 2.0) - 0.3, 0.0), v = std::fmax(std::fabs(y + 2.8) - 0.5, 0.0);
+      closest = std::fmin(closest, std::hypot(u, v));
+    }
+  EXPECT_GE(closest, 0.4 - 1e-3);
+  EXPECT_GT(p->points.size(), 3u);
 }
 
 TEST(LeaderPlannerComponent, ANewLeadStartsAFreshSearchAndTheAreaInputReplacesTheParameter) {
@@ -142,8 +169,9 @@ TEST(LeaderPlannerComponent, RejectsBadParameters) {
       std::invalid_argument);
   EXPECT_THROW(Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"area", std::vector<double>{1, 2}}}),
                std::invalid_argument);
-  EXPECT_THROW(Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"boxes", Table{{0, 0, -1, 1, 0}}}}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"static_boxes", Table{{0, 0, -1, 1, 0}}}}),
+      std::invalid_argument);
   EXPECT_THROW(Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"pattern", std::string("spiral")}}),
                std::invalid_argument);
 }
