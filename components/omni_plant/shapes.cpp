@@ -118,11 +118,27 @@ double Shape::bounding_radius() const {
   return 0;
 }
 
+double Shape::half_extent_x() const {
+  switch (kind) {
+    case Kind::Disc: return a;
+    case Kind::Box: return std::abs(std::cos(theta)) * a + std::abs(std::sin(theta)) * b;
+    case Kind::Segment: return 0.5 * std::abs(a - x);
+  }
+  return 0;
+}
+
+double Shape::half_extent_y() const {
+  switch (kind) {
+    case Kind::Disc: return a;
+    case Kind::Box: return std::abs(std::sin(theta)) * a + std::abs(std::cos(theta)) * b;
+    case Kind::Segment: return 0.5 * std::abs(b - y);
+  }
+  return 0;
+}
+
 bool may_touch(const Shape& a, const Shape& b) {
-  const double r = a.bounding_radius() + b.bounding_radius();
-  const double dx = a.cx() - b.cx();
-  const double dy = a.cy() - b.cy();
-  return dx * dx + dy * dy <= r * r;
+  return std::abs(a.cx() - b.cx()) <= a.half_extent_x() + b.half_extent_x() &&
+         std::abs(a.cy() - b.cy()) <= a.half_extent_y() + b.half_extent_y();
 }
 
 bool intersects(const Shape& a, const Shape& b) {

@@ -30,6 +30,9 @@ struct Shape {
   double cy() const;
   /// Radius of a circle about (cx, cy) that holds the whole shape [m].
   double bounding_radius() const;
+  /// Half extents of the axis-aligned box about (cx, cy) that holds the whole shape [m].
+  double half_extent_x() const;
+  double half_extent_y() const;
 };
 
 /// How two shapes overlap.
@@ -41,7 +44,8 @@ struct Contact {
   double py = 0;
 };
 
-/// Whether the bounding circles of a and b overlap: a cheap test that rules most pairs out.
+/// Whether the axis-aligned bounding boxes of a and b overlap: a cheap test that rules most
+/// pairs out (also a long wall, whose bounding circle would cover the field).
 bool may_touch(const Shape& a, const Shape& b);
 
 /// Whether a and b overlap (libccd MPR; touching counts).

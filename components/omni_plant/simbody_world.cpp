@@ -67,6 +67,7 @@ struct SimbodyWorld::Impl {
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
   std::vector<MobilizedBody::Planar> bodies;  // robots, then the ball
+  std::vector<int> first_q, first_u;          // where each body's q and u start
   SimTK::DiscreteVariableIndex inputs_index;
   std::unique_ptr<SimTK::SemiExplicitEulerIntegrator> integ;
 
@@ -86,14 +87,18 @@ struct SimbodyWorld::Impl {
     return SimTK::Value<SimTK::Vector>::updDowncast(forces.updDiscreteVariable(s, inputs_index)).upd();
   }
   bool present(const State& s) const { return inputs(s)[present_slot()] != 0; }
+  // Reads the state vectors directly (MobilizedBody::getOneQ looks the body up every call):
+  // q = (theta, x, y) and u = (w, vx, vy) of body i start at first_q[i] and first_u[i].
   BodyState body(const State& s, std::size_t i) const {
-    const MobilizedBody& mb = bodies[i];
-    return {mb.getOneQ(s, 1), mb.getOneQ(s, 2), wrap(mb.getOneQ(s, 0)),
-            mb.getOneU(s, 1), mb.getOneU(s, 2), mb.getOneU(s, 0)};
+    const SimTK::Vector& q = s.getQ();
+    const SimTK::Vector& u = s.getU();
+    const int iq = first_q[i], iu = first_u[i];
+    return {q[iq + 1], q[iq + 2], wrap(q[iq]), u[iu + 1], u[iu + 2], u[iu]};
   }
+  double radius(std::size_t i) const { return i < n ? spec.robot_radius : spec.ball_radius; }
   geom::Shape shape(const State& s, std::size_t i) const {
-    const double r = i < n ? spec.robot_radius : spec.ball_radius;
-    return geom::Shape::disc(bodies[i].getOneQ(s, 1), bodies[i].getOneQ(s, 2), r);
+    const SimTK::Vector& q = s.getQ();
+    return geom::Shape::disc(q[first_q[i] + 1], q[first_q[i] + 2], radius(i));
   }
   int id_of(std::size_t i) const { return i < n ? spec.robots[i].id : 0; }
   // Calls f(i, j, law) for every pair of moving bodies i < j (j == n is the ball), then
@@ -137,36 +142,38 @@ class WorldForces : public SimTK::Force::Custom::Implementation {
     const SimTK::Vector& in = w_.inputs(s);
     const std::size_t n = w_.n;
     const bool ball_on = in[static_cast<int>(w_.present_slot())] != 0;
-    std::vector<Vec3>& f = scratch_;  // (fx, fy, torque) per body
+    std::vector<Vec3>& f = forces_;  // (fx, fy, torque) per body
+    std::vector<BodyState>& b = bodies_;
     f.assign(n + 1, Vec3(0));
+    b.resize(n + 1);
+    for (std::size_t i = 0; i <= n; ++i) b[i] = w_.body(s, i);
 
     const double m = spec.robot_mass;
     const double tau = spec.motor_time_constant;
     for (std::size_t i = 0; i < n; ++i) {
-      const BodyState b = w_.body(s, i);
       double v = in[static_cast<int>(3 * i)];
       double vn = in[static_cast<int>(3 * i + 1)];
-      const double sp = std::hypot(v, vn);
+      const double sp = std::sqrt(v * v + vn * vn);
       if (sp > spec.max_speed) {
         v *= spec.max_speed / sp;
         vn *= spec.max_speed / sp;
       }
       const double wc = std::clamp(in[static_cast<int>(3 * i + 2)], -spec.max_turn_rate, spec.max_turn_rate);
-      const double c = std::cos(b.theta), sn = std::sin(b.theta);
-      double ax = (c * v - sn * vn - b.vx) / tau;
-      double ay = (sn * v + c * vn - b.vy) / tau;
-      const double a = std::hypot(ax, ay);
+      const double c = std::cos(b[i].theta), sn = std::sin(b[i].theta);
+      double ax = (c * v - sn * vn - b[i].vx) / tau;
+      double ay = (sn * v + c * vn - b[i].vy) / tau;
+      const double a = std::sqrt(ax * ax + ay * ay);
       if (a > spec.max_acceleration) {
         ax *= spec.max_acceleration / a;
         ay *= spec.max_acceleration / a;
       }
       const double alpha =
-          std::clamp((wc - b.w) / tau, -spec.max_angular_acceleration, spec.max_angular_acceleration);
+          std::clamp((wc - b[i].w) / tau, -spec.max_angular_acceleration, spec.max_angular_acceleration);
       f[i] += Vec3(m * ax, m * ay, w_.robot_inertia * alpha);
     }
     if (ball_on) {
-      const BodyState b = w_.body(s, n);
-      f[n] += Vec3(-spec.ball_mass * w_.ball_decay * b.vx, -spec.ball_mass * w_.ball_decay * b.vy, 0);
+      const double k = -spec.ball_mass * w_.ball_decay;
+      f[n] += Vec3(k * b[n].vx, k * b[n].vy, 0);
     }
     for (std::size_t i = 0; i <= n; ++i) {
       if (i == n && !ball_on) continue;
@@ -175,17 +182,14 @@ class WorldForces : public SimTK::Force::Custom::Implementation {
 
     // Contacts: frictionless, so every force acts along the normal through the disc centres.
     w_.for_each_pair(ball_on, [&](std::size_t, std::size_t i, std::size_t j, const ContactLaw& law) {
-      const geom::Shape a = w_.shape(s, i);
+      const geom::Shape sa = geom::Shape::disc(b[i].x, b[i].y, w_.radius(i));
       const bool moving_b = j <= n;
-      const geom::Shape b = moving_b ? w_.shape(s, j) : w_.statics[j - n - 1];
-      const auto c = geom::penetration(b, a);  // normal from b towards a
+      const geom::Shape sb =
+          moving_b ? geom::Shape::disc(b[j].x, b[j].y, w_.radius(j)) : w_.statics[j - n - 1];
+      const auto c = geom::penetration(sb, sa);  // normal from b towards a
       if (!c) return;
-      const BodyState va = w_.body(s, i);
-      double rel = va.vx * c->nx + va.vy * c->ny;  // separating speed of a from b
-      if (moving_b) {
-        const BodyState vb = w_.body(s, j);
-        rel -= vb.vx * c->nx + vb.vy * c->ny;
-      }
+      double rel = b[i].vx * c->nx + b[i].vy * c->ny;  // separating speed of a from b
+      if (moving_b) rel -= b[j].vx * c->nx + b[j].vy * c->ny;
       const double fn = std::max(0.0, law.k * c->depth - law.c * rel);
       f[i] += Vec3(fn * c->nx, fn * c->ny, 0);
       if (moving_b) f[j] -= Vec3(fn * c->nx, fn * c->ny, 0);
@@ -199,7 +203,8 @@ class WorldForces : public SimTK::Force::Custom::Implementation {
 
  private:
   const SimbodyWorld::Impl& w_;
-  mutable std::vector<Vec3> scratch_;
+  mutable std::vector<Vec3> forces_;  // scratch, to avoid allocating every step
+  mutable std::vector<BodyState> bodies_;
 };
 
 }  // namespace
@@ -238,6 +243,10 @@ SimbodyWorld::Impl::Impl(const WorldSpec& s) : spec(s), statics(s.static_shapes(
   bodies[n].setOneQ(st, 2, spec.ball_y);
   bodies[n].setOneU(st, 1, spec.ball_present ? spec.ball_vx : 0.0);
   bodies[n].setOneU(st, 2, spec.ball_present ? spec.ball_vy : 0.0);
+  for (const auto& b : bodies) {
+    first_q.push_back(static_cast<int>(b.getFirstQIndex(st)));
+    first_u.push_back(static_cast<int>(b.getFirstUIndex(st)));
+  }
   integ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(system, spec.substep);
   integ->setAllowInterpolation(false);
   integ->initialize(st);
