@@ -53,7 +53,7 @@ LeaderPlanner::LeaderPlanner(Builder& b)
   config_.deviation =
       b.real("deviation", 1.0, "m", 0.05, 100.0, "distance from the path that forces a replan");
   config_.bounds_margin =
-      b.real("bounds_margin", 1.0, "m", 0.0, 100.0, "how far beyond the area a path may go around obstacles");
+      b.real("bounds_margin", 0.0, "m", 0.0, 100.0, "how far beyond the area a path may go around obstacles");
   config_.max_iterations = static_cast<int>(
       b.integer("max_iterations", 5000, 10, 1000000, "RRT-Connect iterations per leg before giving up"));
   config_.range = b.real("range", 0.0, "m", 0.0, 100.0, "RRT-Connect edge length (0: OMPL's default)");

@@ -10,6 +10,7 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <mutex>
 
@@ -107,6 +108,33 @@ Polyline shortcut(const ObstacleMap& map, const Polyline& path) {
   return out;
 }
 
+Polyline tighten(const ObstacleMap& map, const Polyline& path, double piece, int rounds) {
+  if (path.size() <= 2) return path;
+  Polyline p{path.front()};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const P2 a = path[i - 1], b = path[i];
+    const int n = std::max(1, static_cast<int>(std::ceil(dist(a, b) / std::max(piece, 1e-3))));
+    for (int k = 1; k <= n; ++k) p.push_back(a + (static_cast<double>(k) / n) * (b - a));
+  }
+  for (int r = 0; r < rounds; ++r) {
+    bool moved = false;
+    for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+      const P2 to = 0.5 * (p[i - 1] + p[i + 1]) - p[i];
+      if (norm(to) < 1e-4) continue;
+      for (double f : {1.0, 0.5, 0.25}) {
+        const P2 q = p[i] + f * to;
+        if (map.segment_free(p[i - 1], q) && map.segment_free(q, p[i + 1])) {
+          p[i] = q;
+          moved = true;
+          break;
+        }
+      }
+    }
+    if (!moved) break;
+  }
+  return shortcut(map, p);
+}
+
 PlanResult plan_path(const ObstacleMap& map, const PlanRequest& req) {
   PlanResult res;
   if (!map.point_free(req.start)) {
@@ -168,7 +196,7 @@ PlanResult plan_path(const ObstacleMap& map, const PlanRequest& req) {
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   Polyline raw;
   for (const ob::State* s : path->getStates()) raw.push_back(to_p2(s));
-  res.path = shortcut(map, raw);
+  res.path = tighten(map, shortcut(map, raw));
   res.status = PlanStatus::Planned;
   return res;
 }

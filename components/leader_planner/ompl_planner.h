@@ -14,8 +14,8 @@
 //   - both trees use NearestNeighborsLinear (GNAT, OMPL's default, picks pivots with an RNG of
 //     its own seeded from the shared generator; its answers are exact, but ties could differ);
 //   - the planner stops after a number of iterations, never after a wall-clock time;
-//   - the result is smoothed by a greedy shortcut that uses no randomness (OMPL's PathSimplifier
-//     draws from its own unseeded RNG).
+//   - the result is smoothed by tighten() and shortcut(), which use no randomness (OMPL's
+//     PathSimplifier draws from an RNG of its own).
 // The same request therefore gives the same path in any process, whatever ran before.
 // OMPL's console output is switched off once (components do no I/O): that setting is global.
 #pragma once
@@ -61,6 +61,12 @@ PlanResult plan_path(const ObstacleMap& map, const PlanRequest& request);
 /// Greedy shortcut: from each kept vertex jump to the farthest later vertex in free sight.
 /// Deterministic; keeps the first and the last vertex.
 Polyline shortcut(const ObstacleMap& map, const Polyline& path);
+
+/// Pulls a free path taut around the obstacles: splits it into pieces of at most `piece` [m],
+/// moves every inner vertex toward the midpoint of its neighbours as far as both its segments
+/// stay free (`rounds` passes), then shortcuts. An RRT path wanders; this makes it hug the
+/// obstacles it passes, which keeps a searching leader near its lane. Deterministic.
+Polyline tighten(const ObstacleMap& map, const Polyline& path, double piece = 0.5, int rounds = 12);
 
 /// A 32-bit seed for plan number `k` of a stream seeded with `seed` (splitmix64 mixing, never 0).
 std::uint32_t plan_seed(std::uint64_t seed, std::uint64_t k);

@@ -1,5 +1,6 @@
 #include "components/leader_planner/search_planner.h"
 
+#include <cmath>
 #include <limits>
 
 namespace cohort::planner {
@@ -44,8 +45,14 @@ bool path_ahead_free(const SearchState& s, const ObstacleMap& map, P2 robot) {
   double d;
   const std::size_t k = nearest_segment(s.path, robot, d);
   if (k + 1 >= s.path.size()) return map.point_free(s.path.back());
-  // From a footprint already touching an obstacle (pushed there), only the way out can be judged.
-  if (map.point_free(robot) && !map.segment_free(robot, s.path[k + 1])) return false;
+  // Judge the rest of the current segment from the robot's projection on it, not from the robot:
+  // a robot cutting a corner inside the clearance must not make a free path look blocked.
+  const P2 a = s.path[k], b = s.path[k + 1];
+  const double l2 = dot(b - a, b - a);
+  const double t = l2 > 0 ? std::fmin(1.0, std::fmax(0.0, dot(robot - a, b - a) / l2)) : 0.0;
+  const P2 here = a + t * (b - a);
+  // A segment leaving an obstacle (the way out after being pushed in) is never free: skip it.
+  if (map.point_free(here) && !map.segment_free(here, b)) return false;
   for (std::size_t i = k + 1; i + 1 < s.path.size(); ++i)
     if (!map.segment_free(s.path[i], s.path[i + 1])) return false;
   return true;

@@ -60,13 +60,34 @@ TEST(OmplPlanner, DetoursThroughTheGapWithClearance) {
   EXPECT_DOUBLE_EQ(r.path.back().x, 3);
   EXPECT_TRUE(m.polyline_free(r.path));
   EXPECT_GE(wall_clearance(r.path), 0.35 - 1e-6);  // the footprint never touches a disc
-  // It must go over the wall's top end (y = 2 + 0.3 + 0.35).
-  double top = -1e9;
-  for (const P2& p : r.path) top = std::fmax(top, p.y);
-  EXPECT_GT(top, 2.6);
+  // It must cross x = 0 above the wall's top disc (centre y = 1.9), footprint clear of it.
+  bool crossed = false;
+  for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
+    const P2 a = r.path[i], b = r.path[i + 1];
+    if ((a.x < 0) == (b.x < 0)) continue;
+    const double y = a.y + (b.y - a.y) * (0 - a.x) / (b.x - a.x);
+    EXPECT_GE(y, 1.9 + 0.3 + 0.35 - 1e-6);
+    crossed = true;
+  }
+  EXPECT_TRUE(crossed);
   // Shortcutting leaves no vertex that could be dropped.
   for (std::size_t i = 0; i + 2 < r.path.size(); ++i)
     EXPECT_FALSE(m.segment_free(r.path[i], r.path[i + 2])) << "vertex " << i + 1 << " is redundant";
+}
+
+TEST(OmplPlanner, PathAroundADiscIsNearlyTheShortest) {
+  ObstacleMap m(0.25);
+  m.add(DiscObstacle{{0, 0}, 1.0});
+  // Shortest way from (-3, 0) to (3, 0) around a disc of radius R = 1.25 (footprint included):
+  // two tangents of sqrt(9 - R^2) and the arc between the tangent points.
+  const double R = 1.25, kPi = std::acos(-1.0);
+  const double shortest = 2 * std::sqrt(9 - R * R) + R * (kPi - 2 * std::acos(R / 3));
+  for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+    const PlanResult r = plan_path(m, request({-3, 0}, {3, 0}, seed));
+    ASSERT_EQ(r.status, PlanStatus::Planned);
+    EXPECT_GE(length(r.path), shortest - 1e-9);
+    EXPECT_LT(length(r.path), shortest * 1.05) << "seed " << seed;
+  }
 }
 
 TEST(OmplPlanner, SameSeedSamePathWhateverRanBefore) {

@@ -82,9 +82,10 @@ TEST(SearchPlanner, CoversTheWholePatternAroundObstaclesAndStartsAgain) {
   EXPECT_EQ(s.sweep, 1u);
   for (bool v : visited) EXPECT_TRUE(v);
   EXPECT_GE(ompl, 2);  // both blocked lanes needed OMPL
-  // Pattern length 34.4 m plus detours, at 1 m/s.
-  EXPECT_LT(t, 34.4 * 1.25);
-  EXPECT_GT(t, 34.4);
+  // Pattern length 34.4 m plus detours at 1 m/s, less what reaching each of the 6 points within
+  // 0.4 m lets the robot cut.
+  EXPECT_LT(t, 34.4 * 1.15);
+  EXPECT_GT(t, 34.4 - 6 * 2 * 0.4);
 }
 
 TEST(SearchPlanner, ReplansWhenAnObstacleAppearsOnThePath) {
