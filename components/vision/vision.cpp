@@ -1,0 +1,81 @@
+#include "components/vision/vision.h"
+
+#include <vector>
+
+namespace cohort {
+
+Vision::Vision(Builder& b)
+    : states_(
+          b.input<msgs::TeamStates>("states", "poses of the whole team (the robot's own and its mates')")),
+      ball_(b.input<msgs::BallTruth>("ball", "where the target really is")),
+      obstacles_(b.input<msgs::Obstacles>("obstacles", "static discs that hide the target", Need::Optional)),
+      boxes_(b.input<msgs::Boxes>("boxes", "static boxes that hide the target", Need::Optional)),
+      observation_(b.output<msgs::Observation>("observation",
+                                               "this frame's observation [d, phi], its world "
+                                               "position and eq. 17 covariance")),
+      state_(b.state<VisionState>("rng", VisionState{},
+                                  "random stream of the noise, seeded from the instance seed")) {
+  b.doc(
+      "Omnidirectional camera of one robot: observation [d, phi] with eq. 16 noise, world position and eq. "
+      "17 "
+      "covariance, maximum range, occlusion by teammates and obstacles (libccd), dropouts, false "
+      "detections.");
+  b.rate(25);
+  b.feedthrough(true);
+  id_ = static_cast<int>(b.integer("id", std::nullopt, 1, 1000, "robot this camera is on"));
+  cam_.k1 = b.real("k1", 0.01, "", 0.0, 10.0, "K1 of eq. 17 (= Ka of eq. 16): distance variance K1 d^2");
+  cam_.k2 = b.real("k2", 0.0012, "m", 0.0, 10.0, "K2 of eq. 17 (= Kb + Ka Kb): across-sight variance K2 d");
+  cam_.noise = b.flag("noise", false, "draw [d, phi] from eq. 16 (off: exact, as the paper's simulations)");
+  cam_.max_range = b.real("max_range", 10.0, "m", 0.1, 1000.0, "targets farther away are not seen");
+  cam_.occlusion = b.flag("occlusion", true, "teammates and obstacles hide the target");
+  robot_radius_ = b.real("robot_radius", 0.25, "m", 0.0, 2.0, "teammates' disc radius, for occlusion");
+  cam_.dropout =
+      b.real("dropout", 0.0, "", 0.0, 1.0, "probability that a visible target is missed in a frame");
+  cam_.false_rate = b.real("false_rate", 0.0, "", 0.0, 1.0, "probability of a false detection in a frame");
+  cam_.pose_sigma = b.real("pose_sigma", 0.0, "m", 0.0, 10.0, "own-position localisation error (with noise)");
+  cam_.heading_sigma =
+      b.real("heading_sigma", 0.0, "rad", 0.0, 3.2, "own-heading localisation error (with noise)");
+}
+
+void Vision::step(Context& ctx) const {
+  VisionState& st = ctx.state(state_);
+  if (!st.seeded) {
+    st.rng.reseed(ctx.seed());
+    st.seeded = true;
+  }
+  msgs::Observation& out = ctx.write(observation_);
+  out = msgs::Observation{};
+  out.robot_id = id_;
+  out.stamp = ctx.time();
+  const msgs::TeamStates* team = ctx.get(states_);
+  const msgs::RobotState* me = team ? team->find(id_) : nullptr;
+  if (!me) {
+    ctx.warn("vision: no state for this robot yet");
+    return;
+  }
+  const msgs::BallTruth* ball = ctx.get(ball_);
+  std::vector<vision::Blocker>& blockers = st.blockers;
+  blockers.clear();
+  if (cam_.occlusion) {
+    for (const auto& r : team->robots)
+      if (r.id != id_) blockers.push_back(vision::Blocker::disc(r.pose.x, r.pose.y, robot_radius_));
+    if (const msgs::Obstacles* obs = ctx.get(obstacles_))
+      for (const auto& d : obs->discs)
+        blockers.push_back(vision::Blocker::disc(d.center.x, d.center.y, d.radius));
+    if (const msgs::Boxes* bx = ctx.get(boxes_))
+      for (const auto& k : bx->boxes)
+        blockers.push_back(vision::Blocker::rect(k.center.x, k.center.y, k.size_x, k.size_y, k.theta));
+  }
+  const vision::Pose self{me->pose.x, me->pose.y, me->pose.theta};
+  const bool present = ball && ball->present;
+  const vision::Detection det = vision::observe(cam_, self, present, present ? ball->position.x : 0,
+                                                present ? ball->position.y : 0, blockers, st.rng);
+  out.visible = det.visible;
+  if (!det.visible) return;
+  out.d = det.d;
+  out.phi = det.phi;
+  out.position = {det.wx, det.wy};
+  out.covariance = {det.cov.xx, det.cov.xy, det.cov.yy};
+}
+
+}  // namespace cohort
