@@ -1,0 +1,218 @@
+#include "components/nmpfc/cost.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "components/nmpfc/covariance.h"
+
+namespace cohort::nmpfc {
+
+namespace {
+
+// |x| and its derivative; with eps > 0 the smooth sqrt(x^2 + eps^2) - eps. At a kink the
+// derivative is 0, a valid subgradient.
+struct AbsValue {
+  double value;
+  double slope;
+};
+inline AbsValue abs_of(double x, double eps) {
+  if (eps <= 0) return {std::fabs(x), x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0)};
+  const double r = std::sqrt(x * x + eps * eps);
+  return {r - eps, x / r};
+}
+
+template <bool kGrad>
+double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms* terms, Trajectory* traj,
+                Controls* grad) {
+  const int np = c.np, nc = c.nc, n1 = c.n1;
+  const double T = c.T, eps = c.smoothing;
+  const Weights& w = c.w;
+  const bool track = s.mode == CostMode::Track;
+  const bool one_sided = c.proximity == Proximity::OneSided;
+  const double inv_dm = 1.0 / c.d_m, inv_do = 1.0 / c.d_o;
+  const double inv_close = 1.0 / c.d_close, inv_close_o = 1.0 / c.d_close_o;
+
+  // Per-step quantities kept for the reverse pass.
+  std::array<Vec2, kMaxHorizon + 1> vel, gp, gv;
+  std::array<double, kMaxHorizon + 1> cth, sth, gth;
+
+  // cos/sin of each move's turn over one step, so the heading advances by rotation.
+  std::array<double, kMaxControls> cturn, sturn;
+  for (int m = 0; m < nc; ++m) {
+    cturn[m] = std::cos(T * u[3 * m + 2]);
+    sturn[m] = std::sin(T * u[3 * m + 2]);
+  }
+
+  Terms t;
+  double ch = s.cos0, sh = s.sin0, th = s.start.theta;
+  Vec2 p = s.start.position();
+  if (traj) (*traj)[0] = s.start;
+  for (int i = 1; i <= np; ++i) {
+    const int m = std::min(i - 1, nc - 1);
+    // Eq. 3-4: turn first, then move along the new heading.
+    const double nch = ch * cturn[m] - sh * sturn[m];
+    sh = sh * cturn[m] + ch * sturn[m];
+    ch = nch;
+    th += T * u[3 * m + 2];
+    vel[i] = Vec2(ch * u[3 * m] - sh * u[3 * m + 1], sh * u[3 * m] + ch * u[3 * m + 1]);
+    p += T * vel[i];
+    if (traj) (*traj)[i] = Pose{p.x(), p.y(), th};
+    if constexpr (kGrad) {
+      cth[i] = ch;
+      sth[i] = sh;
+      gp[i].setZero();
+      gv[i].setZero();
+      gth[i] = 0;
+    }
+    if (i < n1) continue;
+
+    Vec2 g = Vec2::Zero();           // d cost_i / d p_i
+    const Vec2 r = s.center[i] - p;  // eq. 10 (eq. 13 reversed in Follow)
+    const double d2 = r.squaredNorm();
+    const double d = std::sqrt(d2);
+    const bool has_dir = d > 1e-12;
+
+    // (18b)/(19a): |D_val - d|.
+    {
+      const AbsValue a = abs_of(c.d_val - d, eps);
+      t.distance += w.l0 * a.value;
+      if (kGrad && has_dir) g += (w.l0 * a.slope / d) * r;
+    }
+    // (18c)/(19b): |delta(theta, bearing)|, the wrapped angle from the line of sight to the
+    // heading, computed as one atan2 so it is wrapped by construction.
+    {
+      const bool predicted = c.facing == Facing::Predicted;
+      const double hc = predicted ? ch : s.cos0, hs = predicted ? sh : s.sin0;
+      const double delta = has_dir ? std::atan2(r.x() * hs - r.y() * hc, r.x() * hc + r.y() * hs) : 0.0;
+      const AbsValue a = abs_of(delta, eps);
+      t.facing += w.l1 * a.value;
+      if constexpr (kGrad) {
+        if (predicted) gth[i] += w.l1 * a.slope;
+        if (has_dir) g += (w.l1 * a.slope / d2) * rot90(r);
+      }
+    }
+    // (18d)/(19c): |P_val + u . V~|, u from robot to target (18d, eq. 11) or from leader to
+    // robot (19c, eq. 13).
+    if (s.moving[i] > 0 && has_dir) {
+      const Vec2 ud = track ? Vec2(r / d) : Vec2(-r / d);
+      const double dot = ud.dot(s.center_dir[i]);
+      const AbsValue a = abs_of(c.p_val + dot, eps);
+      const double k = w.l2 * s.moving[i];
+      t.position += k * a.value;
+      if constexpr (kGrad) {
+        const Vec2 ddot = (s.center_dir[i] - dot * ud) / d;  // d dot / d(robot - centre) direction
+        g += (track ? -k * a.slope : k * a.slope) * ddot;
+      }
+    }
+    // (18a): lambda_a det(Sigma_merged) = lambda_a / det(I_own + I_mates).
+    if (s.covariance) {
+      const Mat2 own = world_information(r, c.k1, c.k2, c.cov_min_distance);
+      double omega = 1.0;
+      Mat2 M;
+      if (c.merge == Merge::Information) {
+        M = own + s.mates_info[i];
+      } else {
+        omega = det2(s.mates_info[i]) > 0 ? intersection_weight(own, s.mates_info[i]) : 1.0;
+        M = omega * own + (1.0 - omega) * s.mates_info[i];
+      }
+      const double q = det2(M);
+      if (q > 0) {
+        const double wa = w.a * s.cov_scale;
+        t.covariance += wa / q;
+        // d(1/q)/dp = -q^-2 dq/dp = +q^-2 dq/dr; at the optimal omega its own derivative drops out.
+        if constexpr (kGrad) {
+          g += (wa * omega / (q * q)) *
+               information_trace_gradient(r, adjugate(M), c.k1, c.k2, c.cov_min_distance);
+        }
+      }
+    }
+    // (18e)/(19d): mates; (18f)/(19e): obstacles, by the distance to the disc's edge.
+    // Each is lambda max(1 - d/D, 0) (or the printed |1 - d/D|) plus the close zone.
+    auto proximity = [&](const Vec2& e, double dist, double lambda, double inv_d, double inv_close,
+                         double& term) {
+      double slope = 0;  // d term / d dist
+      const double h = 1.0 - dist * inv_d;
+      if (one_sided) {
+        if (h > 0) {
+          term += lambda * h;
+          slope -= lambda * inv_d;
+        }
+      } else {
+        const AbsValue a = abs_of(h, eps);
+        term += lambda * a.value;
+        slope -= lambda * a.slope * inv_d;
+      }
+      const double hc = 1.0 - dist * inv_close;
+      if (hc > 0 && w.close > 0) {
+        term += w.close * hc;
+        slope -= w.close * inv_close;
+      }
+      const double n = e.norm();
+      if (kGrad && n > 0) g += (slope / n) * e;
+    };
+    for (int j = 0; j < s.n_mates; ++j) {
+      const Vec2 e = p - s.mate[i][j];  // eq. 13
+      proximity(e, e.norm(), w.l3, inv_dm, inv_close, t.mates);
+    }
+    for (int l = 0; l < s.n_obstacles; ++l) {
+      const Vec2 e = p - s.obstacle[l].center;  // eq. 14
+      proximity(e, e.norm() - s.obstacle[l].radius, w.l4, inv_do, inv_close_o, t.obstacles);
+    }
+    // Rest: velocity relative to the centre, 1-norm along and across the line of sight at k.
+    if (w.rest > 0) {
+      const Vec2 rel = vel[i] - s.center_vel[i];
+      const AbsValue ar = abs_of(s.radial.dot(rel), eps);
+      const AbsValue at = abs_of(s.tangential.dot(rel), eps);
+      t.rest += w.rest * (ar.value + at.value);
+      if constexpr (kGrad) gv[i] = w.rest * (ar.slope * s.radial + at.slope * s.tangential);
+    }
+    if constexpr (kGrad) gp[i] = g;
+  }
+
+  // (18g)/(19f): 1-norm of the change of each move.
+  if constexpr (kGrad) grad->setZero();
+  for (int m = 0; m < nc; ++m) {
+    const double prev[3] = {s.previous.v, s.previous.vn, s.previous.w};
+    for (int k = 0; k < 3; ++k) {
+      const double before = m == 0 ? prev[k] : u[3 * (m - 1) + k];
+      const AbsValue a = abs_of(u[3 * m + k] - before, eps);
+      t.effort += w.l5 * a.value;
+      if constexpr (kGrad) {
+        (*grad)[3 * m + k] += w.l5 * a.slope;
+        if (m > 0) (*grad)[3 * (m - 1) + k] -= w.l5 * a.slope;
+      }
+    }
+  }
+
+  // Reverse pass: p_i = p_{i-1} + T R(theta_i) b_m, theta_i = theta_{i-1} + T w_m.
+  if constexpr (kGrad) {
+    Vec2 pbar = Vec2::Zero();
+    double thbar = 0;
+    for (int i = np; i >= 1; --i) {
+      const int m = std::min(i - 1, nc - 1);
+      pbar += gp[i];
+      const Vec2 vbar = T * pbar + gv[i];
+      (*grad)[3 * m] += cth[i] * vbar.x() + sth[i] * vbar.y();
+      (*grad)[3 * m + 1] += -sth[i] * vbar.x() + cth[i] * vbar.y();
+      thbar += gth[i] + vbar.dot(rot90(vel[i]));
+      (*grad)[3 * m + 2] += T * thbar;
+    }
+  }
+
+  t.total = t.covariance + t.distance + t.facing + t.position + t.mates + t.obstacles + t.effort + t.rest;
+  if (terms) *terms = t;
+  return t.total;
+}
+
+}  // namespace
+
+double cost(const CostSettings& c, const Scene& s, const Controls& u, Terms* terms, Trajectory* trajectory) {
+  return evaluate<false>(c, s, u, terms, trajectory, nullptr);
+}
+
+double cost_and_gradient(const CostSettings& c, const Scene& s, const Controls& u, Controls& gradient,
+                         Terms* terms) {
+  return evaluate<true>(c, s, u, terms, nullptr, &gradient);
+}
+
+}  // namespace cohort::nmpfc

@@ -1,0 +1,99 @@
+#include "components/nmpfc/scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "components/nmpfc/covariance.h"
+
+namespace cohort::nmpfc {
+
+namespace {
+// Margin added to the reach of the robot when culling, for rounding and finite differences [m].
+constexpr double kCullMargin = 0.05;
+}  // namespace
+
+double ideal_merged_determinant(int n, double d, double k1, double k2) {
+  const double a = 1.0 / (k1 * d * d), b = 1.0 / (k2 * d);
+  if (n <= 1) return 1.0 / (a * b);
+  const double e = 0.5 * n * (a + b);
+  return 1.0 / (e * e);
+}
+
+void prepare(const Config& c, const Problem& p, Scene& s) {
+  const CostSettings& cs = c.cost;
+  const int np = cs.np;
+  const double T = cs.T;
+  s.mode = p.mode;
+  s.start = p.pose;
+  s.cos0 = std::cos(p.pose.theta);
+  s.sin0 = std::sin(p.pose.theta);
+  s.previous = p.previous;
+
+  // Target (eq. 6-7) or leader (constant velocity).
+  TargetState t = p.center;
+  const double friction = p.mode == CostMode::Track ? cs.b_fc : 1.0;
+  for (int i = 0; i <= np; ++i) {
+    if (i > 0) t = step_target(t, friction, T);
+    s.center[i] = t.position;
+    s.center_vel[i] = t.velocity;
+    const double speed = t.velocity.norm();
+    s.center_dir[i] = velocity_direction(t.velocity);
+    s.moving[i] = cs.moving_speed > 0 ? std::min(speed / cs.moving_speed, 1.0) : (speed > 0 ? 1.0 : 0.0);
+  }
+  const Vec2 r0 = s.center[0] - p.pose.position();
+  s.center_distance = r0.norm();
+  s.radial = s.center_distance > 1e-9 ? Vec2(r0 / s.center_distance) : Vec2(s.cos0, s.sin0);
+  s.tangential = rot90(s.radial);
+
+  // Mates at constant velocity, culled by what the robot can reach.
+  const bool one_sided = cs.proximity == Proximity::OneSided;
+  const double reach_m = std::max(cs.d_m, cs.d_close), reach_o = std::max(cs.d_o, cs.d_close_o);
+  s.n_mates = 0;
+  const Vec2 p0 = p.pose.position();
+  for (int j = 0; j < p.n_mates && j < kMaxMates; ++j) {
+    const Mate& m = p.mates[j];
+    bool keep = !(c.cull && one_sided);
+    for (int i = cs.n1; i <= np && !keep; ++i) {
+      const Vec2 mi = m.position + (T * i) * m.velocity;
+      keep = (mi - p0).norm() - (c.limits.v_max * T * i + kCullMargin) < reach_m;
+    }
+    if (!keep) continue;
+    for (int i = 0; i <= np; ++i) s.mate[i][s.n_mates] = m.position + (T * i) * m.velocity;
+    ++s.n_mates;
+  }
+
+  s.n_obstacles = 0;
+  for (int l = 0; l < p.n_obstacles && l < kMaxObstacles; ++l) {
+    const DiscObstacle& o = p.obstacles[l];
+    const double edge = (o.center - p0).norm() - o.radius;
+    const bool keep = !(c.cull && one_sided) || edge - (c.limits.v_max * T * np + kCullMargin) < reach_o;
+    if (keep) s.obstacle[s.n_obstacles++] = o;
+  }
+
+  // (18a): the mates' part of the merged information, which the robot's controls do not change.
+  s.covariance = p.mode == CostMode::Track && cs.w.a > 0;
+  if (s.covariance) {
+    // Covariance intersection never beats the best single estimate: normalise by a lone robot.
+    const int team = cs.merge == Merge::Information ? 1 + p.n_mates : 1;
+    s.cov_scale = 1.0 / ideal_merged_determinant(team, std::max(cs.d_val, cs.cov_min_distance), cs.k1, cs.k2);
+    for (int i = 0; i <= np; ++i) {
+      Mat2 info = Mat2::Zero();
+      bool first = true;
+      for (int j = 0; j < p.n_mates && j < kMaxMates; ++j) {
+        const Mate& m = p.mates[j];
+        const Vec2 mi = m.position + (T * i) * m.velocity;
+        const Mat2 mj = world_information(s.center[i] - mi, cs.k1, cs.k2, cs.cov_min_distance);
+        if (cs.merge == Merge::Information || first) {
+          info += mj;
+        } else {
+          const double w = intersection_weight(info, mj);
+          info = w * info + (1.0 - w) * mj;
+        }
+        first = false;
+      }
+      s.mates_info[i] = info;
+    }
+  }
+}
+
+}  // namespace cohort::nmpfc

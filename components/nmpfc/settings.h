@@ -1,0 +1,132 @@
+// Everything that configures one NMPFC solve: the cost (18)/(19) with its weights and
+// horizons, the command limits, and the optimizer. Defaults are cohort's; the paper's values are
+// marked, the decisions the paper leaves open are argued in components/nmpfc/README.md.
+#pragma once
+
+#include <string>
+
+namespace cohort::nmpfc {
+
+/// Longest prediction horizon Np (the paper: Np <= 7).
+inline constexpr int kMaxHorizon = 7;
+/// Most control moves Nc (the paper: Nc = 2).
+inline constexpr int kMaxControls = kMaxHorizon;
+
+/// Which cost the robot minimises.
+enum class CostMode {
+  Track,   ///< cost (18): converge on and follow the target
+  Follow,  ///< cost (19): follow the leader robot in the target's absence
+};
+
+/// The heading compared with the target bearing in (18c)/(19b).
+enum class Facing {
+  Predicted,  ///< theta(k+i), which the turn-rate command changes (cohort's default)
+  Current,    ///< theta(k) as printed: the term then has no gradient in the turn rate
+};
+
+/// The form of the mate and obstacle terms (18e-f)/(19d-e).
+enum class Proximity {
+  OneSided,  ///< max(1 - d/D, 0): only distances below D cost, as the text says (default)
+  Literal,   ///< max(|1 - d/D|, 0) as printed: distances beyond D cost as well
+};
+
+/// How the team's covariances are merged in (18a).
+enum class Merge {
+  Information,   ///< Smith-Cheeseman information sum, as the paper (independent estimates)
+  Intersection,  ///< covariance intersection with det-minimising weights (unknown correlation)
+};
+
+/// Weights of the cost terms. lambda_0..lambda_5 are Table 1 of the paper.
+struct Weights {
+  double a = 100;    ///< (18a) merged covariance, per ideal determinant (scene.h); not in the paper
+  double l0 = 505;   ///< (18b)/(19a) distance to target or leader [1/m]
+  double l1 = 918;   ///< (18c)/(19b) facing [1/rad]
+  double l2 = 297;   ///< (18d)/(19c) position relative to the velocity
+  double l3 = 510;   ///< (18e)/(19d) mates
+  double l4 = 500;   ///< (18f)/(19e) obstacles
+  double l5 = 5.00;  ///< (18g)/(19f) change of control [s/m, s/rad]
+  /// cohort's rest term: 1-norm of the robot's velocity relative to the target (or leader),
+  /// along and across the line of sight, over the horizon [s/m]. Not in the paper: without it a
+  /// robot that arrives with sideways speed circles the target at no cost.
+  double rest = 20;
+  /// cohort's close zone, added to (18e-f)/(19d-e) inside d_close / d_close_o: the paper's
+  /// "its weights change if the robot is too close". The linear potential alone pushes with
+  /// lambda_3 / D_M = 340 per metre, less than the pull of (18b) (lambda_0 = 505), so a mate
+  /// straight between robot and target would be pushed through. With this its slope is
+  /// lambda_3 / D_M + close / d_close.
+  double close = 2000;
+};
+
+/// The cost function and the prediction.
+struct CostSettings {
+  Weights w;
+  double d_val = 1.2;              ///< D_val: wanted distance to the target or leader [m]
+  double d_m = 1.5;                ///< D_M: mates closer than this cost [m]
+  double d_o = 1.5;                ///< D_O: obstacle edges closer than this cost [m]
+  double d_close = 0.8;            ///< mates' centres closer than this cost Weights::close more [m]
+  double d_close_o = 0.55;         ///< obstacle edges closer than this cost Weights::close more [m]
+  double p_val = 0;                ///< P_val in [-1, 1]: place relative to the target's (leader's) velocity
+  int n1 = 1;                      ///< N1: first predicted step that costs (> 0)
+  int np = 7;                      ///< Np: last predicted step (<= 7)
+  int nc = 2;                      ///< Nc: control moves; the last one is held to Np
+  double T = 0.1;                  ///< prediction step [s]
+  double k1 = 0.01;                ///< K1 of eq. 17 (= Ka) [1]
+  double k2 = 0.0012;              ///< K2 of eq. 17 (= Kb + Ka Kb) [m]
+  double b_fc = 1.0;               ///< ball friction per step, eq. 7 (1 = constant velocity)
+  double moving_speed = 0.2;       ///< target (leader) speed from which (18d)/(19c) count fully [m/s]
+  double cov_min_distance = 0.05;  ///< distance below which eq. 17 is held constant [m]
+  double smoothing = 0;            ///< epsilon of |x| ~ sqrt(x^2 + eps^2) - eps; 0 = exact 1-norm
+  Facing facing = Facing::Predicted;
+  Proximity proximity = Proximity::OneSided;
+  Merge merge = Merge::Information;
+};
+
+/// Command limits; every command the library returns respects them.
+struct Limits {
+  double v_max = 1.5;       ///< translational speed |(v, vn)| [m/s] (1.5 simulation, 0.7 real robots)
+  double w_max = 3.0;       ///< turn rate [rad/s]
+  double a_max = 2.0;       ///< translational acceleration [m/s^2]
+  double alpha_max = 12.0;  ///< angular acceleration [rad/s^2]
+};
+
+/// iRprop- with global backtracking (see rprop.h).
+struct RpropParams {
+  int iterations = 60;     ///< most iterations (the paper: 20)
+  double eta_plus = 1.2;   ///< step growth while the gradient keeps its sign
+  double eta_minus = 0.5;  ///< step shrink on a sign change or a rejected step
+  double step0_v = 0.1;    ///< first step of the speed coordinates [m/s]
+  double step0_w = 0.2;    ///< first step of the turn-rate coordinate [rad/s]
+  double step_min = 1e-6;  ///< smallest step [m/s or rad/s]
+  double tol = 1e-5;       ///< stop when every step is below this [m/s or rad/s]
+};
+
+/// The coordinates RPROP moves in.
+enum class Coordinates {
+  Body,    ///< U = (v, vn, w) as the paper
+  Target,  ///< radial speed, tangential speed and turn rate relative to the line of sight
+};
+
+/// How the optimizer gets its gradient.
+enum class Gradient {
+  Exact,              ///< reverse-mode analytic gradient (default)
+  CentralDifference,  ///< central differences on the same cost: the test oracle and baseline
+};
+
+/// One robot's whole controller configuration.
+struct Config {
+  CostSettings cost;
+  Limits limits;
+  RpropParams rprop;
+  Coordinates coordinates = Coordinates::Target;
+  Gradient gradient = Gradient::Exact;
+  bool cull = true;  ///< skip mates and obstacles the robot cannot reach within D_M/D_O
+  /// Deterministic symmetry breaking: a robot with a mate within D_M between itself and the
+  /// target (nearer to it) takes an exactly zero tangential gradient as "pass on the left"
+  /// (counter-clockwise about the target). Needs Coordinates::Target.
+  bool symmetry_break = true;
+};
+
+/// "" when the configuration is usable, otherwise a sentence naming the first bad value.
+std::string validate(const Config& c);
+
+}  // namespace cohort::nmpfc
