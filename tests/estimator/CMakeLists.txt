@@ -1,0 +1,2 @@
+cohort_test(target_tracker_test SOURCES target_tracker_test.cpp DEPS cohort_estimator_algo)
+cohort_test(estimator_test SOURCES estimator_test.cpp DEPS cohort_estimator)
