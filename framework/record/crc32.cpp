@@ -1,5 +1,10 @@
 #include "framework/record/crc32.h"
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#define COHORT_CRC_CLMUL 1
+#endif
+
 #include <array>
 #include <cstring>
 
@@ -27,13 +32,10 @@ const Tables& tables() {
   return t;
 }
 
-}  // namespace
-
-void Crc32::update(const void* data, std::size_t n) {
+// The CRC register (pre-inverted) after n more bytes, eight at a time through the tables.
+std::uint32_t update_tables(std::uint32_t c, const std::uint8_t* p, std::size_t n) {
   static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "slicing-by-8 assumes little endian");
   const Tables& t = tables();
-  const auto* p = static_cast<const std::uint8_t*>(data);
-  std::uint32_t c = state_;
   while (n >= 8) {
     std::uint32_t lo, hi;
     std::memcpy(&lo, p, 4);
@@ -45,7 +47,74 @@ void Crc32::update(const void* data, std::size_t n) {
     n -= 8;
   }
   while (n-- > 0) c = (c >> 8) ^ t[0][(c ^ *p++) & 0xFFu];
-  state_ = c;
+  return c;
+}
+
+#if COHORT_CRC_CLMUL
+// Carry-less multiplication folding (PCLMULQDQ): four 16-byte lanes are folded 64 bytes forward
+// until less than 64 bytes remain, then into one lane. Folding keeps the message congruent modulo
+// the CRC polynomial, so the CRC of the last lane (from a zero register) plus the tail is the
+// CRC of the whole. Constants are x^e mod P, bit-reflected and shifted left by one (the
+// reflected product comes out one bit low): e = 544 and 480 for 64 bytes, 160 and 96 for 16.
+// ~5x faster than the tables; it keeps the chunk and data-section CRCs cheap next to lz4.
+#define COHORT_CLMUL_TARGET __attribute__((target("pclmul,sse4.1")))
+COHORT_CLMUL_TARGET inline __m128i load(const std::uint8_t* q) {
+  return _mm_loadu_si128(reinterpret_cast<const __m128i*>(q));
+}
+// x.lo * k.lo + x.hi * k.hi: moves x forward by the distance k was made for.
+COHORT_CLMUL_TARGET inline __m128i fold(__m128i x, __m128i k) {
+  return _mm_xor_si128(_mm_clmulepi64_si128(x, k, 0x00), _mm_clmulepi64_si128(x, k, 0x11));
+}
+
+COHORT_CLMUL_TARGET std::uint32_t update_clmul(std::uint32_t c, const std::uint8_t* p, std::size_t n) {
+  __m128i x0 = _mm_xor_si128(load(p), _mm_cvtsi32_si128(static_cast<int>(c)));
+  __m128i x1 = load(p + 16), x2 = load(p + 32), x3 = load(p + 48);
+  p += 64;
+  n -= 64;
+  const __m128i k64 = _mm_set_epi64x(0x1c6e41596, 0x154442bd4);
+  while (n >= 64) {
+    x0 = _mm_xor_si128(fold(x0, k64), load(p));
+    x1 = _mm_xor_si128(fold(x1, k64), load(p + 16));
+    x2 = _mm_xor_si128(fold(x2, k64), load(p + 32));
+    x3 = _mm_xor_si128(fold(x3, k64), load(p + 48));
+    p += 64;
+    n -= 64;
+  }
+  const __m128i k16 = _mm_set_epi64x(0x0ccaa009e, 0x1751997d0);
+  __m128i x = _mm_xor_si128(fold(x0, k16), x1);
+  x = _mm_xor_si128(fold(x, k16), x2);
+  x = _mm_xor_si128(fold(x, k16), x3);
+  while (n >= 16) {
+    x = _mm_xor_si128(fold(x, k16), load(p));
+    p += 16;
+    n -= 16;
+  }
+  alignas(16) std::uint8_t lane[16];
+  _mm_store_si128(reinterpret_cast<__m128i*>(lane), x);
+  return update_tables(update_tables(0, lane, 16), p, n);
+}
+
+bool have_clmul() {
+  static const bool yes = __builtin_cpu_supports("pclmul") && __builtin_cpu_supports("sse4.1");
+  return yes;
+}
+#endif
+
+}  // namespace
+
+std::uint32_t crc32_tables(const void* data, std::size_t n) {
+  return update_tables(0xFFFFFFFFu, static_cast<const std::uint8_t*>(data), n) ^ 0xFFFFFFFFu;
+}
+
+void Crc32::update(const void* data, std::size_t n) {
+  const auto* p = static_cast<const std::uint8_t*>(data);
+#if COHORT_CRC_CLMUL
+  if (n >= 128 && have_clmul()) {
+    state_ = update_clmul(state_, p, n);
+    return;
+  }
+#endif
+  state_ = update_tables(state_, p, n);
 }
 
 std::uint32_t crc32(const void* data, std::size_t n) {

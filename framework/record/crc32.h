@@ -20,5 +20,7 @@ class Crc32 {
 
 /// The CRC-32 of n bytes at data.
 std::uint32_t crc32(const void* data, std::size_t n);
+/// The same, always through the portable tables (the reference the fast path is tested against).
+std::uint32_t crc32_tables(const void* data, std::size_t n);
 
 }  // namespace cohort::record

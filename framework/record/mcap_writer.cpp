@@ -17,22 +17,36 @@ const char* cohort_version() {
   return COHORT_VERSION;
 }
 
+namespace {
+// Jobs waiting for the background thread: two keeps it busy while bounding memory to ~3 chunks.
+constexpr std::size_t kQueuedJobs = 2;
+}  // namespace
+
 McapWriter::McapWriter(const std::string& path, WriterOptions options)
     : path_(path), options_(std::move(options)), compressor_(options_.compression, options_.zstd_level) {
   if (options_.chunk_size == 0) options_.chunk_size = 1;
   if (options_.library.empty()) options_.library = std::string("cohort ") + cohort_version();
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) fail("cannot create");
-  chunk_.reserve(options_.chunk_size + 4096);
+  chunk_.records.reserve(options_.chunk_size + 4096);
   out_.bytes(kMagic, kMagicSize);
   write_header(out_, Header{options_.profile, options_.library});
   flush_out(true);  // a file that exists always starts with a readable Header
+  if (options_.background_compression) thread_ = std::thread([this] { run_background(); });
 }
 
 McapWriter::~McapWriter() {
   try {
     finish();
   } catch (...) {  // NOLINT(bugprone-empty-catch): a destructor must not throw; finish() reports
+  }
+  if (thread_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    work_cv_.notify_all();
+    thread_.join();
   }
   if (fd_ >= 0) ::close(fd_);
 }
@@ -45,7 +59,7 @@ std::uint16_t McapWriter::add_schema(const std::string& name, const std::string&
                                      const std::string& data) {
   if (schemas_.size() >= 0xFFFF) throw std::invalid_argument("recording " + path_ + ": too many schemas");
   Schema s{static_cast<std::uint16_t>(schemas_.size() + 1), name, encoding, data};
-  write_schema(out_, s);
+  write_schema(pending_, s);
   schemas_.push_back(std::move(s));
   stats_.schema_count = static_cast<std::uint16_t>(schemas_.size());
   return schemas_.back().id;
@@ -61,7 +75,7 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, const std::string
   ChannelState c;
   c.channel =
       Channel{static_cast<std::uint16_t>(channels_.size() + 1), schema_id, topic, message_encoding, metadata};
-  write_channel(out_, c.channel);
+  write_channel(pending_, c.channel);
   channels_.push_back(std::move(c));
   stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
   return channels_.back().channel.id;
@@ -88,20 +102,23 @@ void McapWriter::write(std::uint16_t channel, std::uint64_t log_time, std::uint6
                                 ", which was never added");
   if (finished_) throw std::logic_error("recording " + path_ + ": write after finish()");
   ChannelState& c = channels_[channel - 1];
-  if (chunk_.empty()) {
-    chunk_start_time_ = log_time;
-    chunk_end_time_ = log_time;
+  Job& j = chunk_;
+  if (j.records.empty()) {
+    j.start_time = log_time;
+    j.end_time = log_time;
   } else {
-    chunk_start_time_ = std::min(chunk_start_time_, log_time);
-    chunk_end_time_ = std::max(chunk_end_time_, log_time);
+    j.start_time = std::min(j.start_time, log_time);
+    j.end_time = std::max(j.end_time, log_time);
   }
-  if (c.index.empty()) {
-    chunk_channels_.push_back(channel);
-  } else if (log_time < c.index.back().first) {
-    c.sorted = false;
+  if (c.slot == 0) {
+    if (j.used_indexes == j.indexes.size()) j.indexes.emplace_back();
+    auto& idx = j.indexes[j.used_indexes++];
+    idx.first = channel;
+    idx.second.clear();
+    c.slot = j.used_indexes;
   }
-  c.index.emplace_back(log_time, chunk_.size());
-  write_message(chunk_, channel, c.next_sequence++, log_time, publish_time, data, n);
+  j.indexes[c.slot - 1].second.emplace_back(log_time, j.records.size());
+  write_message(j.records, channel, c.next_sequence++, log_time, publish_time, data, n);
   ++c.count;
 
   if (stats_.message_count == 0) {
@@ -113,73 +130,144 @@ void McapWriter::write(std::uint16_t channel, std::uint64_t log_time, std::uint6
   }
   ++stats_.message_count;
 
-  if (chunk_.size() >= options_.chunk_size) close_chunk();
+  if (j.records.size() >= options_.chunk_size) close_chunk();
 }
 
 void McapWriter::add_metadata(const Metadata& m) {
   if (finished_) throw std::logic_error("recording " + path_ + ": metadata after finish()");
+  wait_idle();  // the record's offset is only known once everything before it is written
   MetadataIndex idx;
   idx.offset = position();
-  idx.length = write_metadata(out_, m);
+  idx.length = write_metadata(pending_, m);
   idx.name = m.name;
   metadata_indexes_.push_back(std::move(idx));
   ++stats_.metadata_count;
 }
 
 void McapWriter::close_chunk() {
-  if (chunk_.empty()) return;
-  ChunkIndex ci;
-  ci.message_start_time = chunk_start_time_;
-  ci.message_end_time = chunk_end_time_;
-  ci.chunk_start_offset = position();
-  ci.compression = mcap_name(options_.compression);
-  ci.uncompressed_size = chunk_.size();
+  if (chunk_.records.empty()) return;
+  for (std::size_t k = 0; k < chunk_.used_indexes; ++k) channels_[chunk_.indexes[k].first - 1].slot = 0;
+  submit(true);
+}
 
-  const std::size_t at = out_.size();
-  out_.u8(static_cast<std::uint8_t>(Op::Chunk));
-  out_.u64(0);  // content length, patched below
-  out_.u64(chunk_start_time_);
-  out_.u64(chunk_end_time_);
-  out_.u64(chunk_.size());
-  out_.u32(crc32(chunk_.data(), chunk_.size()));
-  out_.str(ci.compression);
-  const std::size_t size_at = out_.size();
-  out_.u64(0);  // compressed size, patched below
-  ci.compressed_size = compressor_.compress(chunk_.data(), chunk_.size(), out_);
-  out_.patch_u64(size_at, ci.compressed_size);
-  ci.chunk_length = out_.size() - at;
-  out_.patch_u64(at + 1, ci.chunk_length - kRecordPrefix);
-
-  const std::uint64_t index_start = position();
-  for (std::uint16_t id : chunk_channels_) {
-    ChannelState& c = channels_[id - 1];
-    if (!c.sorted)
-      std::stable_sort(c.index.begin(), c.index.end(),
-                       [](const auto& a, const auto& b) { return a.first < b.first; });
-    ci.message_index_offsets[id] = position();
-    out_.u8(static_cast<std::uint8_t>(Op::MessageIndex));
-    out_.u64(2 + 4 + 16 * c.index.size());
-    out_.u16(id);
-    out_.u32(static_cast<std::uint32_t>(16 * c.index.size()));
-    for (const auto& [t, off] : c.index) {
-      out_.u64(t);
-      out_.u64(off);
+void McapWriter::submit(bool with_chunk) {
+  Job job;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!spare_.empty()) {
+      job = std::move(spare_.back());
+      spare_.pop_back();
     }
-    c.index.clear();
-    c.sorted = true;
   }
-  ci.message_index_length = position() - index_start;
-  chunk_channels_.clear();
-  chunk_.clear();
-  chunk_indexes_.push_back(std::move(ci));
-  stats_.chunk_count = static_cast<std::uint32_t>(chunk_indexes_.size());
+  job.prefix.clear();
+  job.records.clear();
+  job.used_indexes = 0;
+  std::swap(job.prefix, pending_);  // pending_ gets the spare's (empty) buffer
+  if (with_chunk) std::swap(job, chunk_), std::swap(job.prefix, chunk_.prefix);
+  if (chunk_.records.size() == 0 && chunk_.records.data() == nullptr)
+    chunk_.records.reserve(options_.chunk_size + 4096);
+  if (!thread_.joinable()) {
+    emit(job);
+    std::lock_guard<std::mutex> lock(mutex_);
+    spare_.push_back(std::move(job));
+    return;
+  }
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    idle_cv_.wait(lock, [this] { return queue_.size() < kQueuedJobs || error_; });
+    if (error_) std::rethrow_exception(error_);
+    queue_.push_back(std::move(job));
+  }
+  work_cv_.notify_one();
+}
+
+void McapWriter::wait_idle() {
+  if (!thread_.joinable()) return;
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_cv_.wait(lock, [this] { return (queue_.empty() && !busy_) || error_; });
+  if (error_) std::rethrow_exception(error_);
+}
+
+void McapWriter::run_background() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      work_cv_.wait(lock, [this] { return stop_ || !queue_.empty(); });
+      if (queue_.empty()) return;
+      job = std::move(queue_.front());
+      queue_.pop_front();
+      busy_ = !error_;
+    }
+    if (busy_) {
+      try {
+        emit(job);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        error_ = std::current_exception();
+      }
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      busy_ = false;
+      spare_.push_back(std::move(job));
+    }
+    idle_cv_.notify_all();
+  }
+}
+
+void McapWriter::emit(Job& j) {
+  if (!j.prefix.empty()) out_.bytes(j.prefix.data(), j.prefix.size());
+  if (!j.records.empty()) {
+    ChunkIndex ci;
+    ci.message_start_time = j.start_time;
+    ci.message_end_time = j.end_time;
+    ci.chunk_start_offset = file_pos_ + out_.size();
+    ci.compression = mcap_name(options_.compression);
+    ci.uncompressed_size = j.records.size();
+
+    const std::size_t at = out_.size();
+    out_.u8(static_cast<std::uint8_t>(Op::Chunk));
+    out_.u64(0);  // content length, patched below
+    out_.u64(j.start_time);
+    out_.u64(j.end_time);
+    out_.u64(j.records.size());
+    out_.u32(crc32(j.records.data(), j.records.size()));
+    out_.str(ci.compression);
+    const std::size_t size_at = out_.size();
+    out_.u64(0);  // compressed size, patched below
+    ci.compressed_size = compressor_.compress(j.records.data(), j.records.size(), out_);
+    out_.patch_u64(size_at, ci.compressed_size);
+    ci.chunk_length = out_.size() - at;
+    out_.patch_u64(at + 1, ci.chunk_length - kRecordPrefix);
+
+    const std::uint64_t index_start = file_pos_ + out_.size();
+    for (std::size_t k = 0; k < j.used_indexes; ++k) {
+      auto& [id, entries] = j.indexes[k];
+      const auto by_time = [](const auto& a, const auto& b) { return a.first < b.first; };
+      if (!std::is_sorted(entries.begin(), entries.end(), by_time))
+        std::stable_sort(entries.begin(), entries.end(), by_time);
+      ci.message_index_offsets[id] = file_pos_ + out_.size();
+      out_.u8(static_cast<std::uint8_t>(Op::MessageIndex));
+      out_.u64(2 + 4 + 16 * entries.size());
+      out_.u16(id);
+      out_.u32(static_cast<std::uint32_t>(16 * entries.size()));
+      for (const auto& [t, off] : entries) {
+        out_.u64(t);
+        out_.u64(off);
+      }
+    }
+    ci.message_index_length = file_pos_ + out_.size() - index_start;
+    chunk_indexes_.push_back(std::move(ci));
+  }
   flush_out(true);
 }
 
 void McapWriter::flush() {
   if (finished_) return;
   close_chunk();
-  flush_out(true);
+  if (!pending_.empty()) submit(false);
+  wait_idle();
 }
 
 void McapWriter::flush_out(bool data_section) {
@@ -205,31 +293,40 @@ void McapWriter::write_all(const std::uint8_t* p, std::size_t n) {
 const Statistics& McapWriter::statistics() const {
   stats_.channel_message_counts.clear();
   for (const auto& c : channels_) stats_.channel_message_counts[c.channel.id] = c.count;
+  stats_.chunk_count = static_cast<std::uint32_t>(chunk_indexes_.size());
   return stats_;
 }
 
 void McapWriter::finish() {
   if (finished_) return;
   finished_ = true;  // even if writing fails below: the file is done either way
-  close_chunk();
-  flush_out(true);
+  std::exception_ptr failed;
+  try {
+    close_chunk();
+    if (!pending_.empty()) submit(false);
+    wait_idle();
+  } catch (...) {
+    failed = std::current_exception();
+  }
+  if (thread_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    work_cv_.notify_all();
+    thread_.join();
+  }
+  if (failed) std::rethrow_exception(failed);
   write_data_end(out_, data_crc_.value());
   flush_out(false);
-  write_summary();
-  if (::close(fd_) != 0) {
-    fd_ = -1;
-    fail("close failed");
-  }
-  fd_ = -1;
-}
 
-void McapWriter::write_summary() {
-  const std::uint64_t summary_start = position();
+  const std::uint64_t summary_start = file_pos_;
   std::vector<SummaryOffset> groups;
-  auto group = [&](Op op, auto&& write_all_records) {
-    const std::uint64_t start = position();
-    write_all_records();
-    if (position() > start) groups.push_back({static_cast<std::uint8_t>(op), start, position() - start});
+  auto group = [&](Op op, auto&& write_records) {
+    const std::uint64_t start = file_pos_ + out_.size();
+    write_records();
+    const std::uint64_t end = file_pos_ + out_.size();
+    if (end > start) groups.push_back({static_cast<std::uint8_t>(op), start, end - start});
   };
   group(Op::Schema, [&] {
     for (const auto& s : schemas_) write_schema(out_, s);
@@ -244,7 +341,7 @@ void McapWriter::write_summary() {
   group(Op::ChunkIndex, [&] {
     for (const auto& c : chunk_indexes_) write_chunk_index(out_, c);
   });
-  const std::uint64_t offsets_start = position();
+  const std::uint64_t offsets_start = file_pos_ + out_.size();
   for (const auto& g : groups) write_summary_offset(out_, g);
 
   Footer f;
@@ -257,6 +354,11 @@ void McapWriter::write_summary() {
   out_.patch_u32(crc_len, crc32(out_.data(), crc_len));
   out_.bytes(kMagic, kMagicSize);
   flush_out(false);
+  if (::close(fd_) != 0) {
+    fd_ = -1;
+    fail("close failed");
+  }
+  fd_ = -1;
 }
 
 }  // namespace cohort::record

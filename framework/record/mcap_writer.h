@@ -6,13 +6,20 @@
 // (Schemas, Channels, Statistics, Metadata Indexes, Chunk Indexes), one Summary Offset per group,
 // the Footer with the summary CRC, and the magic again.
 //
-// Not thread-safe: one thread writes (the Recorder gives it a thread of its own).
+// Calls are not thread-safe: one thread writes. With `background_compression` a second thread
+// compresses and writes full chunks while the caller fills the next one (compression is most of
+// the cost of recording).
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
+#include <exception>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "framework/core/msg_type.h"
@@ -34,10 +41,11 @@ const char* cohort_version();
 
 struct WriterOptions {
   Compression compression = Compression::Zstd;
-  int zstd_level = 3;                 ///< 1 (fastest) .. 19 (smallest)
-  std::size_t chunk_size = 1u << 20;  ///< a chunk is written once its records reach this [bytes]
-  std::string profile;                ///< MCAP profile; "" is none
-  std::string library;                ///< Header library; "" means "cohort <version>"
+  int zstd_level = 3;                   ///< 1 (fastest) .. 19 (smallest)
+  std::size_t chunk_size = 1u << 20;    ///< a chunk is written once its records reach this [bytes]
+  bool background_compression = false;  ///< compress and write chunks on a thread of the writer's own
+  std::string profile;                  ///< MCAP profile; "" is none
+  std::string library;                  ///< Header library; "" means "cohort <version>"
 };
 
 class McapWriter {
@@ -62,63 +70,87 @@ class McapWriter {
 
   /// Appends a message of n bytes on channel (its sequence number counts from 0 per channel).
   /// log_time and publish_time are [ns]. Throws std::invalid_argument for an unknown channel and
-  /// RecordError when the disk write of a full chunk fails.
+  /// RecordError when writing a full chunk fails.
   void write(std::uint16_t channel, std::uint64_t log_time, std::uint64_t publish_time, const void* data,
              std::size_t n);
   /// Adds a Metadata record (indexed in the summary).
   void add_metadata(const Metadata& m);
 
-  /// Writes the open chunk and everything pending to the file now: a crash after this loses
-  /// nothing written before it.
+  /// Writes the open chunk and everything pending to the file now (waiting for the background
+  /// thread): a crash after this loses nothing written before it.
   void flush();
   /// Closes the file: last chunk, Data End, summary, footer. Idempotent. Throws RecordError.
   void finish();
   bool finished() const { return finished_; }
 
   const std::string& path() const { return path_; }
-  /// Statistics of everything written so far (as the summary will hold them).
+  /// Statistics of everything written so far (as the summary will hold them); chunk_count is
+  /// exact after flush() when compressing in the background.
   const Statistics& statistics() const;
-  /// Chunk indexes of the chunks written so far, in file order.
+  /// Chunk indexes of the chunks in the file, in file order. With background compression call
+  /// this only after flush() or finish().
   const std::vector<ChunkIndex>& chunk_indexes() const { return chunk_indexes_; }
-  /// Bytes the file holds once everything pending is written (the next record's offset).
-  std::uint64_t position() const { return file_pos_ + out_.size(); }
+  /// The file offset the next record goes to. With background compression: only after flush().
+  std::uint64_t position() const { return file_pos_ + out_.size() + pending_.size(); }
   /// Uncompressed bytes in the chunk being built.
-  std::size_t open_chunk_bytes() const { return chunk_.size(); }
+  std::size_t open_chunk_bytes() const { return chunk_.records.size(); }
 
  private:
   struct ChannelState {
     Channel channel;
     std::uint32_t next_sequence = 0;
-    std::uint64_t count = 0;                                     // messages written
-    std::vector<std::pair<std::uint64_t, std::uint64_t>> index;  // (log_time, offset) in open chunk
-    bool sorted = true;                                          // index in log_time order
+    std::uint64_t count = 0;  // messages written
+    std::size_t slot = 0;     // index into chunk_.indexes while the channel is in the open chunk, +1
   };
+  // A unit of output, written in order: the records that go before a chunk, then the chunk.
+  struct Job {
+    ByteBuffer prefix;   // records outside chunks (schemas, channels, metadata)
+    ByteBuffer records;  // the chunk's uncompressed records; empty: no chunk
+    std::uint64_t start_time = 0, end_time = 0;
+    // Message Index entries (log_time, offset in records) per channel, in first-message order.
+    std::vector<std::pair<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>>> indexes;
+    std::size_t used_indexes = 0;  // entries of `indexes` in use (the rest are kept for reuse)
+  };
+
   void close_chunk();
-  void write_summary();
+  void submit(bool with_chunk);
+  void wait_idle();
+  void emit(Job& job);  // writes a job: on the background thread, or the caller's when there is none
+  void run_background();
   void flush_out(bool data_section);
   void write_all(const std::uint8_t* p, std::size_t n);
   [[noreturn]] void fail(const std::string& what) const;
 
   std::string path_;
   WriterOptions options_;
-  int fd_ = -1;
   bool finished_ = false;
-  std::uint64_t file_pos_ = 0;  // bytes already handed to the OS
-  ByteBuffer out_;              // records waiting to be written, in file order
-  Crc32 data_crc_;              // over every data-section byte written so far
 
+  // Caller's side.
   std::vector<Schema> schemas_;                        // id = index + 1
   std::map<std::string, std::uint16_t> type_schemas_;  // message type name -> schema id
   std::vector<ChannelState> channels_;                 // id = index + 1
   std::vector<MetadataIndex> metadata_indexes_;
-  std::vector<ChunkIndex> chunk_indexes_;
-  mutable Statistics stats_;  // channel_message_counts filled in by statistics()
+  mutable Statistics stats_;  // channel_message_counts and chunk_count filled in by statistics()
+  ByteBuffer pending_;        // records outside chunks not yet handed on
+  Job chunk_;                 // the chunk being built
 
+  // Output side: owned by the background thread while jobs are in flight, else by the caller.
+  int fd_ = -1;
+  std::uint64_t file_pos_ = 0;  // bytes already handed to the OS
+  ByteBuffer out_;              // bytes about to be written
+  Crc32 data_crc_;              // over every data-section byte written so far
+  std::vector<ChunkIndex> chunk_indexes_;
   Compressor compressor_;
-  ByteBuffer chunk_;  // uncompressed records of the open chunk
-  std::uint64_t chunk_start_time_ = 0;
-  std::uint64_t chunk_end_time_ = 0;
-  std::vector<std::uint16_t> chunk_channels_;  // channels with messages in the open chunk
+
+  // Background compression.
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable work_cv_, idle_cv_;
+  std::deque<Job> queue_;   // jobs to write, in order
+  std::vector<Job> spare_;  // written jobs, kept so their buffers are reused
+  bool busy_ = false;       // the thread is writing a job
+  bool stop_ = false;
+  std::exception_ptr error_;  // the first failure of the background thread
 };
 
 }  // namespace cohort::record

@@ -23,6 +23,32 @@ TEST(Crc32, MatchesTheStandardCheckValue) {
   EXPECT_EQ(crc32(text.data(), text.size()), 0x414FA339u);
 }
 
+TEST(Crc32, TheFastPathAgreesWithTheBitwiseDefinitionAtEveryLengthAndAlignment) {
+  // The definition: one bit at a time, reflected polynomial 0xEDB88320.
+  auto bitwise = [](const std::uint8_t* p, std::size_t n) {
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (std::size_t i = 0; i < n; ++i) {
+      c ^= p[i];
+      for (int k = 0; k < 8; ++k) c = (c & 1u) ? (c >> 1) ^ 0xEDB88320u : c >> 1;
+    }
+    return c ^ 0xFFFFFFFFu;
+  };
+  std::vector<std::uint8_t> buf(5000);
+  std::uint32_t x = 12345;
+  for (auto& b : buf) b = static_cast<std::uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
+  for (std::size_t off = 0; off < 16; off += 5)
+    for (std::size_t n = 0; n < 1200; n += (n < 300 ? 1 : 37)) {
+      const std::uint32_t want = bitwise(buf.data() + off, n);
+      ASSERT_EQ(crc32(buf.data() + off, n), want) << "offset " << off << " length " << n;
+      ASSERT_EQ(crc32_tables(buf.data() + off, n), want) << "offset " << off << " length " << n;
+    }
+  // Running over pieces of every size gives the CRC of the whole.
+  Crc32 c;
+  for (std::size_t at = 0, step = 1; at < buf.size(); at += step, step = step * 3 % 701 + 1)
+    c.update(buf.data() + at, std::min(step, buf.size() - at));
+  EXPECT_EQ(c.value(), bitwise(buf.data(), buf.size()));
+}
+
 class RoundTrip : public ::testing::TestWithParam<Compression> {};
 
 TEST_P(RoundTrip, EveryMessageSchemaChannelAndMetadataComesBack) {
@@ -117,6 +143,42 @@ INSTANTIATE_TEST_SUITE_P(AllCompressions, RoundTrip,
                                               : info.param == Compression::Lz4 ? "lz4"
                                                                                : "zstd");
                          });
+
+TEST(Writer, BackgroundCompressionWritesTheSameBytes) {
+  // The same messages with and without the compression thread give identical files: the thread
+  // changes when chunks are written, never what or in which order.
+  ScratchDir dir;
+  auto write = [&](const std::string& name, bool background) {
+    WriterOptions o;
+    o.compression = Compression::Lz4;
+    o.chunk_size = 1500;
+    o.background_compression = background;
+    McapWriter w(dir.file(name), o);
+    const auto a = w.add_channel("/robot1/state", msg_type<msgs::RobotState>());
+    w.add_metadata(run_metadata("g.yaml", "x", 1));
+    std::vector<std::uint8_t> bytes;
+    for (int i = 0; i < 700; ++i) {
+      if (i == 350) w.add_channel("/late", msg_type<msgs::TeamStates>());
+      if (i == 400) w.add_metadata({"mid", {{"i", "400"}}});
+      if (i == 500) w.flush();
+      bytes.clear();
+      encode_cdr(robot_state(i), bytes);
+      w.write(i >= 350 && i % 2 ? 2 : a, 1000u * i, 1000u * i, bytes.data(), bytes.size());
+    }
+    w.finish();
+    EXPECT_EQ(w.statistics().message_count, 700u);
+    return read_bytes(dir.file(name));
+  };
+  const auto inline_bytes = write("inline.mcap", false);
+  const auto background_bytes = write("background.mcap", true);
+  EXPECT_EQ(inline_bytes, background_bytes);
+  McapReader r;
+  ASSERT_TRUE(r.open(dir.file("background.mcap"))) << r.error();
+  EXPECT_TRUE(r.issues().empty()) << r.issues_text();
+  EXPECT_EQ(read_all(r).size(), 700u);
+  ASSERT_NE(r.find_metadata("mid"), nullptr);
+  EXPECT_TRUE(r.verify().empty()) << r.issues_text();
+}
 
 TEST(Reader, SeeksByTimeAndFiltersByChannel) {
   ScratchDir dir;

@@ -1,0 +1,151 @@
+// Recording throughput: the background Recorder (lz4 chunks, to a file) against writing the
+// same message bytes with plain write() calls, in the same run. Budget: >= 2 M messages/s.
+#include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+#include "framework/core/msg_type.h"
+#include "framework/record/mcap_writer.h"
+#include "framework/record/recorder.h"
+
+namespace {
+
+/// A 100-byte message (in CDR: 4-byte header, id, padding, 11 doubles).
+struct Sample {
+  std::int32_t id = 0;
+  std::array<double, 11> values{};
+  COHORT_MESSAGE("cohort::bench::Sample", id, values)
+};
+
+constexpr int kMessages = 1'000'000;  // per benchmark iteration
+constexpr int kPool = 1024;           // distinct messages, cycled (realistic for lz4)
+
+const std::vector<Sample>& pool() {
+  static const std::vector<Sample> p = [] {
+    std::vector<Sample> v(kPool);
+    for (int i = 0; i < kPool; ++i) {
+      v[i].id = i % 7;
+      for (int k = 0; k < 11; ++k) v[i].values[k] = 0.001 * i * (k + 1) - 0.5 * k;
+    }
+    return v;
+  }();
+  return p;
+}
+
+std::string bench_path(const char* name) {
+  return (std::filesystem::temp_directory_path() / (std::string("cohort_record_bench_") + name)).string();
+}
+
+void BM_RecorderThroughput(benchmark::State& state) {
+  using namespace cohort::record;
+  const auto& msgs = pool();
+  const std::string path = bench_path("recorder.mcap");
+  std::uint64_t bytes = 0, dropped = 0, retries = 0;
+  for (auto _ : state) {
+    RecorderOptions o;
+    o.writer.compression = Compression::Lz4;
+    o.encode_in = state.range(0) == 0 ? EncodeIn::Writer : EncodeIn::Caller;
+    Recorder rec(path, o);
+    const auto a = rec.add_channel("/robot1/state", cohort::msg_type<Sample>());
+    const auto b = rec.add_channel("/robot2/state", cohort::msg_type<Sample>());
+    for (int i = 0; i < kMessages; ++i) {
+      // Count every message: retry the few the queue cannot take yet, so nothing is dropped.
+      while (!rec.try_push(i & 1 ? b : a, 1000ll * i, &msgs[i % kPool])) {
+        ++retries;
+        std::this_thread::yield();
+      }
+    }
+    const RecordSummary s = rec.finish();
+    bytes = s.bytes;
+    dropped += s.dropped;
+  }
+  state.SetItemsProcessed(state.iterations() * kMessages);
+  state.counters["file_MB"] = static_cast<double>(bytes) / 1e6;
+  state.counters["dropped"] = static_cast<double>(dropped);
+  state.counters["full_queue_retries"] = static_cast<double>(retries);
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_RecorderThroughput)
+    ->ArgName("encode_in_caller")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
+
+void BM_McapWriter(benchmark::State& state) {
+  // The writer alone on the calling thread: encoding, chunking, lz4 and write().
+  using namespace cohort::record;
+  const auto& msgs = pool();
+  const std::string path = bench_path("writer.mcap");
+  std::vector<std::uint8_t> cdr;
+  for (auto _ : state) {
+    WriterOptions o;
+    o.compression = Compression::Lz4;
+    McapWriter w(path, o);
+    const auto a = w.add_channel("/robot1/state", cohort::msg_type<Sample>());
+    for (int i = 0; i < kMessages; ++i) {
+      cdr.clear();
+      cohort::encode_cdr(msgs[i % kPool], cdr);
+      w.write(a, 1000ull * i, 1000ull * i, cdr.data(), cdr.size());
+    }
+    w.finish();
+  }
+  state.SetItemsProcessed(state.iterations() * kMessages);
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_McapWriter)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+void BM_PlainWrite(benchmark::State& state) {
+  // The same message bytes (already encoded) copied into a 1 MiB buffer and written with
+  // write(): the floor any recorder is measured against.
+  const auto& msgs = pool();
+  std::vector<std::vector<std::uint8_t>> encoded(kPool);
+  for (int i = 0; i < kPool; ++i) cohort::encode_cdr(msgs[i], encoded[i]);
+  const std::string path = bench_path("plain.bin");
+  std::vector<std::uint8_t> buf(1u << 20);
+  std::uint64_t bytes = 0;
+  for (auto _ : state) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) {
+      state.SkipWithError("cannot create the output file");
+      return;
+    }
+    std::size_t used = 0;
+    bytes = 0;
+    auto flush = [&] {
+      for (std::size_t off = 0; off < used;) {
+        const ssize_t w = ::write(fd, buf.data() + off, used - off);
+        if (w <= 0) return false;
+        off += static_cast<std::size_t>(w);
+      }
+      bytes += used;
+      used = 0;
+      return true;
+    };
+    bool ok = true;
+    for (int i = 0; i < kMessages && ok; ++i) {
+      const auto& m = encoded[i % kPool];
+      if (used + m.size() > buf.size()) ok = flush();
+      std::memcpy(buf.data() + used, m.data(), m.size());
+      used += m.size();
+    }
+    ok = ok && flush();
+    ::close(fd);
+    if (!ok) state.SkipWithError("write failed");
+  }
+  state.SetItemsProcessed(state.iterations() * kMessages);
+  state.counters["file_MB"] = static_cast<double>(bytes) / 1e6;
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_PlainWrite)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
