@@ -1,0 +1,1 @@
+cohort_test(formation_metrics_test SOURCES formation_metrics_test.cpp DEPS cohort_metrics)
