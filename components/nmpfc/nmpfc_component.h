@@ -1,0 +1,49 @@
+// The `nmpfc` component: one robot's NMPFC around the algorithm library (controller.h).
+//
+// Inputs: team (own state found by `id`), target, mode, obstacles. Outputs: cmd (body-frame
+// velocity with id), plan (trajectory, cost terms, iterations, warnings). In Follow mode the
+// leader (mode.leader_id == id) publishes no cmd: its path follower drives it. A bad or missing
+// input gives a braking command within the limits and a counted warning, never NaN.
+#pragma once
+
+#include "components/msgs/mode.h"
+#include "components/msgs/nmpfc.h"
+#include "components/msgs/robot.h"
+#include "components/msgs/target.h"
+#include "components/msgs/world.h"
+#include "components/nmpfc/controller.h"
+#include "framework/core/component.h"
+#include "framework/core/context.h"
+
+namespace cohort::nmpfc {
+
+/// What the component remembers between steps.
+struct Memory {
+  Controls u = Controls::Zero();  ///< the last solution (the next warm start, shifted)
+  bool has_solution = false;      ///< u is valid
+  bool sent_last = false;         ///< a cmd was published at the previous step
+  BodyCmd last;                   ///< that cmd
+};
+
+class NmpfcComponent : public Component {
+ public:
+  explicit NmpfcComponent(Builder& b);
+  void step(Context& ctx) const override;
+
+ private:
+  /// Brakes (within the limits), counts `what`, publishes cmd and a Stopped plan.
+  void stop(Context& ctx, Memory& mem, const BodyCmd& previous, std::uint32_t bits, const char* what) const;
+
+  InputPort<msgs::TeamStates> team_;
+  InputPort<msgs::TargetEstimate> target_;
+  InputPort<msgs::Mode> mode_;
+  InputPort<msgs::Obstacles> obstacles_;
+  OutputPort<msgs::BodyVelocity> cmd_;
+  OutputPort<msgs::NmpfcPlan> plan_;
+  StateHandle<Memory> memory_;
+  std::int32_t id_ = 0;
+  double p_val_ = 0, p_val_follow_ = 1;
+  Config config_;
+};
+
+}  // namespace cohort::nmpfc
