@@ -26,7 +26,8 @@ class Producer : public Component {
 /// Reads the pose and keeps a running sum in its state.
 class Consumer : public Component {
  public:
-  explicit Consumer(Builder& b) : in_(b.input<msgs::Pose2>("in", "pose")), sum_(b.state<double>("sum", 0.0)) {}
+  explicit Consumer(Builder& b)
+      : in_(b.input<msgs::Pose2>("in", "pose")), sum_(b.state<double>("sum", 0.0)) {}
   void step(Context& ctx) const override {
     if (const msgs::Pose2* p = ctx.get(in_)) ctx.state(sum_) += p->x;
   }
@@ -91,8 +92,9 @@ static void BM_ExecutorHop(benchmark::State& state) {
   Executor ex(chain(pairs), reg);
   for (auto _ : state) ex.tick();
   state.SetItemsProcessed(state.iterations() * pairs);
-  state.counters["ns_per_hop"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * pairs, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_hop"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * pairs,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ExecutorHop)->Arg(1)->Arg(10)->Arg(100);
 

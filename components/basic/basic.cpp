@@ -18,7 +18,9 @@ std::uint64_t next(std::uint64_t& s) {
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
 }
-double uniform(std::uint64_t& s) { return static_cast<double>(next(s) >> 11) * 0x1.0p-53; }
+double uniform(std::uint64_t& s) {
+  return static_cast<double>(next(s) >> 11) * 0x1.0p-53;
+}
 }  // namespace
 
 Constant::Constant(Builder& b)
@@ -44,7 +46,8 @@ void Gain::step(Context& ctx) const {
 }
 
 Sum::Sum(Builder& b)
-    : in_(b.input<msgs::Scalar>("in", "signals to add", Need::Many)), out_(b.output<msgs::Scalar>("out", "their sum")) {
+    : in_(b.input<msgs::Scalar>("in", "signals to add", Need::Many)),
+      out_(b.output<msgs::Scalar>("out", "their sum")) {
   b.doc("Adds every connected input");
 }
 void Sum::step(Context& ctx) const {

@@ -31,14 +31,14 @@ struct Observation {
 
 /// A robot's estimate of the target, fused from the team's observations.
 struct TargetEstimate {
-  std::int32_t robot_id = 0;    ///< robot that made the estimate
-  bool visible = false;         ///< some robot saw the target recently
-  Vec2 position;                ///< [m]
-  Vec2 velocity;                ///< [m/s]
-  Cov2 covariance;              ///< position covariance [m^2]
-  double time_since_seen = 0;   ///< since the last accepted observation [s]
-  std::int32_t observers = 0;   ///< observations fused at the last update
-  double stamp = 0;             ///< [s]
+  std::int32_t robot_id = 0;   ///< robot that made the estimate
+  bool visible = false;        ///< some robot saw the target recently
+  Vec2 position;               ///< [m]
+  Vec2 velocity;               ///< [m/s]
+  Cov2 covariance;             ///< position covariance [m^2]
+  double time_since_seen = 0;  ///< since the last accepted observation [s]
+  std::int32_t observers = 0;  ///< observations fused at the last update
+  double stamp = 0;            ///< [s]
   COHORT_MESSAGE("cohort::msgs::TargetEstimate", robot_id, visible, position, velocity, covariance,
                  time_since_seen, observers, stamp)
 };

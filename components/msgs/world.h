@@ -25,7 +25,7 @@ struct Obstacles {
 
 /// A contact that began between two bodies.
 struct Collision {
-  std::int32_t a = 0;   ///< robot id, or 0 for the ball, negative for obstacle -(index+1)
+  std::int32_t a = 0;  ///< robot id, or 0 for the ball, negative for obstacle -(index+1)
   std::int32_t b = 0;
   double time = 0;      ///< when contact began [s]
   double distance = 0;  ///< centre distance at contact [m]
@@ -34,8 +34,8 @@ struct Collision {
 
 /// Collisions so far.
 struct CollisionLog {
-  std::uint32_t total = 0;            ///< all contacts begun since the start
-  Bounded<Collision, 16> recent;      ///< the most recent ones
+  std::uint32_t total = 0;        ///< all contacts begun since the start
+  Bounded<Collision, 16> recent;  ///< the most recent ones
   COHORT_MESSAGE("cohort::msgs::CollisionLog", total, recent)
 };
 

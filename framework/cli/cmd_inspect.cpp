@@ -19,22 +19,26 @@ const char* need_text(Need n) {
   return "?";
 }
 
-std::string pad(const std::string& s, std::size_t w) { return s.size() >= w ? s + " " : s + std::string(w - s.size(), ' '); }
+std::string pad(const std::string& s, std::size_t w) {
+  return s.size() >= w ? s + " " : s + std::string(w - s.size(), ' ');
+}
 
 void print_schema(const ComponentSchema& s) {
   std::cout << s.type << ": " << s.doc << "\n";
   char rate[64];
-  if (s.rate_hz > 0) std::snprintf(rate, sizeof rate, "%g Hz", s.rate_hz);
-  else std::snprintf(rate, sizeof rate, "every clock step");
-  std::cout << "  default rate " << rate << "; " << (s.feedthrough ? "direct feedthrough" : "no direct feedthrough")
-            << "\n";
+  if (s.rate_hz > 0)
+    std::snprintf(rate, sizeof rate, "%g Hz", s.rate_hz);
+  else
+    std::snprintf(rate, sizeof rate, "every clock step");
+  std::cout << "  default rate " << rate << "; "
+            << (s.feedthrough ? "direct feedthrough" : "no direct feedthrough") << "\n";
   auto ports = [](const char* title, const std::vector<PortSpec>& ps, bool in) {
     std::cout << "  " << title << ":" << (ps.empty() ? " (none)" : "") << "\n";
     std::size_t w = 0, tw = 0;
     for (const auto& p : ps) w = std::max(w, p.name.size()), tw = std::max(tw, p.type->name.size());
     for (const auto& p : ps)
-      std::cout << "    " << pad(p.name, w + 1) << pad(p.type->name, tw + 1) << (in ? pad(need_text(p.need), 9) : "")
-                << p.doc << "\n";
+      std::cout << "    " << pad(p.name, w + 1) << pad(p.type->name, tw + 1)
+                << (in ? pad(need_text(p.need), 9) : "") << p.doc << "\n";
   };
   ports("inputs", s.inputs, true);
   ports("outputs", s.outputs, false);
@@ -71,7 +75,8 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("check", "Validate graph files without running them");
   cmd->add_option("graphs", a->graphs, "graph files")->required();
-  cmd->add_option("--set", a->sets, "override a parameter: component.param=value; repeatable")->allow_extra_args(false);
+  cmd->add_option("--set", a->sets, "override a parameter: component.param=value; repeatable")
+      ->allow_extra_args(false);
   cmd->callback([a, &reg, &exit_code] {
     int bad = 0;
     for (const auto& g : a->graphs) {
@@ -83,7 +88,8 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
         continue;
       }
       std::cout << g << ": ok (" << spec->components.size() << " components, " << spec->connections.size()
-                << " connections, " << spec->files.size() << (spec->files.size() == 1 ? " file" : " files") << ")\n";
+                << " connections, " << spec->files.size() << (spec->files.size() == 1 ? " file" : " files")
+                << ")\n";
     }
     exit_code = bad ? kBadInput : kOk;
   });
@@ -92,7 +98,8 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
 void add_components_command(CLI::App& app, const Registry& reg, int& exit_code) {
   auto type = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("components", "List component types, or describe one");
-  cmd->add_option("type", *type, "a component type: its ports, parameters (units, defaults, ranges) and rate");
+  cmd->add_option("type", *type,
+                  "a component type: its ports, parameters (units, defaults, ranges) and rate");
   cmd->callback([type, &reg, &exit_code] {
     if (type->empty()) {
       std::size_t w = 0;
@@ -120,7 +127,8 @@ void add_graph_command(CLI::App& app, const Registry& reg, int& exit_code) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("graph", "Print the wired graph of a graph file");
   cmd->add_option("graph", a->graph, "graph file")->required();
-  cmd->add_option("--set", a->sets, "override a parameter: component.param=value; repeatable")->allow_extra_args(false);
+  cmd->add_option("--set", a->sets, "override a parameter: component.param=value; repeatable")
+      ->allow_extra_args(false);
   cmd->add_flag("--dot", a->dot, "Graphviz output (the default and, for now, the only format)");
   cmd->callback([a, &reg, &exit_code] {
     LoadOptions o;
@@ -136,8 +144,9 @@ void add_graph_command(CLI::App& app, const Registry& reg, int& exit_code) {
       const ComponentSchema& s = reg.schema(c.type);
       char rate[32];
       std::snprintf(rate, sizeof rate, "%g Hz", c.rate_hz);
-      std::cout << "  \"" << dot_escape(c.name) << "\" [label=\"" << dot_escape(c.name) << "\\n" << dot_escape(c.type)
-                << " @ " << rate << "\"" << (s.feedthrough ? "" : ", style=bold, shape=box3d") << "];\n";
+      std::cout << "  \"" << dot_escape(c.name) << "\" [label=\"" << dot_escape(c.name) << "\\n"
+                << dot_escape(c.type) << " @ " << rate << "\""
+                << (s.feedthrough ? "" : ", style=bold, shape=box3d") << "];\n";
     }
     for (const auto& e : spec->connections)
       std::cout << "  \"" << dot_escape(e.from_component) << "\" -> \"" << dot_escape(e.to_component)

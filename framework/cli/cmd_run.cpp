@@ -17,7 +17,9 @@ namespace cohort {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
+extern "C" void on_signal(int) {
+  g_stop.store(true);
+}
 
 struct RunArgs {
   std::string graph;
@@ -93,9 +95,10 @@ int run(const RunArgs& a, const Registry& reg) {
     return kFailure;
   }
   if (!a.quiet) {
-    std::fprintf(stderr, "%s: %.3f s %s in %.3f s wall (x%.1f real time), %llu ticks%s\n", a.graph.c_str(), r.sim_s,
-                 simulated ? "simulated" : "on the wall clock", r.wall_s, r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0,
-                 static_cast<unsigned long long>(r.ticks), r.stopped ? " (stopped)" : "");
+    std::fprintf(stderr, "%s: %.3f s %s in %.3f s wall (x%.1f real time), %llu ticks%s\n", a.graph.c_str(),
+                 r.sim_s, simulated ? "simulated" : "on the wall clock", r.wall_s,
+                 r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, static_cast<unsigned long long>(r.ticks),
+                 r.stopped ? " (stopped)" : "");
     if (r.late_ticks)
       std::fprintf(stderr, "warning: %llu ticks were skipped because steps overran the wall clock\n",
                    static_cast<unsigned long long>(r.late_ticks));
@@ -111,8 +114,9 @@ int run(const RunArgs& a, const Registry& reg) {
     for (std::size_t i = 0; i < ex.size(); ++i) total += ex.stats(i).step_seconds;
     for (std::size_t i = 0; i < ex.size(); ++i) {
       const auto& st = ex.stats(i);
-      std::fprintf(stderr, "%-28s %-16s %10llu %9.2f us %9.1f%%\n", ex.name(i).c_str(), ex.schema(i).type.c_str(),
-                   static_cast<unsigned long long>(st.steps), st.steps ? st.step_seconds / st.steps * 1e6 : 0.0,
+      std::fprintf(stderr, "%-28s %-16s %10llu %9.2f us %9.1f%%\n", ex.name(i).c_str(),
+                   ex.schema(i).type.c_str(), static_cast<unsigned long long>(st.steps),
+                   st.steps ? st.step_seconds / st.steps * 1e6 : 0.0,
                    total > 0 ? 100 * st.step_seconds / total : 0.0);
     }
   }
@@ -125,7 +129,8 @@ void add_run_command(CLI::App& app, const Registry& reg, int& exit_code) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run a graph file");
   cmd->add_option("graph", a->graph, "graph file (YAML)")->required();
-  cmd->add_option("--set", a->sets, "override a parameter: component.param=value (or clock.key=value); repeatable")
+  cmd->add_option("--set", a->sets,
+                  "override a parameter: component.param=value (or clock.key=value); repeatable")
       ->allow_extra_args(false);
   cmd->add_option("--duration", a->duration, "simulated seconds to run (replaces clock.duration)")
       ->check(CLI::PositiveNumber);

@@ -4,7 +4,8 @@
 
 namespace cohort {
 
-std::optional<GraphSpec> load_or_report(const std::string& path, const Registry& reg, const LoadOptions& opts) {
+std::optional<GraphSpec> load_or_report(const std::string& path, const Registry& reg,
+                                        const LoadOptions& opts) {
   Diagnostics diag;
   auto spec = load_graph(path, reg, opts, diag);
   if (!diag.ok()) {

@@ -12,6 +12,7 @@
 namespace cohort {
 
 /// Loads a graph; on errors prints them all to stderr (file:line:column: error: ...) and returns nullopt.
-std::optional<GraphSpec> load_or_report(const std::string& path, const Registry& reg, const LoadOptions& opts);
+std::optional<GraphSpec> load_or_report(const std::string& path, const Registry& reg,
+                                        const LoadOptions& opts);
 
 }  // namespace cohort

@@ -18,8 +18,12 @@ double nearest_to_zero(double lo, double hi) {
 }
 }  // namespace
 
-const PortSpec* ComponentSchema::input(const std::string& n) const { return find_port(inputs, n); }
-const PortSpec* ComponentSchema::output(const std::string& n) const { return find_port(outputs, n); }
+const PortSpec* ComponentSchema::input(const std::string& n) const {
+  return find_port(inputs, n);
+}
+const PortSpec* ComponentSchema::output(const std::string& n) const {
+  return find_port(outputs, n);
+}
 const ParamSpec* ComponentSchema::param(const std::string& n) const {
   for (const auto& p : params)
     if (p.name == n) return &p;
@@ -57,7 +61,8 @@ std::int64_t Builder::integer(const std::string& name, std::optional<std::int64_
   schema_.params.push_back(s);
   if (const ParamValue* v = find(name))
     if (auto i = std::get_if<std::int64_t>(v)) return *i;
-  return def ? *def : static_cast<std::int64_t>(nearest_to_zero(static_cast<double>(min), static_cast<double>(max)));
+  return def ? *def
+             : static_cast<std::int64_t>(nearest_to_zero(static_cast<double>(min), static_cast<double>(max)));
 }
 
 bool Builder::flag(const std::string& name, bool def, const std::string& doc) {
@@ -69,8 +74,8 @@ bool Builder::flag(const std::string& name, bool def, const std::string& doc) {
   return def;
 }
 
-std::string Builder::text(const std::string& name, std::optional<std::string> def, std::vector<std::string> choices,
-                          const std::string& doc) {
+std::string Builder::text(const std::string& name, std::optional<std::string> def,
+                          std::vector<std::string> choices, const std::string& doc) {
   ParamSpec s;
   s.name = name, s.kind = ParamKind::String, s.doc = doc, s.choices = std::move(choices);
   if (def) s.def = *def;

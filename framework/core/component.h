@@ -89,8 +89,8 @@ struct ComponentSchema {
   std::vector<PortSpec> outputs;
   std::vector<ParamSpec> params;
   std::vector<StateSpec> states;
-  double rate_hz = 0;            ///< default step rate [Hz]
-  bool feedthrough = true;       ///< outputs depend on the same step's inputs
+  double rate_hz = 0;       ///< default step rate [Hz]
+  bool feedthrough = true;  ///< outputs depend on the same step's inputs
 
   const PortSpec* input(const std::string& n) const;
   const PortSpec* output(const std::string& n) const;
@@ -146,7 +146,9 @@ class Builder {
   void rate(double hz) { schema_.rate_hz = hz; }
   void feedthrough(bool f) { schema_.feedthrough = f; }
   /// Reports a problem with a parameter's value that only the component can see.
-  void problem(const std::string& param, const std::string& message) { problems_.push_back({param, message}); }
+  void problem(const std::string& param, const std::string& message) {
+    problems_.push_back({param, message});
+  }
 
   const ComponentSchema& schema() const { return schema_; }
   ComponentSchema take_schema() { return std::move(schema_); }

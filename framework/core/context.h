@@ -29,7 +29,7 @@ struct Sample {
 struct WarningCount {
   const char* what = nullptr;  ///< a string literal naming the condition
   std::uint64_t count = 0;
-  std::int64_t first_ns = 0;   ///< when it first happened [ns]
+  std::int64_t first_ns = 0;  ///< when it first happened [ns]
 };
 
 class Context {

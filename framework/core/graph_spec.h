@@ -26,17 +26,17 @@ enum class ClockMode {
 
 struct ClockSpec {
   ClockMode mode = ClockMode::Simulated;
-  std::int64_t step_ns = 1000000;   ///< tick [ns]
-  double duration_s = 10.0;         ///< run length [s]; 0 means until stopped
-  std::uint64_t seed = 1;           ///< graph seed; each instance derives its own
+  std::int64_t step_ns = 1000000;  ///< tick [ns]
+  double duration_s = 10.0;        ///< run length [s]; 0 means until stopped
+  std::uint64_t seed = 1;          ///< graph seed; each instance derives its own
 };
 
 struct ComponentSpec {
   std::string name;
   std::string type;
-  double rate_hz = 0;        ///< step rate [Hz] (resolved: the graph's or the component's default)
-  std::string process;       ///< process tag for split runs, "" = the main process
-  ParamValues params;        ///< as set in the graph (defaults are not filled in)
+  double rate_hz = 0;   ///< step rate [Hz] (resolved: the graph's or the component's default)
+  std::string process;  ///< process tag for split runs, "" = the main process
+  ParamValues params;   ///< as set in the graph (defaults are not filled in)
   SourceLoc loc;
 };
 
@@ -47,10 +47,10 @@ struct ConnectionSpec {
 };
 
 struct GraphSpec {
-  std::string file;                     ///< the top-level graph file
-  std::vector<std::string> files;       ///< every file read, top-level first
-  std::string source_text;              ///< text of the top-level file, for recording metadata
-  std::vector<std::string> overrides;   ///< --set lines applied, in order
+  std::string file;                    ///< the top-level graph file
+  std::vector<std::string> files;      ///< every file read, top-level first
+  std::string source_text;             ///< text of the top-level file, for recording metadata
+  std::vector<std::string> overrides;  ///< --set lines applied, in order
   ClockSpec clock;
   std::vector<ComponentSpec> components;
   std::vector<ConnectionSpec> connections;

@@ -90,8 +90,9 @@ struct NoopVisitor {
 template <class T, class = void>
 struct has_fields : std::false_type {};
 template <class T>
-struct has_fields<T, std::void_t<decltype(std::declval<const T&>().visit(NoopVisitor{})),
-                                 decltype(T::kTypeName)>> : std::true_type {};
+struct has_fields<
+    T, std::void_t<decltype(std::declval<const T&>().visit(NoopVisitor{})), decltype(T::kTypeName)>>
+    : std::true_type {};
 }  // namespace detail
 
 /// True for a struct declared with COHORT_MESSAGE / COHORT_FIELDS.
@@ -126,26 +127,25 @@ inline constexpr bool is_message_v = detail::has_fields<T>::value;
 #define COHORT_FE_22(m, x, ...) m(x) COHORT_FE_21(m, __VA_ARGS__)
 #define COHORT_FE_23(m, x, ...) m(x) COHORT_FE_22(m, __VA_ARGS__)
 #define COHORT_FE_24(m, x, ...) m(x) COHORT_FE_23(m, __VA_ARGS__)
-#define COHORT_FE_PICK(_1, _2, _3, _4, _5, _6, _7, _8, _9, _10, _11, _12, _13, _14, _15, _16, _17, \
-                       _18, _19, _20, _21, _22, _23, _24, NAME, ...)                              \
+#define COHORT_FE_PICK(_1, _2, _3, _4, _5, _6, _7, _8, _9, _10, _11, _12, _13, _14, _15, _16, _17, _18, _19, \
+                       _20, _21, _22, _23, _24, NAME, ...)                                                   \
   NAME
-#define COHORT_FOR_EACH(m, ...)                                                                    \
-  COHORT_FE_PICK(__VA_ARGS__, COHORT_FE_24, COHORT_FE_23, COHORT_FE_22, COHORT_FE_21,            \
-                 COHORT_FE_20, COHORT_FE_19, COHORT_FE_18, COHORT_FE_17, COHORT_FE_16,            \
-                 COHORT_FE_15, COHORT_FE_14, COHORT_FE_13, COHORT_FE_12, COHORT_FE_11,            \
-                 COHORT_FE_10, COHORT_FE_9, COHORT_FE_8, COHORT_FE_7, COHORT_FE_6, COHORT_FE_5,   \
-                 COHORT_FE_4, COHORT_FE_3, COHORT_FE_2, COHORT_FE_1)                              \
+#define COHORT_FOR_EACH(m, ...)                                                                             \
+  COHORT_FE_PICK(__VA_ARGS__, COHORT_FE_24, COHORT_FE_23, COHORT_FE_22, COHORT_FE_21, COHORT_FE_20,         \
+                 COHORT_FE_19, COHORT_FE_18, COHORT_FE_17, COHORT_FE_16, COHORT_FE_15, COHORT_FE_14,        \
+                 COHORT_FE_13, COHORT_FE_12, COHORT_FE_11, COHORT_FE_10, COHORT_FE_9, COHORT_FE_8,          \
+                 COHORT_FE_7, COHORT_FE_6, COHORT_FE_5, COHORT_FE_4, COHORT_FE_3, COHORT_FE_2, COHORT_FE_1) \
   (m, __VA_ARGS__)
 #define COHORT_VISIT_ONE(f) cohort_v(#f, f);
 
 /// Declares a message: its IDL name ("cohort::msgs::Pose2") and its fields in wire order.
-#define COHORT_MESSAGE(type_name, ...)                                       \
-  static constexpr const char* kTypeName = type_name;                        \
-  template <class V>                                                         \
-  void visit(V&& cohort_v) {                                                 \
-    COHORT_FOR_EACH(COHORT_VISIT_ONE, __VA_ARGS__)                           \
-  }                                                                          \
-  template <class V>                                                         \
-  void visit(V&& cohort_v) const {                                           \
-    COHORT_FOR_EACH(COHORT_VISIT_ONE, __VA_ARGS__)                           \
+#define COHORT_MESSAGE(type_name, ...)                \
+  static constexpr const char* kTypeName = type_name; \
+  template <class V>                                  \
+  void visit(V&& cohort_v) {                          \
+    COHORT_FOR_EACH(COHORT_VISIT_ONE, __VA_ARGS__)    \
+  }                                                   \
+  template <class V>                                  \
+  void visit(V&& cohort_v) const {                    \
+    COHORT_FOR_EACH(COHORT_VISIT_ONE, __VA_ARGS__)    \
   }

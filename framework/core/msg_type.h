@@ -44,8 +44,7 @@ struct MsgType {
   void (*copy)(const void* from, void* to) = nullptr;
   bool (*equal)(const void* a, const void* b) = nullptr;
   /// Flattened scalar columns: sink(name, double) or sink(name, string_view) via callbacks.
-  void (*flatten)(const void* msg, void* sink_ctx,
-                  void (*num)(void*, const std::string&, double),
+  void (*flatten)(const void* msg, void* sink_ctx, void (*num)(void*, const std::string&, double),
                   void (*str)(void*, const std::string&, std::string_view)) = nullptr;
   std::string (*idl)() = nullptr;  ///< OMG IDL schema text
 };

@@ -24,7 +24,9 @@ std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
 }
-bool in_range(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+bool in_range(double v, double lo, double hi) {
+  return std::isfinite(v) && v >= lo && v <= hi;
+}
 }  // namespace
 
 std::string ParamSpec::range_text() const {
@@ -47,9 +49,12 @@ std::string ParamSpec::check(const ParamValue& v) const {
   switch (kind) {
     case ParamKind::Real: {
       double x;
-      if (auto p = std::get_if<double>(&v)) x = *p;
-      else if (auto q = std::get_if<std::int64_t>(&v)) x = static_cast<double>(*q);
-      else return where + " expects a real number";
+      if (auto p = std::get_if<double>(&v))
+        x = *p;
+      else if (auto q = std::get_if<std::int64_t>(&v))
+        x = static_cast<double>(*q);
+      else
+        return where + " expects a real number";
       if (!in_range(x, min, max)) return out_of_range(x);
       return "";
     }
@@ -59,8 +64,7 @@ std::string ParamSpec::check(const ParamValue& v) const {
       if (!in_range(static_cast<double>(*p), min, max)) return out_of_range(static_cast<double>(*p));
       return "";
     }
-    case ParamKind::Bool:
-      return std::holds_alternative<bool>(v) ? "" : where + " expects true or false";
+    case ParamKind::Bool: return std::holds_alternative<bool>(v) ? "" : where + " expects true or false";
     case ParamKind::String: {
       auto p = std::get_if<std::string>(&v);
       if (!p) return where + " expects a string";
@@ -88,8 +92,8 @@ std::string ParamSpec::check(const ParamValue& v) const {
                  " values; expected " + std::to_string(row_size) + (unit.empty() ? "" : " (" + unit + ")");
         for (std::size_t c = 0; c < row.size(); ++c)
           if (!in_range(row[c], min, max))
-            return where + " row " + std::to_string(r) + " column " + std::to_string(c) + " = " + num(row[c]) +
-                   " is out of range; allowed " + range_text();
+            return where + " row " + std::to_string(r) + " column " + std::to_string(c) + " = " +
+                   num(row[c]) + " is out of range; allowed " + range_text();
       }
       return "";
     }

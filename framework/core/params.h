@@ -26,9 +26,9 @@ const char* to_string(ParamKind k);
 struct ParamSpec {
   std::string name;
   ParamKind kind = ParamKind::Real;
-  std::string unit;                  ///< physical unit, "" when dimensionless
-  std::string doc;                   ///< one-line description
-  std::optional<ParamValue> def;     ///< default; none means the graph must set it
+  std::string unit;                                       ///< physical unit, "" when dimensionless
+  std::string doc;                                        ///< one-line description
+  std::optional<ParamValue> def;                          ///< default; none means the graph must set it
   double min = -std::numeric_limits<double>::infinity();  ///< for numbers and list elements
   double max = std::numeric_limits<double>::infinity();
   std::vector<std::string> choices;  ///< allowed strings; empty means any

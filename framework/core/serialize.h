@@ -192,8 +192,8 @@ struct IdlBuilder {
   void field(const char* name, const T&) {
     if constexpr (detail::is_std_array<T>::value) {
       using E = std::decay_t<decltype(std::declval<T>()[0])>;
-      pending_ += "  " + type_name<E>() + " " + name + "[" + std::to_string(std::tuple_size<T>::value) +
-                  "];\n";
+      pending_ +=
+          "  " + type_name<E>() + " " + name + "[" + std::to_string(std::tuple_size<T>::value) + "];\n";
     } else {
       pending_ += "  " + type_name<T>() + " " + name + ";\n";
     }

@@ -52,7 +52,8 @@ int Harness::output_index(const std::string& output, const MsgType* type) const 
     const auto& spec = inst_.schema.outputs[i];
     if (spec.name != output) continue;
     if (spec.type != type)
-      throw std::invalid_argument("output '" + output + "' carries " + spec.type->name + ", not " + type->name);
+      throw std::invalid_argument("output '" + output + "' carries " + spec.type->name + ", not " +
+                                  type->name);
     return static_cast<int>(i);
   }
   throw std::invalid_argument("no output named '" + output + "'");

@@ -22,7 +22,8 @@ class Harness {
   /// Builds T with the given parameters; throws if a parameter is invalid.
   template <class T>
   static Harness of(const ParamValues& values = {}, std::uint64_t seed = 1) {
-    return Harness(Registry::Factory([](Builder& b) { return std::make_unique<T>(b); }), "test", values, seed);
+    return Harness(Registry::Factory([](Builder& b) { return std::make_unique<T>(b); }), "test", values,
+                   seed);
   }
   Harness(const Registry::Factory& f, const std::string& type, const ParamValues& values, std::uint64_t seed);
 

@@ -1,8 +1,8 @@
 #include "framework/exec/executor.h"
 
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
@@ -26,7 +26,8 @@ struct Executor::Node {
   std::vector<Watched> watched;  // outputs somebody taps
 };
 
-Executor::Executor(const GraphSpec& spec, const Registry& registry) : spec_(spec), step_ns_(spec.clock.step_ns) {
+Executor::Executor(const GraphSpec& spec, const Registry& registry)
+    : spec_(spec), step_ns_(spec.clock.step_ns) {
   if (step_ns_ <= 0) throw std::invalid_argument("clock step must be positive");
   for (const auto& c : spec_.components) {
     if (!registry.has(c.type)) throw std::invalid_argument("unknown component type '" + c.type + "'");
@@ -43,8 +44,8 @@ Executor::Executor(const GraphSpec& spec, const Registry& registry) : spec_(spec
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const auto& outs = nodes_[i]->inst.schema.outputs;
     for (std::size_t p = 0; p < outs.size(); ++p)
-      topics_.push_back({nodes_[i]->name + "." + outs[p].name, static_cast<int>(i), static_cast<int>(p), outs[p].type,
-                         &nodes_[i]->ctx->output_slot(static_cast<int>(p))});
+      topics_.push_back({nodes_[i]->name + "." + outs[p].name, static_cast<int>(i), static_cast<int>(p),
+                         outs[p].type, &nodes_[i]->ctx->output_slot(static_cast<int>(p))});
   }
   auto port_index = [](const std::vector<PortSpec>& ports, const std::string& n) {
     for (std::size_t i = 0; i < ports.size(); ++i)
@@ -72,12 +73,24 @@ Executor::Executor(const GraphSpec& spec, const Registry& registry) : spec_(spec
 
 Executor::~Executor() = default;
 
-const std::string& Executor::name(std::size_t i) const { return nodes_.at(i)->name; }
-const ComponentSchema& Executor::schema(std::size_t i) const { return nodes_.at(i)->inst.schema; }
-Context& Executor::context(std::size_t i) { return *nodes_.at(i)->ctx; }
-const Context& Executor::context(std::size_t i) const { return *nodes_.at(i)->ctx; }
-const InstanceStats& Executor::stats(std::size_t i) const { return nodes_.at(i)->stats; }
-std::int64_t Executor::period_ns(std::size_t i) const { return nodes_.at(i)->ctx->period_ns(); }
+const std::string& Executor::name(std::size_t i) const {
+  return nodes_.at(i)->name;
+}
+const ComponentSchema& Executor::schema(std::size_t i) const {
+  return nodes_.at(i)->inst.schema;
+}
+Context& Executor::context(std::size_t i) {
+  return *nodes_.at(i)->ctx;
+}
+const Context& Executor::context(std::size_t i) const {
+  return *nodes_.at(i)->ctx;
+}
+const InstanceStats& Executor::stats(std::size_t i) const {
+  return nodes_.at(i)->stats;
+}
+std::int64_t Executor::period_ns(std::size_t i) const {
+  return nodes_.at(i)->ctx->period_ns();
+}
 
 int Executor::find(const std::string& name) const {
   for (std::size_t i = 0; i < nodes_.size(); ++i)
@@ -141,22 +154,25 @@ RunResult Executor::run(const RunOptions& o) {
   const double duration = o.duration_s > 0 ? o.duration_s : spec_.clock.duration_s;
   // The last tick run is the one at `duration` (inclusive), unless the duration is 0 (forever).
   const std::uint64_t end_tick =
-      duration > 0 ? static_cast<std::uint64_t>(std::llround(duration * 1e9 / static_cast<double>(step_ns_))) + 1
-                   : UINT64_MAX;
+      duration > 0
+          ? static_cast<std::uint64_t>(std::llround(duration * 1e9 / static_cast<double>(step_ns_))) + 1
+          : UINT64_MAX;
   const bool wall = spec_.clock.mode == ClockMode::Wall;
   const bool paced = wall || o.realtime;
   RunResult r;
   const auto start = clock::now();
   const std::uint64_t first_tick = tick_;
   auto next_progress = start;
-  const auto progress_step = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(o.progress_period_s));
+  const auto progress_step =
+      std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(o.progress_period_s));
   while (tick_ < end_tick) {
     if (o.stop && o.stop->load(std::memory_order_relaxed)) {
       r.stopped = true;
       break;
     }
     if (paced) {
-      const auto due = start + std::chrono::nanoseconds(static_cast<std::int64_t>(tick_ - first_tick) * step_ns_);
+      const auto due =
+          start + std::chrono::nanoseconds(static_cast<std::int64_t>(tick_ - first_tick) * step_ns_);
       const auto now = clock::now();
       if (now < due) {
         std::this_thread::sleep_until(due);

@@ -29,8 +29,8 @@ struct Topic {
 };
 
 struct RunOptions {
-  double duration_s = 0;                  ///< 0: the graph's clock.duration
-  bool realtime = false;                  ///< simulated clock paced to wall time
+  double duration_s = 0;                    ///< 0: the graph's clock.duration
+  bool realtime = false;                    ///< simulated clock paced to wall time
   const std::atomic<bool>* stop = nullptr;  ///< set from elsewhere (a signal) to end early
   /// Called about every progress_period_s of wall time with simulated and wall seconds.
   std::function<void(double sim_s, double wall_s)> progress;
@@ -38,11 +38,11 @@ struct RunOptions {
 };
 
 struct RunResult {
-  double sim_s = 0;          ///< simulated time reached [s]
-  double wall_s = 0;         ///< wall time taken [s]
+  double sim_s = 0;   ///< simulated time reached [s]
+  double wall_s = 0;  ///< wall time taken [s]
   std::uint64_t ticks = 0;
   std::uint64_t late_ticks = 0;  ///< wall clock: ticks skipped because a step overran
-  bool stopped = false;      ///< ended by the stop flag
+  bool stopped = false;          ///< ended by the stop flag
 };
 
 /// Per-instance counters.

@@ -72,7 +72,8 @@ YamlNode substitute(const YamlNode& n, const Env& env, Diagnostics& diag) {
       diag.error(n.loc, "unknown argument '${" + name + "}'; arguments here: " + names_of(env));
       out.poisoned = true;
     } else if (!it->second.is_scalar()) {
-      diag.error(n.loc, "argument '" + name + "' is " + it->second.kind_name() + " and cannot be part of text");
+      diag.error(n.loc,
+                 "argument '" + name + "' is " + it->second.kind_name() + " and cannot be part of text");
       out.poisoned = true;
     } else {
       out.text += it->second.text;
@@ -111,17 +112,19 @@ class Reader {
       return;
     }
     if (!root.is_map()) {
-      diag_.error(root.loc, std::string("a graph file must be a mapping of clock, components, connections; found ") +
-                                root.kind_name());
+      diag_.error(root.loc,
+                  std::string("a graph file must be a mapping of clock, components, connections; found ") +
+                      root.kind_name());
       return;
     }
     stack_.insert(key);
-    static const std::set<std::string> known = {"clock", "args", "include", "components", "connections",
-                                                "description"};
+    static const std::set<std::string> known = {"clock",      "args",        "include",
+                                                "components", "connections", "description"};
     for (const auto& [k, v] : root.entries)
       if (!known.count(k.text))
-        diag_.error(k.loc, "unknown key '" + k.text +
-                               "'; expected one of: clock, args, include, components, connections, description");
+        diag_.error(k.loc,
+                    "unknown key '" + k.text +
+                        "'; expected one of: clock, args, include, components, connections, description");
 
     const std::size_t errors_before = diag_.size();
     const Env env = bind_args(root, with, from, top, path);
@@ -130,8 +133,10 @@ class Reader {
       return;
     }
     if (const YamlNode* clock = root.get("clock")) {
-      if (top) out_.clock = *clock;
-      else diag_.error(clock->loc, "'clock' may only be set in the top-level graph file");
+      if (top)
+        out_.clock = *clock;
+      else
+        diag_.error(clock->loc, "'clock' may only be set in the top-level graph file");
     }
     if (const YamlNode* inc = root.get("include")) read_includes(*inc, env, path);
     if (const YamlNode* comps = root.get("components")) read_components(substitute(*comps, env, diag_));
@@ -140,7 +145,8 @@ class Reader {
   }
 
  private:
-  Env bind_args(const YamlNode& root, const Env& with, const SourceLoc& from, bool top, const std::string& path) {
+  Env bind_args(const YamlNode& root, const Env& with, const SourceLoc& from, bool top,
+                const std::string& path) {
     const YamlNode* args = root.get("args");
     if (!args) return with;
     if (!args->is_map()) {
@@ -150,10 +156,14 @@ class Reader {
     Env env;
     for (const auto& [k, def] : args->entries) {
       auto it = with.find(k.text);
-      if (it != with.end()) env[k.text] = it->second;
-      else if (def.kind != YamlNode::Null) env[k.text] = def;
-      else if (!top) diag_.error(from, "including '" + path + "' needs argument '" + k.text + "'");
-      else diag_.error(k.loc, "argument '" + k.text + "' has no default and nothing sets it");
+      if (it != with.end())
+        env[k.text] = it->second;
+      else if (def.kind != YamlNode::Null)
+        env[k.text] = def;
+      else if (!top)
+        diag_.error(from, "including '" + path + "' needs argument '" + k.text + "'");
+      else
+        diag_.error(k.loc, "argument '" + k.text + "' has no default and nothing sets it");
     }
     for (const auto& [name, v] : with)
       if (!args->get(name)) {
@@ -182,7 +192,8 @@ class Reader {
           if (k.text != "file" && k.text != "with")
             diag_.error(k.loc, "unknown key '" + k.text + "' in include; expected file, with");
         if (const YamlNode* w = item.get("with")) {
-          if (!w->is_map()) diag_.error(w->loc, "'with' must be a mapping of argument values");
+          if (!w->is_map())
+            diag_.error(w->loc, "'with' must be a mapping of argument values");
           else
             for (const auto& [k, v] : w->entries) with[k.text] = v;
         }
@@ -199,22 +210,30 @@ class Reader {
     }
     for (const auto& c : comps.items) {
       if (!c.is_map()) {
-        diag_.error(c.loc, std::string("a component must be a mapping with name and type; found ") + c.kind_name());
+        diag_.error(c.loc,
+                    std::string("a component must be a mapping with name and type; found ") + c.kind_name());
         continue;
       }
       RawComponent rc;
       rc.loc = c.loc;
       for (const auto& [k, v] : c.entries) {
-        if (k.text == "name") rc.name = v;
-        else if (k.text == "type") rc.type = v;
-        else if (k.text == "rate") rc.rate = v;
-        else if (k.text == "process") rc.process = v;
+        if (k.text == "name")
+          rc.name = v;
+        else if (k.text == "type")
+          rc.type = v;
+        else if (k.text == "rate")
+          rc.rate = v;
+        else if (k.text == "process")
+          rc.process = v;
         else if (k.text == "params") {
           if (v.kind == YamlNode::Null) continue;
-          if (!v.is_map()) diag_.error(v.loc, "'params' must be a mapping of parameter names to values");
-          else rc.params = v.entries;
+          if (!v.is_map())
+            diag_.error(v.loc, "'params' must be a mapping of parameter names to values");
+          else
+            rc.params = v.entries;
         } else {
-          diag_.error(k.loc, "unknown key '" + k.text + "' in component; expected name, type, rate, params, process");
+          diag_.error(
+              k.loc, "unknown key '" + k.text + "' in component; expected name, type, rate, params, process");
         }
       }
       if (rc.name.kind == YamlNode::Null) diag_.error(c.loc, "component without 'name'");
@@ -236,9 +255,12 @@ class Reader {
       RawConnection rc;
       rc.loc = c.loc;
       for (const auto& [k, v] : c.entries) {
-        if (k.text == "from") rc.from = v;
-        else if (k.text == "to") rc.to = v;
-        else diag_.error(k.loc, "unknown key '" + k.text + "' in connection; expected from, to");
+        if (k.text == "from")
+          rc.from = v;
+        else if (k.text == "to")
+          rc.to = v;
+        else
+          diag_.error(k.loc, "unknown key '" + k.text + "' in connection; expected from, to");
       }
       if (rc.from.kind == YamlNode::Null) diag_.error(c.loc, "connection without 'from: component.output'");
       if (rc.to.kind == YamlNode::Null) diag_.error(c.loc, "connection without 'to: component.input'");

@@ -17,16 +17,17 @@ std::optional<GraphSpec> finish(const RawGraph& raw, const Registry& registry, c
 }
 }  // namespace
 
-std::optional<GraphSpec> load_graph(const std::string& path, const Registry& registry, const LoadOptions& options,
-                                    Diagnostics& diag) {
+std::optional<GraphSpec> load_graph(const std::string& path, const Registry& registry,
+                                    const LoadOptions& options, Diagnostics& diag) {
   RawGraph raw;
   read_raw_graph(path, nullptr, raw, diag);
   if (raw.files.empty()) return std::nullopt;  // nothing could be read at all
   return finish(raw, registry, options, diag);
 }
 
-std::optional<GraphSpec> load_graph_text(const std::string& text, const std::string& file, const Registry& registry,
-                                         const LoadOptions& options, Diagnostics& diag) {
+std::optional<GraphSpec> load_graph_text(const std::string& text, const std::string& file,
+                                         const Registry& registry, const LoadOptions& options,
+                                         Diagnostics& diag) {
   RawGraph raw;
   read_raw_graph(file, &text, raw, diag);
   if (raw.files.empty()) return std::nullopt;

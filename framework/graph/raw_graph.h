@@ -11,7 +11,7 @@
 namespace cohort {
 
 struct RawComponent {
-  YamlNode name, type, rate, process;  ///< rate/process: Null when absent
+  YamlNode name, type, rate, process;                 ///< rate/process: Null when absent
   std::vector<std::pair<YamlNode, YamlNode>> params;  ///< key node, value node
   SourceLoc loc;
 };

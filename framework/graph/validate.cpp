@@ -79,7 +79,8 @@ bool to_value(const YamlNode& n, const ParamSpec& spec, ParamValue& out, Diagnos
       for (const auto& item : n.items) {
         double v;
         if (!parse_real(item, v)) {
-          diag.error(item.loc, "parameter '" + spec.name + "' expects real numbers in its list, got " + shown(item));
+          diag.error(item.loc,
+                     "parameter '" + spec.name + "' expects real numbers in its list, got " + shown(item));
           return false;
         }
         l.push_back(v);
@@ -100,7 +101,8 @@ bool to_value(const YamlNode& n, const ParamSpec& spec, ParamValue& out, Diagnos
         for (const auto& item : row.items) {
           double v;
           if (!parse_real(item, v)) {
-            diag.error(item.loc, "parameter '" + spec.name + "' expects real numbers in its rows, got " + shown(item));
+            diag.error(item.loc,
+                       "parameter '" + spec.name + "' expects real numbers in its rows, got " + shown(item));
             return false;
           }
           r.push_back(v);
@@ -187,7 +189,8 @@ class Validator {
       }
       if (!target) {
         const std::string near = closest(comp, names);
-        diag_.error(loc, "no component named '" + comp + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+        diag_.error(loc, "no component named '" + comp + "'" +
+                             (near.empty() ? "" : " (did you mean '" + near + "'?)"));
         continue;
       }
       set_entry(target->params, key, value, loc);
@@ -214,9 +217,12 @@ class Validator {
     }
     for (const auto& [k, v] : clock_.entries) {
       if (k.text == "mode") {
-        if (v.is_scalar() && v.text == "simulated") out_.clock.mode = ClockMode::Simulated;
-        else if (v.is_scalar() && v.text == "wall") out_.clock.mode = ClockMode::Wall;
-        else diag_.error(v.loc, "clock.mode must be 'simulated' or 'wall', got " + shown(v));
+        if (v.is_scalar() && v.text == "simulated")
+          out_.clock.mode = ClockMode::Simulated;
+        else if (v.is_scalar() && v.text == "wall")
+          out_.clock.mode = ClockMode::Wall;
+        else
+          diag_.error(v.loc, "clock.mode must be 'simulated' or 'wall', got " + shown(v));
       } else if (k.text == "step") {
         double s;
         if (!parse_real(v, s) || s <= 0 || s > 10) {
@@ -231,12 +237,16 @@ class Validator {
         out_.clock.step_ns = static_cast<std::int64_t>(std::llround(ns));
       } else if (k.text == "duration") {
         double d;
-        if (!parse_real(v, d) || d < 0) diag_.error(v.loc, "clock.duration must be seconds >= 0, got " + shown(v));
-        else out_.clock.duration_s = d;
+        if (!parse_real(v, d) || d < 0)
+          diag_.error(v.loc, "clock.duration must be seconds >= 0, got " + shown(v));
+        else
+          out_.clock.duration_s = d;
       } else if (k.text == "seed") {
         std::int64_t s;
-        if (!parse_int(v, s) || s < 0) diag_.error(v.loc, "clock.seed must be an integer >= 0, got " + shown(v));
-        else out_.clock.seed = static_cast<std::uint64_t>(s);
+        if (!parse_int(v, s) || s < 0)
+          diag_.error(v.loc, "clock.seed must be an integer >= 0, got " + shown(v));
+        else
+          out_.clock.seed = static_cast<std::uint64_t>(s);
       } else {
         diag_.error(k.loc, "unknown clock key '" + k.text + "'; expected mode, step, duration, seed");
       }
@@ -259,9 +269,11 @@ class Validator {
 
       if (rc.name.kind != YamlNode::Null) {
         if (!rc.name.is_scalar() || !valid_name(rc.name.text)) {
-          diag_.error(rc.name.loc, "component name " + shown(rc.name) + " must use letters, digits, '_' or '-'");
+          diag_.error(rc.name.loc,
+                      "component name " + shown(rc.name) + " must use letters, digits, '_' or '-'");
         } else if (auto it = seen.find(rc.name.text); it != seen.end()) {
-          diag_.error(rc.name.loc, "duplicate component name '" + rc.name.text + "' (first at " + it->second.str() + ")");
+          diag_.error(rc.name.loc,
+                      "duplicate component name '" + rc.name.text + "' (first at " + it->second.str() + ")");
         } else {
           seen[rc.name.text] = rc.name.loc;
         }
@@ -314,8 +326,9 @@ class Validator {
     }
     for (const auto& p : schema.params)
       if (p.required() && !cs.params.count(p.name) && !given_.count(p.name)) {
-        diag_.error(rc.loc, "component '" + cs.name + "' (" + schema.type + ") needs parameter '" + p.name + "' (" +
-                                to_string(p.kind) + (p.range_text().empty() ? "" : ", " + p.range_text()) +
+        diag_.error(rc.loc, "component '" + cs.name + "' (" + schema.type + ") needs parameter '" + p.name +
+                                "' (" + to_string(p.kind) +
+                                (p.range_text().empty() ? "" : ", " + p.range_text()) +
                                 (p.unit.empty() ? "" : ", " + p.unit) + "): " + p.doc);
         ok = false;
       }
@@ -345,15 +358,17 @@ class Validator {
     const double ticks = 1.0 / (rate * step_s);
     if (ticks < 1 - 1e-9) {
       char buf[256];
-      std::snprintf(buf, sizeof buf, "%s %g Hz of '%s' is faster than the clock allows: the step is %g ms, so at most %g Hz",
+      std::snprintf(buf, sizeof buf,
+                    "%s %g Hz of '%s' is faster than the clock allows: the step is %g ms, so at most %g Hz",
                     origin.c_str(), rate, cs.name.c_str(), step_s * 1e3, 1.0 / step_s);
       diag_.error(loc, buf);
     } else if (std::fabs(ticks - std::round(ticks)) > 1e-6 * ticks) {
       char buf[256];
-      std::snprintf(buf, sizeof buf,
-                    "%s %g Hz of '%s' gives a period of %g ms, which is not a whole multiple of the clock step "
-                    "%g ms; use %g Hz divided by a whole number",
-                    origin.c_str(), rate, cs.name.c_str(), 1e3 / rate, step_s * 1e3, 1.0 / step_s);
+      std::snprintf(
+          buf, sizeof buf,
+          "%s %g Hz of '%s' gives a period of %g ms, which is not a whole multiple of the clock step "
+          "%g ms; use %g Hz divided by a whole number",
+          origin.c_str(), rate, cs.name.c_str(), 1e3 / rate, step_s * 1e3, 1.0 / step_s);
       diag_.error(loc, buf);
     }
   }
@@ -361,12 +376,14 @@ class Validator {
   // --- connections -------------------------------------------------------------------------
   bool endpoint(const YamlNode& n, bool output, Endpoint& e) {
     if (!n.is_scalar()) {
-      diag_.error(n.loc, std::string("expected component.") + (output ? "output" : "input") + ", got " + shown(n));
+      diag_.error(n.loc,
+                  std::string("expected component.") + (output ? "output" : "input") + ", got " + shown(n));
       return false;
     }
     const std::size_t dot = n.text.find('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == n.text.size()) {
-      diag_.error(n.loc, std::string("expected component.") + (output ? "output" : "input") + ", got '" + n.text + "'");
+      diag_.error(n.loc, std::string("expected component.") + (output ? "output" : "input") + ", got '" +
+                             n.text + "'");
       return false;
     }
     const std::string comp = n.text.substr(0, dot), port = n.text.substr(dot + 1);
@@ -377,7 +394,8 @@ class Validator {
     }
     if (e.component < 0) {
       const std::string near = closest(comp, names);
-      diag_.error(n.loc, "no component named '" + comp + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+      diag_.error(n.loc, "no component named '" + comp + "'" +
+                             (near.empty() ? "" : " (did you mean '" + near + "'?)"));
       return false;
     }
     const ComponentSchema* schema = schemas_[e.component];
@@ -389,9 +407,9 @@ class Validator {
       std::vector<std::string> pn;
       const std::string all = port_names(ports, pn);
       const std::string near = closest(port, pn);
-      diag_.error(n.loc, "'" + comp + "' (" + schema->type + ") has no " + (output ? "output" : "input") + " '" + port +
-                             "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; its " +
-                             (output ? "outputs" : "inputs") + ": " + all);
+      diag_.error(n.loc, "'" + comp + "' (" + schema->type + ") has no " + (output ? "output" : "input") +
+                             " '" + port + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                             "; its " + (output ? "outputs" : "inputs") + ": " + all);
       return false;
     }
     return true;
@@ -406,8 +424,8 @@ class Validator {
       const bool b = rc.to.kind != YamlNode::Null && endpoint(rc.to, false, to);
       if (!a || !b) continue;
       if (from.port->type != to.port->type) {
-        diag_.error(rc.to.loc, "type mismatch: " + rc.from.text + " carries " + from.port->type->name + " but " +
-                                   rc.to.text + " takes " + to.port->type->name);
+        diag_.error(rc.to.loc, "type mismatch: " + rc.from.text + " carries " + from.port->type->name +
+                                   " but " + rc.to.text + " takes " + to.port->type->name);
         continue;
       }
       const auto key = std::make_pair(to.component, to.port_index);
@@ -437,8 +455,9 @@ class Validator {
       for (std::size_t p = 0; p < s->inputs.size(); ++p)
         if (s->inputs[p].need == Need::Required && !fed_.count({static_cast<int>(i), static_cast<int>(p)}) &&
             !attempted_.count(out_.components[i].name + "." + s->inputs[p].name))
-          diag_.error(out_.components[i].loc, "required input '" + out_.components[i].name + "." + s->inputs[p].name +
-                                                  "' (" + s->inputs[p].type->name + ") is not connected");
+          diag_.error(out_.components[i].loc, "required input '" + out_.components[i].name + "." +
+                                                  s->inputs[p].name + "' (" + s->inputs[p].type->name +
+                                                  ") is not connected");
     }
   }
 
@@ -452,8 +471,9 @@ class Validator {
     SourceLoc loc = out_.components[r.loop.front()].loc;
     for (std::size_t e = 0; e < edges_.size(); ++e)
       if (edges_[e].first == r.loop[0] && edges_[e].second == r.loop[1]) loc = edge_locs_[e];
-    diag_.error(loc, "algebraic loop: " + path +
-                         "; every loop must pass through a component without direct feedthrough (such as a plant)");
+    diag_.error(
+        loc, "algebraic loop: " + path +
+                 "; every loop must pass through a component without direct feedthrough (such as a plant)");
   }
 
   const RawGraph& raw_;

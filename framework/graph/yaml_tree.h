@@ -15,10 +15,10 @@ namespace cohort {
 struct YamlNode {
   enum Kind { Null, Scalar, Seq, Map };
   Kind kind = Null;
-  std::string text;     ///< scalar text
-  bool plain = true;    ///< scalar was written unquoted (so it may be a number or a bool)
-  bool poisoned = false;  ///< an error was already reported for it (skip follow-on errors)
-  std::vector<YamlNode> items;                         ///< Seq
+  std::string text;             ///< scalar text
+  bool plain = true;            ///< scalar was written unquoted (so it may be a number or a bool)
+  bool poisoned = false;        ///< an error was already reported for it (skip follow-on errors)
+  std::vector<YamlNode> items;  ///< Seq
   std::vector<std::pair<YamlNode, YamlNode>> entries;  ///< Map: key node, value node
   SourceLoc loc;
 

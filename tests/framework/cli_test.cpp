@@ -22,8 +22,8 @@ struct Result {
 Result run(const std::string& args) {
   // ctest runs tests in parallel processes: every call gets its own file.
   static int calls = 0;
-  const std::string err_file =
-      ::testing::TempDir() + "cohort_cli_stderr_" + std::to_string(getpid()) + "_" + std::to_string(++calls) + ".txt";
+  const std::string err_file = ::testing::TempDir() + "cohort_cli_stderr_" + std::to_string(getpid()) + "_" +
+                               std::to_string(++calls) + ".txt";
   const std::string cmd = kCohort + " " + args + " 2>" + err_file;
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -51,17 +51,21 @@ std::string read(const std::string& path) {
 
 TEST(Cli, RunsASmallGraphAndTracesItsOutputs) {
   const std::string trace = ::testing::TempDir() + std::to_string(getpid()) + "team_trace.jsonl";
-  const Result r = run("run " + kSrc + "/graphs/examples/integrator.yaml --set rate.value=2 --set jitter.sigma=0 --trace " + trace);
+  const Result r =
+      run("run " + kSrc +
+          "/graphs/examples/integrator.yaml --set rate.value=2 --set jitter.sigma=0 --trace " + trace);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("5.000 s simulated"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos) << "no progress bar when stderr is not a terminal";
   const std::string t = read(trace);
   // 2.0 until 2.5 s, then -0.5; the integrator sees the previous tick (see the scheduling rules).
-  EXPECT_NE(t.find("{\"t\":5.000000000,\"topic\":\"position.out\",\"msg\":{\"value\":3.75"), std::string::npos);
+  EXPECT_NE(t.find("{\"t\":5.000000000,\"topic\":\"position.out\",\"msg\":{\"value\":3.75"),
+            std::string::npos);
 }
 
 TEST(Cli, SameSeedSameTraceByteForByte) {
-  const std::string a = ::testing::TempDir() + std::to_string(getpid()) + "trace_a.jsonl", b = ::testing::TempDir() + std::to_string(getpid()) + "trace_b.jsonl",
+  const std::string a = ::testing::TempDir() + std::to_string(getpid()) + "trace_a.jsonl",
+                    b = ::testing::TempDir() + std::to_string(getpid()) + "trace_b.jsonl",
                     c = ::testing::TempDir() + std::to_string(getpid()) + "trace_c.jsonl";
   const std::string g = kSrc + "/graphs/examples/integrator.yaml -q --trace ";
   ASSERT_EQ(run("run " + g + a).code, 0);
@@ -76,17 +80,21 @@ TEST(Cli, BadGraphExitsTwoWithEveryErrorOnStderr) {
   const Result r = run("run " + kSrc + "/tests/graphs/bad/multiple_errors.yaml");
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(r.out.empty());
-  EXPECT_NE(r.err.find("multiple_errors.yaml:5:21: error: unknown component type 'gian'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("multiple_errors.yaml:5:21: error: unknown component type 'gian'"), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("multiple_errors.yaml:3:39: error: rate 300 Hz"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("multiple_errors.yaml:4:21: error: unknown component type 'widget'"), std::string::npos);
+  EXPECT_NE(r.err.find("multiple_errors.yaml:4:21: error: unknown component type 'widget'"),
+            std::string::npos);
   EXPECT_NE(r.err.find("multiple_errors.yaml: 5 errors"), std::string::npos) << r.err;
 }
 
 TEST(Cli, CheckValidatesSeveralFiles) {
   const Result ok = run("check " + kSrc + "/graphs/examples/integrator.yaml");
   EXPECT_EQ(ok.code, 0) << ok.err;
-  EXPECT_NE(ok.out.find("integrator.yaml: ok (5 components, 4 connections, 1 file)"), std::string::npos) << ok.out;
-  const Result bad = run("check " + kSrc + "/graphs/examples/integrator.yaml " + kSrc + "/tests/graphs/bad/unknown_type.yaml");
+  EXPECT_NE(ok.out.find("integrator.yaml: ok (5 components, 4 connections, 1 file)"), std::string::npos)
+      << ok.out;
+  const Result bad = run("check " + kSrc + "/graphs/examples/integrator.yaml " + kSrc +
+                         "/tests/graphs/bad/unknown_type.yaml");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("unknown_type.yaml:3:11: error:"), std::string::npos);
 }

@@ -73,8 +73,10 @@ TEST(Idl, DefinesDependenciesFirstInModules) {
   ASSERT_NE(vec, std::string::npos);
   ASSERT_NE(team, std::string::npos);
   EXPECT_LT(vec, team);
-  EXPECT_NE(idl.find("module cohort {\nmodule msgs {\nstruct RobotState {\n  int32 id;\n  cohort::msgs::Pose2 pose;"),
-            std::string::npos)
+  EXPECT_NE(
+      idl.find(
+          "module cohort {\nmodule msgs {\nstruct RobotState {\n  int32 id;\n  cohort::msgs::Pose2 pose;"),
+      std::string::npos)
       << idl;
   EXPECT_NE(idl.find("sequence<cohort::msgs::RobotState, 16> robots;"), std::string::npos) << idl;
   EXPECT_NE(idl_schema<msgs::ModeSwitch>().find("string<47> reason;"), std::string::npos);

@@ -81,10 +81,10 @@ connections:
     fast_seen[s.stamp_ns] = static_cast<const msgs::Scalar*>(s.data)->value;
   });
   const RunResult r = ex.run({});
-  EXPECT_EQ(r.ticks, 21u);  // t = 0 .. 20 ms inclusive
-  EXPECT_EQ(ex.stats(ex.find("slow")).steps, 3u);    // 0, 10, 20 ms
-  EXPECT_EQ(ex.stats(ex.find("fast")).steps, 21u);   // every ms
-  EXPECT_EQ(ex.stats(ex.find("tenth")).steps, 6u);   // 0, 4, 8, 12, 16, 20 ms
+  EXPECT_EQ(r.ticks, 21u);                          // t = 0 .. 20 ms inclusive
+  EXPECT_EQ(ex.stats(ex.find("slow")).steps, 3u);   // 0, 10, 20 ms
+  EXPECT_EQ(ex.stats(ex.find("fast")).steps, 21u);  // every ms
+  EXPECT_EQ(ex.stats(ex.find("tenth")).steps, 6u);  // 0, 4, 8, 12, 16, 20 ms
   ASSERT_EQ(fast_seen.size(), 21u);
   for (const auto& [t_ns, stamp] : fast_seen) {
     // The latest sample of a 100 Hz producer published at or before t.
@@ -110,8 +110,9 @@ connections:
 )");
   Executor ex(g, registry());
   std::vector<double> stamps, integral;
-  ex.on_publish(ex.find_topic("probe.stamp"),
-                [&](const Topic&, const Slot& s) { stamps.push_back(static_cast<const msgs::Scalar*>(s.data)->value); });
+  ex.on_publish(ex.find_topic("probe.stamp"), [&](const Topic&, const Slot& s) {
+    stamps.push_back(static_cast<const msgs::Scalar*>(s.data)->value);
+  });
   ex.on_publish(ex.find_topic("i.out"), [&](const Topic&, const Slot& s) {
     integral.push_back(static_cast<const msgs::Scalar*>(s.data)->value);
   });
@@ -178,7 +179,7 @@ TEST(Includes, TeamDefinedOnceResolvesArgumentsAndOverrides) {
   ASSERT_EQ(g->components.size(), 7u);
   EXPECT_EQ(g->components[0].name, "src_1");
   EXPECT_EQ(std::get<double>(g->components[0].params.at("value")), 1.0);
-  EXPECT_EQ(std::get<double>(g->components[3].params.at("k")), 10.0);   // g_2, from `with`
+  EXPECT_EQ(std::get<double>(g->components[3].params.at("k")), 10.0);    // g_2, from `with`
   EXPECT_EQ(std::get<double>(g->components[5].params.at("k")), 1000.0);  // g_3, from --set
   EXPECT_EQ(g->clock.duration_s, 0.05);
   EXPECT_EQ(g->files.size(), 2u);
@@ -186,8 +187,9 @@ TEST(Includes, TeamDefinedOnceResolvesArgumentsAndOverrides) {
 
   Executor ex(*g, registry());
   double total = 0;
-  ex.on_publish(ex.find_topic("total.out"),
-                [&](const Topic&, const Slot& s) { total = static_cast<const msgs::Scalar*>(s.data)->value; });
+  ex.on_publish(ex.find_topic("total.out"), [&](const Topic&, const Slot& s) {
+    total = static_cast<const msgs::Scalar*>(s.data)->value;
+  });
   ex.run({});
   EXPECT_DOUBLE_EQ(total, 1 * 1.0 + 2 * 10.0 + 3 * 1000.0);
 }
@@ -225,7 +227,8 @@ TEST(Executor, StopFlagEndsTheRun) {
 }
 
 TEST(Executor, RealtimePacesTheSimulatedClock) {
-  Executor ex(load("clock: {step: 0.01, duration: 0.2}\ncomponents:\n  - {name: a, type: constant}\n"), registry());
+  Executor ex(load("clock: {step: 0.01, duration: 0.2}\ncomponents:\n  - {name: a, type: constant}\n"),
+              registry());
   RunOptions o;
   o.realtime = true;
   const RunResult r = ex.run(o);

@@ -26,49 +26,74 @@ const std::string kDir = std::string(COHORT_SOURCE_DIR) + "/tests/graphs/bad/";
 std::vector<Case> cases() {
   return {
       {"bad_yaml_syntax.yaml", {{"bad_yaml_syntax.yaml:2:11", "invalid YAML: end of map flow not found"}}},
-      {"not_a_mapping.yaml", {{"not_a_mapping.yaml:1:1", "must be a mapping of clock, components, connections; found a list"}}},
+      {"not_a_mapping.yaml",
+       {{"not_a_mapping.yaml:1:1", "must be a mapping of clock, components, connections; found a list"}}},
       {"empty.yaml", {{"empty.yaml:1:1", "the graph file is empty"}}},
-      {"unknown_top_key.yaml", {{"unknown_top_key.yaml:3:1", "unknown key 'conections'; expected one of: clock"}}},
+      {"unknown_top_key.yaml",
+       {{"unknown_top_key.yaml:3:1", "unknown key 'conections'; expected one of: clock"}}},
       {"duplicate_key.yaml", {{"duplicate_key.yaml:4:26", "duplicate key 'value' (first at"}}},
-      {"unknown_type.yaml", {{"unknown_type.yaml:3:11", "unknown component type 'integrater' (did you mean 'integrator'?)"}}},
-      {"unknown_output_port.yaml", {{"unknown_output_port.yaml:5:12", "'src' (constant) has no output 'output'; its outputs: out"}}},
-      {"unknown_input_port.yaml", {{"unknown_input_port.yaml:6:25", "'g' (gain) has no input 'input'; its inputs: in"}}},
+      {"unknown_type.yaml",
+       {{"unknown_type.yaml:3:11", "unknown component type 'integrater' (did you mean 'integrator'?)"}}},
+      {"unknown_output_port.yaml",
+       {{"unknown_output_port.yaml:5:12", "'src' (constant) has no output 'output'; its outputs: out"}}},
+      {"unknown_input_port.yaml",
+       {{"unknown_input_port.yaml:6:25", "'g' (gain) has no input 'input'; its inputs: in"}}},
       {"unknown_component_in_connection.yaml",
        {{"unknown_component_in_connection.yaml:6:12", "no component named 'sorc' (did you mean 'src'?)"}}},
       {"type_mismatch.yaml",
-       {{"type_mismatch.yaml:6:9", "type mismatch: w.pose carries cohort::msgs::Pose2 but g.in takes cohort::msgs::Scalar"}}},
+       {{"type_mismatch.yaml:6:9",
+         "type mismatch: w.pose carries cohort::msgs::Pose2 but g.in takes cohort::msgs::Scalar"}}},
       {"missing_required_param.yaml",
-       {{"missing_required_param.yaml:2:5", "component 'w' (widget) needs parameter 'count' (int, [1, 10])"}}},
-      {"mistyped_param_real.yaml", {{"mistyped_param_real.yaml:6:14", "parameter 'speed' expects a real number, got 'fast'"}}},
-      {"mistyped_param_int.yaml", {{"mistyped_param_int.yaml:5:14", "parameter 'count' expects an integer, got '2.5'"}}},
+       {{"missing_required_param.yaml:2:5",
+         "component 'w' (widget) needs parameter 'count' (int, [1, 10])"}}},
+      {"mistyped_param_real.yaml",
+       {{"mistyped_param_real.yaml:6:14", "parameter 'speed' expects a real number, got 'fast'"}}},
+      {"mistyped_param_int.yaml",
+       {{"mistyped_param_int.yaml:5:14", "parameter 'count' expects an integer, got '2.5'"}}},
       {"mistyped_param_quoted_number.yaml",
        {{"mistyped_param_quoted_number.yaml:4:31", "expects a real number, got the string \"1.5\""}}},
       {"out_of_range_param.yaml",
        {{"out_of_range_param.yaml:6:14", "parameter 'speed' = 7.5 is out of range; allowed [0, 5] m/s"}}},
-      {"bad_choice.yaml", {{"bad_choice.yaml:4:30", "parameter 'mode' = 'medium' is not allowed; expected one of: fast, slow"}}},
-      {"table_row_size.yaml", {{"table_row_size.yaml:6:14", "parameter 'poses' row 1 has 2 values; expected 3"}}},
-      {"table_not_numbers.yaml", {{"table_not_numbers.yaml:6:19", "expects real numbers in its rows, got 'zero'"}}},
-      {"unknown_param.yaml", {{"unknown_param.yaml:6:7", "unknown parameter 'sped' for widget (did you mean 'speed'?)"}}},
-      {"component_problem.yaml", {{"component_problem.yaml:6:14", "parameter 'poses': has 1 rows but count is 3"}}},
+      {"bad_choice.yaml",
+       {{"bad_choice.yaml:4:30", "parameter 'mode' = 'medium' is not allowed; expected one of: fast, slow"}}},
+      {"table_row_size.yaml",
+       {{"table_row_size.yaml:6:14", "parameter 'poses' row 1 has 2 values; expected 3"}}},
+      {"table_not_numbers.yaml",
+       {{"table_not_numbers.yaml:6:19", "expects real numbers in its rows, got 'zero'"}}},
+      {"unknown_param.yaml",
+       {{"unknown_param.yaml:6:7", "unknown parameter 'sped' for widget (did you mean 'speed'?)"}}},
+      {"component_problem.yaml",
+       {{"component_problem.yaml:6:14", "parameter 'poses': has 1 rows but count is 3"}}},
       {"duplicate_names.yaml", {{"duplicate_names.yaml:4:12", "duplicate component name 'src' (first at"}}},
       {"unconnected_required_input.yaml",
-       {{"unconnected_required_input.yaml:3:5", "required input 'g.in' (cohort::msgs::Scalar) is not connected"}}},
+       {{"unconnected_required_input.yaml:3:5",
+         "required input 'g.in' (cohort::msgs::Scalar) is not connected"}}},
       {"rate_not_dividing.yaml",
-       {{"rate_not_dividing.yaml:3:39", "period of 3.33333 ms, which is not a whole multiple of the clock step 1 ms"}}},
-      {"rate_faster_than_clock.yaml", {{"rate_faster_than_clock.yaml:3:39", "is faster than the clock allows"}}},
-      {"rate_not_a_number.yaml", {{"rate_not_a_number.yaml:2:39", "rate must be a positive frequency in Hz, got 'fast'"}}},
+       {{"rate_not_dividing.yaml:3:39",
+         "period of 3.33333 ms, which is not a whole multiple of the clock step 1 ms"}}},
+      {"rate_faster_than_clock.yaml",
+       {{"rate_faster_than_clock.yaml:3:39", "is faster than the clock allows"}}},
+      {"rate_not_a_number.yaml",
+       {{"rate_not_a_number.yaml:2:39", "rate must be a positive frequency in Hz, got 'fast'"}}},
       {"algebraic_loop.yaml", {{"algebraic_loop.yaml:6:5", "algebraic loop: a -> b -> c -> a"}}},
       {"self_loop.yaml", {{"self_loop.yaml:4:5", "algebraic loop: s -> s"}}},
-      {"double_connection.yaml", {{"double_connection.yaml:7:23", "input g.in takes one connection and is already connected at"}}},
-      {"bad_connection_syntax.yaml", {{"bad_connection_syntax.yaml:5:12", "expected component.output, got 'a'"}}},
+      {"double_connection.yaml",
+       {{"double_connection.yaml:7:23", "input g.in takes one connection and is already connected at"}}},
+      {"bad_connection_syntax.yaml",
+       {{"bad_connection_syntax.yaml:5:12", "expected component.output, got 'a'"}}},
       {"include_missing_file.yaml", {{"include_missing_file.yaml:2:11", "cannot read graph file"}}},
       {"include_missing_arg.yaml", {{"include_missing_arg.yaml:2:11", "needs argument 'id'"}}},
-      {"include_unknown_arg.yaml", {{"include_unknown_arg.yaml:3:25", "takes no argument 'gian'; it takes: id, gain"}}},
-      {"undefined_substitution.yaml", {{"undefined_substitution.yaml:4:39", "unknown argument '${kk}'; arguments here: k"}}},
+      {"include_unknown_arg.yaml",
+       {{"include_unknown_arg.yaml:3:25", "takes no argument 'gian'; it takes: id, gain"}}},
+      {"undefined_substitution.yaml",
+       {{"undefined_substitution.yaml:4:39", "unknown argument '${kk}'; arguments here: k"}}},
       {"include_cycle.yaml", {{"include_cycle_b.yaml:2:11", "include cycle"}}},
-      {"clock_bad_step.yaml", {{"clock_bad_step.yaml:3:9", "clock.step must be a time in seconds in (0, 10], got '-0.001'"}}},
-      {"clock_bad_mode.yaml", {{"clock_bad_mode.yaml:1:15", "clock.mode must be 'simulated' or 'wall', got 'fast'"}}},
-      {"clock_in_included_file.yaml", {{"with_clock.inc.yaml:1:8", "'clock' may only be set in the top-level graph file"}}},
+      {"clock_bad_step.yaml",
+       {{"clock_bad_step.yaml:3:9", "clock.step must be a time in seconds in (0, 10], got '-0.001'"}}},
+      {"clock_bad_mode.yaml",
+       {{"clock_bad_mode.yaml:1:15", "clock.mode must be 'simulated' or 'wall', got 'fast'"}}},
+      {"clock_in_included_file.yaml",
+       {{"with_clock.inc.yaml:1:8", "'clock' may only be set in the top-level graph file"}}},
       {"multiple_errors.yaml",
        {{"multiple_errors.yaml:3:39", "rate 300 Hz of 'src'"},
         {"multiple_errors.yaml:4:45", "parameter 'speed' = 9 is out of range"},
@@ -79,7 +104,9 @@ std::vector<Case> cases() {
   };
 }
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.file; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.file;
+}
 
 class BadGraph : public ::testing::TestWithParam<Case> {};
 
@@ -130,9 +157,11 @@ TEST(BadGraph, OverrideErrorsNameTheOverride) {
   EXPECT_FALSE(load_graph_text(text, "inline.yaml", reg, o, diag));
   ASSERT_EQ(diag.size(), 4u);
   EXPECT_EQ(diag.items()[0].str(), "--set nosuch.k=1: error: no component named 'nosuch'");
-  EXPECT_EQ(diag.items()[1].str(), "--set w.count: error: expected component.param=value (or clock.key=value)");
+  EXPECT_EQ(diag.items()[1].str(),
+            "--set w.count: error: expected component.param=value (or clock.key=value)");
   EXPECT_NE(diag.items()[2].str().find("--set w.count=[1"), std::string::npos);
-  EXPECT_EQ(diag.items()[3].str(), "--set w.speed=9: error: parameter 'speed' = 9 is out of range; allowed [0, 5] m/s");
+  EXPECT_EQ(diag.items()[3].str(),
+            "--set w.speed=9: error: parameter 'speed' = 9 is out of range; allowed [0, 5] m/s");
 }
 
 }  // namespace

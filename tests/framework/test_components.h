@@ -23,7 +23,8 @@ class Widget : public Component {
     b.flag("verbose", false, "say more");
     poses_ = b.table("poses", Table{}, 3, "x m, y m, theta rad", -100, 100, "poses");
     if (!poses_.empty() && static_cast<std::int64_t>(poses_.size()) != count_)
-      b.problem("poses", "has " + std::to_string(poses_.size()) + " rows but count is " + std::to_string(count_));
+      b.problem("poses",
+                "has " + std::to_string(poses_.size()) + " rows but count is " + std::to_string(count_));
     b.rate(10);
   }
   void step(Context& ctx) const override {
