@@ -5,8 +5,11 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -48,20 +51,24 @@ void BM_RecorderThroughput(benchmark::State& state) {
   const std::string path = bench_path("recorder.mcap");
   std::uint64_t bytes = 0, dropped = 0, retries = 0;
   for (auto _ : state) {
+    // Starting a recording (file, queue, threads) is not part of its throughput.
+    state.PauseTiming();
     RecorderOptions o;
     o.writer.compression = Compression::Lz4;
     o.encode_in = state.range(0) == 0 ? EncodeIn::Writer : EncodeIn::Caller;
-    Recorder rec(path, o);
-    const auto a = rec.add_channel("/robot1/state", cohort::msg_type<Sample>());
-    const auto b = rec.add_channel("/robot2/state", cohort::msg_type<Sample>());
+    auto rec = std::make_unique<Recorder>(path, o);
+    const auto a = rec->add_channel("/robot1/state", cohort::msg_type<Sample>());
+    const auto b = rec->add_channel("/robot2/state", cohort::msg_type<Sample>());
+    state.ResumeTiming();
     for (int i = 0; i < kMessages; ++i) {
-      // Count every message: retry the few the queue cannot take yet, so nothing is dropped.
-      while (!rec.try_push(i & 1 ? b : a, 1000ll * i, &msgs[i % kPool])) {
+      // Count every message: when the queue is full, wait a little and retry, so nothing is
+      // dropped and the measured rate is what the writer sustains.
+      while (!rec->try_push(i & 1 ? b : a, 1000ll * i, &msgs[i % kPool])) {
         ++retries;
-        std::this_thread::yield();
+        std::this_thread::sleep_for(std::chrono::microseconds(20));
       }
     }
-    const RecordSummary s = rec.finish();
+    const RecordSummary s = rec->finish();
     bytes = s.bytes;
     dropped += s.dropped;
   }
@@ -112,7 +119,9 @@ void BM_PlainWrite(benchmark::State& state) {
   std::vector<std::uint8_t> buf(1u << 20);
   std::uint64_t bytes = 0;
   for (auto _ : state) {
+    state.PauseTiming();
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    state.ResumeTiming();
     if (fd < 0) {
       state.SkipWithError("cannot create the output file");
       return;

@@ -1,6 +1,9 @@
 #include "framework/record/byte_ring.h"
 
+#include <sys/mman.h>
+
 #include <cstring>
+#include <new>
 
 namespace cohort::record {
 
@@ -8,8 +11,20 @@ ByteRing::ByteRing(std::size_t capacity) {
   std::size_t c = 64 * 1024;
   while (c < capacity) c *= 2;
   capacity_ = c;
-  // new[] aligns to 16 bytes on every platform cohort builds for, so entry headers are aligned.
-  buffer_.reset(new std::uint8_t[c]);
+  // Mapped on a 2 MiB boundary and offered huge pages, then touched once: page faults are costly
+  // (tens of microseconds each in a VM) and would otherwise hit push() on the ring's first lap.
+  constexpr std::size_t kHuge = 2u << 20;
+  mapping_size_ = c + kHuge;
+  mapping_ = ::mmap(nullptr, mapping_size_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (mapping_ == MAP_FAILED) throw std::bad_alloc();
+  const auto base = reinterpret_cast<std::uintptr_t>(mapping_);
+  buffer_ = reinterpret_cast<std::uint8_t*>((base + kHuge - 1) & ~(kHuge - 1));
+  if (c >= kHuge) ::madvise(buffer_, c, MADV_HUGEPAGE);  // advice only: fine if refused
+  std::memset(buffer_, 0, c);
+}
+
+ByteRing::~ByteRing() {
+  ::munmap(mapping_, mapping_size_);
 }
 
 bool ByteRing::try_put(std::uint8_t kind, std::uint16_t channel, std::int64_t time, const void* data,
@@ -26,11 +41,11 @@ bool ByteRing::try_put(std::uint8_t kind, std::uint16_t channel, std::int64_t ti
     cached_tail_ = tail_.load(std::memory_order_acquire);
     if (head + total - cached_tail_ > capacity_) return false;
   }
-  std::uint8_t* p = buffer_.get() + at;
+  std::uint8_t* p = buffer_ + at;
   if (need > to_end) {
     RingEntry pad{static_cast<std::uint32_t>(to_end - sizeof(RingEntry)), 0, kPad, 0, 0};
     std::memcpy(p, &pad, sizeof pad);
-    p = buffer_.get();
+    p = buffer_;
   }
   RingEntry e{static_cast<std::uint32_t>(n), channel, kind, 0, time};
   std::memcpy(p, &e, sizeof e);

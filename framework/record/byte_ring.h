@@ -8,7 +8,6 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <mutex>
 
 namespace cohort::record {
@@ -29,6 +28,9 @@ class ByteRing {
 
   /// capacity [bytes] is rounded up to a power of two, at least 64 KiB.
   explicit ByteRing(std::size_t capacity);
+  ~ByteRing();
+  ByteRing(const ByteRing&) = delete;
+  ByteRing& operator=(const ByteRing&) = delete;
 
   std::size_t capacity() const { return capacity_; }
   /// Largest payload an entry can carry [bytes].
@@ -50,12 +52,12 @@ class ByteRing {
     std::size_t count = 0;
     while (tail != head) {
       const std::size_t at = static_cast<std::size_t>(tail & (capacity_ - 1));
-      const auto* e = reinterpret_cast<const RingEntry*>(buffer_.get() + at);
+      const auto* e = reinterpret_cast<const RingEntry*>(buffer_ + at);
       if (e->kind == kPad) {
         tail += capacity_ - at;
         continue;
       }
-      f(*e, buffer_.get() + at + sizeof(RingEntry));
+      f(*e, buffer_ + at + sizeof(RingEntry));
       tail += entry_bytes(e->size);
       ++count;
       // Free space as we go in large steps, so a slow batch does not starve producers.
@@ -71,7 +73,9 @@ class ByteRing {
   }
 
   std::size_t capacity_;
-  std::unique_ptr<std::uint8_t[]> buffer_;
+  std::uint8_t* buffer_ = nullptr;  // capacity_ bytes inside the mapping
+  void* mapping_ = nullptr;
+  std::size_t mapping_size_ = 0;
   std::mutex producers_;
   std::atomic<bool> closed_{false};
   alignas(64) std::atomic<std::uint64_t> head_{0};  // bytes ever appended (producers)

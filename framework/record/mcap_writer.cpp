@@ -102,6 +102,10 @@ void McapWriter::write(std::uint16_t channel, std::uint64_t log_time, std::uint6
                                 ", which was never added");
   if (finished_) throw std::logic_error("recording " + path_ + ": write after finish()");
   ChannelState& c = channels_[channel - 1];
+  if (options_.chunk_duration_ns != 0 && !chunk_.records.empty() &&
+      std::max(chunk_.end_time, log_time) - std::min(chunk_.start_time, log_time) >
+          options_.chunk_duration_ns)
+    close_chunk();
   Job& j = chunk_;
   if (j.records.empty()) {
     j.start_time = log_time;

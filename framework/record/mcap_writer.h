@@ -41,8 +41,11 @@ const char* cohort_version();
 
 struct WriterOptions {
   Compression compression = Compression::Zstd;
-  int zstd_level = 3;                   ///< 1 (fastest) .. 19 (smallest)
-  std::size_t chunk_size = 1u << 20;    ///< a chunk is written once its records reach this [bytes]
+  int zstd_level = 3;                 ///< 1 (fastest) .. 19 (smallest)
+  std::size_t chunk_size = 1u << 20;  ///< a chunk is written once its records reach this [bytes]
+  /// A chunk spans at most this much log time [ns] (0: no limit). Bounds what a crash loses at
+  /// low data rates, and depends only on the messages, so simulated runs stay byte-identical.
+  std::uint64_t chunk_duration_ns = 1'000'000'000;
   bool background_compression = false;  ///< compress and write chunks on a thread of the writer's own
   std::string profile;                  ///< MCAP profile; "" is none
   std::string library;                  ///< Header library; "" means "cohort <version>"

@@ -136,7 +136,7 @@ void Recorder::run() {
     const bool stopping = stop_.load(std::memory_order_acquire);
     apply_commands();
     const std::size_t n = ring_.drain([this](const RingEntry& e, const std::uint8_t* p) { handle(e, p); });
-    if (error_.empty()) {
+    if (error_.empty() && options_.max_chunk_age_s > 0) {
       const auto now = std::chrono::steady_clock::now();
       if (writer_->open_chunk_bytes() == 0) {
         chunk_open_ = false;

@@ -34,9 +34,13 @@ struct RecorderOptions {
     w.background_compression = true;   // chunks compress while the next one fills
     return w;
   }();
-  std::size_t queue_bytes = 64u << 20;  ///< queue capacity [bytes]; a full queue drops messages
+  std::size_t queue_bytes = 16u << 20;  ///< queue capacity [bytes]; a full queue drops messages
   EncodeIn encode_in = EncodeIn::Writer;
-  double max_chunk_age_s = 1.0;    ///< a chunk open longer than this (wall time) is written [s]
+  /// A chunk open longer than this wall time is written [s]; 0: never. Off by default because it
+  /// makes chunk boundaries depend on timing (simulated runs are byte-identical without it);
+  /// writer.chunk_duration_ns already bounds chunks by log time. Useful on a wall clock when
+  /// messages are sparse.
+  double max_chunk_age_s = 0;
   std::vector<Metadata> metadata;  ///< Metadata records written at the start
 };
 

@@ -144,7 +144,7 @@ TEST(Recorder, SeveralProducerThreadsKeepEachChannelInOrder) {
   for (auto& t : threads) t.join();
   const RecordSummary sum = rec.finish();
   EXPECT_EQ(sum.written + sum.dropped, static_cast<std::uint64_t>(kThreads * kEach));
-  EXPECT_EQ(sum.dropped, 0u) << "a 64 MiB queue holds all of it";
+  EXPECT_EQ(sum.dropped, 0u) << "the default queue holds all of it";
   McapReader r;
   ASSERT_TRUE(r.open(path)) << r.error();
   for (int k = 0; k < kThreads; ++k) {
@@ -179,6 +179,33 @@ TEST(Recorder, AnOldChunkReachesTheFileWhileRecordingContinues) {
   }
   EXPECT_EQ(seen, 10u);
   rec.finish();
+}
+
+TEST(Recorder, TheSameMessagesGiveAByteIdenticalFile) {
+  // What makes simulated runs reproducible: nothing in the file depends on wall time or on
+  // how the threads were scheduled.
+  ScratchDir dir;
+  auto record = [&](const std::string& name) {
+    RecorderOptions o;
+    o.writer.chunk_size = 4096;
+    o.metadata.push_back(run_metadata("g.yaml", "components: []\n", 5));
+    Recorder rec(dir.file(name), o);
+    const auto a = rec.add_channel("/robot1/state", msg_type<msgs::RobotState>());
+    const auto b = rec.add_channel("/team/states", msg_type<msgs::TeamStates>());
+    for (int i = 0; i < 3000; ++i) {
+      const msgs::RobotState s = robot_state(i);
+      rec.push(a, 1'000'000ll * i, &s);
+      if (i % 7 == 0) std::this_thread::yield();  // vary the interleaving with the writer thread
+      const msgs::TeamStates t = team_states(i);
+      rec.push(b, 1'000'000ll * i, &t);
+    }
+    EXPECT_EQ(rec.finish().dropped, 0u);
+    return read_bytes(dir.file(name));
+  };
+  const auto first = record("first.mcap");
+  const auto second = record("second.mcap");
+  ASSERT_GT(first.size(), 10000u);
+  EXPECT_TRUE(first == second) << "recordings of the same messages differ";
 }
 
 TEST(Recorder, AnUnwritablePathThrowsAtOnce) {

@@ -180,6 +180,28 @@ TEST(Writer, BackgroundCompressionWritesTheSameBytes) {
   EXPECT_TRUE(r.verify().empty()) << r.issues_text();
 }
 
+TEST(Writer, AChunkSpansAtMostChunkDurationOfLogTime) {
+  ScratchDir dir;
+  WriterOptions o;
+  o.compression = Compression::None;
+  o.chunk_size = 1u << 20;  // never reached here
+  o.chunk_duration_ns = 1'000'000'000;
+  McapWriter w(dir.file("slow.mcap"), o);
+  const auto ch = w.add_channel("/robot1/state", msg_type<msgs::RobotState>());
+  std::vector<std::uint8_t> bytes;
+  encode_cdr(robot_state(1), bytes);
+  for (int i = 0; i < 10; ++i) {  // one message every 0.4 s
+    const std::uint64_t t = 400'000'000ull * i;
+    w.write(ch, t, t, bytes.data(), bytes.size());
+  }
+  w.finish();
+  // 0, 0.4, 0.8 | 1.2, 1.6, 2.0 | 2.4, 2.8, 3.2 | 3.6: a fourth message would stretch a chunk to 1.2 s.
+  ASSERT_EQ(w.chunk_indexes().size(), 4u);
+  for (const auto& ci : w.chunk_indexes())
+    EXPECT_LE(ci.message_end_time - ci.message_start_time, 1'000'000'000u);
+  EXPECT_EQ(w.chunk_indexes()[1].message_start_time, 1'200'000'000u);
+}
+
 TEST(Reader, SeeksByTimeAndFiltersByChannel) {
   ScratchDir dir;
   const std::string path = dir.file("run.mcap");
