@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "components/nmpfc/covariance.h"
+#include "components/nmpfc/limits.h"
 
 namespace cohort::nmpfc {
 
@@ -27,7 +28,7 @@ void prepare(const Config& c, const Problem& p, Scene& s) {
   s.start = p.pose;
   s.cos0 = std::cos(p.pose.theta);
   s.sin0 = std::sin(p.pose.theta);
-  s.previous = p.previous;
+  s.previous = clamp_speed(p.previous, c.limits);  // keeps the projection idempotent
 
   // Target (eq. 6-7) or leader (constant velocity).
   TargetState t = p.center;

@@ -1,0 +1,164 @@
+// The controller in a kinematic closed loop (closed_loop.h): the paper's scenarios with the
+// default settings, and the runs that back each decision documented in components/nmpfc/README.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/nmpfc/closed_loop.h"
+
+using namespace cohort::nmpfc;
+using namespace cohort::nmpfc::test;
+
+namespace {
+
+constexpr int kSeeds = 20;
+constexpr double kJitter = 0.05;  // [m] and [rad]
+
+LoopSetup scenario(std::vector<Pose> start, double v_max) {
+  LoopSetup s;
+  s.start = std::move(start);
+  s.config.limits.v_max = v_max;
+  return s;
+}
+
+void expect_converged(const LoopSetup& s, const LoopResult& r, const std::string& what) {
+  EXPECT_EQ(r.collisions, 0) << what;
+  EXPECT_GE(r.converged_at, 0) << what << ": not converged at the end";
+  EXPECT_LE(r.converged_at, 20.0) << what;
+  for (std::size_t i = 0; i < r.final_distance.size(); ++i) {
+    EXPECT_NEAR(r.final_distance[i], s.config.cost.d_val, 0.1) << what << " robot " << i + 1;
+    EXPECT_LE(std::fabs(r.final_facing[i]), 5 * kPi / 180) << what << " robot " << i + 1;
+    EXPECT_LT(r.final_speed[i], 0.05) << what << " robot " << i + 1;
+  }
+}
+
+double gap_degrees(const LoopResult& r, int a, int b) {
+  const double pa = std::atan2(r.final_pose[a].y, r.final_pose[a].x);
+  const double pb = std::atan2(r.final_pose[b].y, r.final_pose[b].x);
+  return std::fabs(angle_diff(pa, pb)) * 180 / kPi;
+}
+
+}  // namespace
+
+TEST(ClosedLoop, Sim1AndReal1ConvergeAtRestFacingTheBall) {
+  const LoopSetup sim1 = scenario(sim1_start(), 1.5);
+  const LoopResult a = run_loop(sim1);
+  expect_converged(sim1, a, "Sim 1");
+  const LoopSetup real1 = scenario(real1_start(), 0.7);
+  const LoopResult b = run_loop(real1);
+  expect_converged(real1, b, "Real 1");
+  // Spread around the ball: no two robots within D_M of each other.
+  EXPECT_GT(a.min_separation, 1.5);
+  RecordProperty("sim1_converged_s", std::to_string(a.converged_at));
+  RecordProperty("real1_converged_s", std::to_string(b.converged_at));
+}
+
+TEST(ClosedLoop, LineStartsNeverCollide) {
+  struct Line {
+    const char* name;
+    std::vector<Pose> start;
+    double v_max;
+  };
+  const Line lines[] = {{"Sim 2", sim2_start(), 1.5}, {"Real 2", real2_start(), 0.7}};
+  for (const Line& line : lines) {
+    double worst_time = 0, closest = 1e9;
+    for (int seed = -1; seed < kSeeds; ++seed) {
+      LoopSetup s = scenario(seed < 0 ? line.start : jittered(line.start, kJitter, seed), line.v_max);
+      const LoopResult r = run_loop(s);
+      const std::string what =
+          std::string(line.name) + (seed < 0 ? " exact" : " seed " + std::to_string(seed));
+      EXPECT_EQ(r.collisions, 0) << what << ", closest " << r.min_separation;
+      EXPECT_GE(r.converged_at, 0) << what;
+      EXPECT_LE(r.converged_at, 20.0) << what;
+      worst_time = std::max(worst_time, r.converged_at);
+      closest = std::min(closest, r.min_separation);
+    }
+    RecordProperty(std::string(line.name) + " closest_m", std::to_string(closest));
+    RecordProperty(std::string(line.name) + " slowest_s", std::to_string(worst_time));
+  }
+}
+
+TEST(ClosedLoop, LambdaAKeepsALoneRobotOnDvalAndSpreadsAPair) {
+  // A lone robot: the pull of (18a) at D_val is 3 lambda_a / D_val (normalised), below lambda_0.
+  LoopSetup lone = scenario({{-4, 0, 0}}, 1.5);
+  EXPECT_NEAR(run_loop(lone).final_distance[0], 1.2, 0.005);
+  lone.config.cost.w.a = 300;  // 3 * 300 / 1.2 = 750 > 505: pulled inside D_val
+  EXPECT_LT(run_loop(lone).final_distance[0], 1.1);
+
+  // Two robots arriving side by side: mates alone leave them about D_M apart (~77 degrees on the
+  // 1.2 m circle); (18a) is best at 90 degrees (crossed lines of sight).
+  LoopSetup pair = scenario({{-4, 0.4, 0}, {-4, -0.4, 0}}, 1.5);
+  const double with = gap_degrees(run_loop(pair), 0, 1);
+  pair.config.cost.w.a = 0;
+  const double without = gap_degrees(run_loop(pair), 0, 1);
+  EXPECT_NEAR(with, 90, 10);
+  EXPECT_LT(std::fabs(with - 90), std::fabs(without - 90));
+  RecordProperty("pair_gap_deg", std::to_string(with));
+  RecordProperty("pair_gap_deg_without_18a", std::to_string(without));
+}
+
+TEST(ClosedLoop, PrintedVariantsFail) {
+  // (18c) with theta(k): the turn rate has no gradient, the robots do not end facing the ball.
+  LoopSetup facing = scenario(sim1_start(), 1.5);
+  facing.config.cost.facing = Facing::Current;
+  EXPECT_LT(run_loop(facing).converged_at, 0);
+  // (18e) as printed charges mates beyond D_M: robots are pulled together, off D_val.
+  LoopSetup literal = scenario(sim1_start(), 1.5);
+  literal.config.cost.proximity = Proximity::Literal;
+  const LoopResult l = run_loop(literal);
+  EXPECT_LT(l.converged_at, 0);
+  double off = 0;
+  for (double d : l.final_distance) off = std::max(off, std::fabs(d - 1.2));
+  EXPECT_GT(off, 0.1);
+}
+
+TEST(ClosedLoop, WithoutTheRestTermRobotsKeepCirclingTheBall) {
+  // From the line, robots reach the circle with sideways speed; only the change of control
+  // costs, so without the rest term they keep circling at D_val, facing the ball.
+  LoopSetup s = scenario(sim2_start(), 1.5);
+  s.config.cost.w.rest = 0;
+  const LoopResult r = run_loop(s);
+  EXPECT_LT(r.converged_at, 0);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.final_distance[i], 1.2, 0.1);
+    EXPECT_GT(r.final_speed[i], 0.1) << i;
+  }
+}
+
+TEST(ClosedLoop, FollowerPlaceFollowsTheSignOfNineteenC) {
+  // Sim 3's layout: robot 2 leads, driving -x at 1 m/s; followers use cost (19).
+  for (double p_val : {1.0, 0.0, -1.0}) {
+    LoopSetup s;
+    s.start = {{4.3, 0, kPi}, {4.3, -3.1, kPi}, {4.3, 5.1, kPi}};
+    s.leader = 1;
+    s.p_val = {p_val, 0.0, 0.0};
+    s.leader_velocity = [](double t) { return t < 1 ? Vec2(0, 0) : Vec2(-1.0, 0); };
+    s.duration = 14;
+    const LoopResult r = run_loop(s);
+    EXPECT_EQ(r.collisions, 0);
+    const Vec2 rel = r.final_pose[0].position() - r.final_pose[1].position();  // eq. 13: follower - leader
+    EXPECT_NEAR(rel.norm(), 1.2, 0.05) << p_val;
+    // (19c) is met at u . V~ = -P_val with u along follower - leader and V~ = (-1, 0).
+    EXPECT_NEAR(rel.normalized().dot(Vec2(-1, 0)), -p_val, 0.1) << p_val;
+    EXPECT_LE(std::fabs(r.final_facing[0]), 5 * kPi / 180);
+    EXPECT_NEAR((r.final_velocity[0] - Vec2(-1, 0)).norm(), 0, 0.05) << "keeps pace";
+  }
+}
+
+TEST(ClosedLoop, KeepsTheFormationAroundAMovingBall) {
+  // Sim 4's layout, the ball kicked to 0.5 m/s along +x.
+  LoopSetup s = scenario({{0, -1.5, kPi / 2}, {0, 1.5, -kPi / 2}, {1.5, 0, kPi}}, 1.5);
+  s.p_val = {0, 0, 1};
+  s.target = TargetState{Vec2(0, 0), Vec2(0.5, 0)};
+  s.duration = 15;
+  const LoopResult r = run_loop(s);
+  EXPECT_EQ(r.collisions, 0);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.final_distance[i], 1.2, 0.1) << i;
+    EXPECT_LE(std::fabs(r.final_facing[i]), 5 * kPi / 180) << i;
+    EXPECT_NEAR((r.final_velocity[i] - Vec2(0.5, 0)).norm(), 0, 0.05) << i;
+  }
+  // Robot 3 (P_val = 1) ends in front of the ball: u = ball - robot opposite to V.
+  const Vec2 ball = Vec2(0.5 * 15, 0);
+  EXPECT_GT(r.final_pose[2].x, ball.x() + 1.0);
+}
