@@ -83,7 +83,7 @@ Problem team_problem(int robots, CostMode mode) {
 }
 }  // namespace
 
-TEST(Allocation, TheCounterSeesAllocations) {
+TEST(NmpfcAllocation, TheCounterSeesAllocations) {
   counting = true;
   allocations = 0;
   auto* v = new std::vector<int>(100);
@@ -92,7 +92,7 @@ TEST(Allocation, TheCounterSeesAllocations) {
   EXPECT_GE(allocations.load(), 2);
 }
 
-TEST(Allocation, NoneInsideASolve) {
+TEST(NmpfcAllocation, NoneInsideASolve) {
   for (int robots : {3, 30})
     for (Gradient g : {Gradient::Exact, Gradient::CentralDifference})
       for (CostMode mode : {CostMode::Track, CostMode::Follow}) {

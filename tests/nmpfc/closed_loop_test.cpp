@@ -40,7 +40,7 @@ double gap_degrees(const LoopResult& r, int a, int b) {
 
 }  // namespace
 
-TEST(ClosedLoop, Sim1AndReal1ConvergeAtRestFacingTheBall) {
+TEST(NmpfcClosedLoop, Sim1AndReal1ConvergeAtRestFacingTheBall) {
   const LoopSetup sim1 = scenario(sim1_start(), 1.5);
   const LoopResult a = run_loop(sim1);
   expect_converged(sim1, a, "Sim 1");
@@ -53,7 +53,7 @@ TEST(ClosedLoop, Sim1AndReal1ConvergeAtRestFacingTheBall) {
   RecordProperty("real1_converged_s", std::to_string(b.converged_at));
 }
 
-TEST(ClosedLoop, LineStartsNeverCollide) {
+TEST(NmpfcClosedLoop, LineStartsNeverCollide) {
   struct Line {
     const char* name;
     std::vector<Pose> start;
@@ -78,7 +78,7 @@ TEST(ClosedLoop, LineStartsNeverCollide) {
   }
 }
 
-TEST(ClosedLoop, LambdaAKeepsALoneRobotOnDvalAndSpreadsAPair) {
+TEST(NmpfcClosedLoop, LambdaAKeepsALoneRobotOnDvalAndSpreadsAPair) {
   // A lone robot: the pull of (18a) at D_val is 3 lambda_a / D_val (normalised), below lambda_0.
   LoopSetup lone = scenario({{-4, 0, 0}}, 1.5);
   EXPECT_NEAR(run_loop(lone).final_distance[0], 1.2, 0.005);
@@ -97,7 +97,7 @@ TEST(ClosedLoop, LambdaAKeepsALoneRobotOnDvalAndSpreadsAPair) {
   RecordProperty("pair_gap_deg_without_18a", std::to_string(without));
 }
 
-TEST(ClosedLoop, PrintedVariantsFail) {
+TEST(NmpfcClosedLoop, PrintedVariantsFail) {
   // (18c) with theta(k): the turn rate has no gradient, the robots do not end facing the ball.
   LoopSetup facing = scenario(sim1_start(), 1.5);
   facing.config.cost.facing = Facing::Current;
@@ -112,7 +112,7 @@ TEST(ClosedLoop, PrintedVariantsFail) {
   EXPECT_GT(off, 0.1);
 }
 
-TEST(ClosedLoop, WithoutTheRestTermRobotsKeepCirclingTheBall) {
+TEST(NmpfcClosedLoop, WithoutTheRestTermRobotsKeepCirclingTheBall) {
   // From the line, robots reach the circle with sideways speed; only the change of control
   // costs, so without the rest term they keep circling at D_val, facing the ball.
   LoopSetup s = scenario(sim2_start(), 1.5);
@@ -125,7 +125,7 @@ TEST(ClosedLoop, WithoutTheRestTermRobotsKeepCirclingTheBall) {
   }
 }
 
-TEST(ClosedLoop, FollowerPlaceFollowsTheSignOfNineteenC) {
+TEST(NmpfcClosedLoop, FollowerPlaceFollowsTheSignOfNineteenC) {
   // Sim 3's layout: robot 2 leads, driving -x at 1 m/s; followers use cost (19).
   for (double p_val : {1.0, 0.0, -1.0}) {
     LoopSetup s;
@@ -145,7 +145,7 @@ TEST(ClosedLoop, FollowerPlaceFollowsTheSignOfNineteenC) {
   }
 }
 
-TEST(ClosedLoop, KeepsTheFormationAroundAMovingBall) {
+TEST(NmpfcClosedLoop, KeepsTheFormationAroundAMovingBall) {
   // Sim 4's layout, the ball kicked to 0.5 m/s along +x.
   LoopSetup s = scenario({{0, -1.5, kPi / 2}, {0, 1.5, -kPi / 2}, {1.5, 0, kPi}}, 1.5);
   s.p_val = {0, 0, 1};

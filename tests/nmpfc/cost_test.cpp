@@ -44,7 +44,7 @@ double eval(const Config& c, const Problem& p, const Controls& u, Terms* t = nul
 
 }  // namespace
 
-TEST(Cost, EachTermOfEighteenAgainstHandValues) {
+TEST(NmpfcCost, EachTermOfEighteenAgainstHandValues) {
   Config c = one_step();  // Table 1 weights, lambda_a = 100, rest 20, close 2000
   Problem p = at_origin(0.5, Vec2(2, 0));
   Terms t;
@@ -61,7 +61,7 @@ TEST(Cost, EachTermOfEighteenAgainstHandValues) {
   EXPECT_NEAR(total, t.covariance + t.distance + t.facing, 1e-9);
 }
 
-TEST(Cost, PositionTermEighteenD) {
+TEST(NmpfcCost, PositionTermEighteenD) {
   Config c = one_step();
   c.cost.w = only(&Weights::l2, 297);
   // Target at (2, 0) moving +x at 1 m/s: u = (1, 0) from robot to target, V~ = (1, 0).
@@ -77,7 +77,7 @@ TEST(Cost, PositionTermEighteenD) {
   EXPECT_NEAR(eval(c, at_origin(0, Vec2(2, 0), Vec2(0.1, 0)), Controls::Zero()), 297 * 0.5, 1e-9);
 }
 
-TEST(Cost, FollowTermsNineteen) {
+TEST(NmpfcCost, FollowTermsNineteen) {
   Config c = one_step();
   Problem p = at_origin(0.5, Vec2(2, 0), Vec2(1, 0));  // the leader, moving +x
   p.mode = CostMode::Follow;
@@ -96,7 +96,7 @@ TEST(Cost, FollowTermsNineteen) {
   EXPECT_NEAR(t.position, 0, 1e-9);
 }
 
-TEST(Cost, MatesAndObstaclesWithTheCloseZone) {
+TEST(NmpfcCost, MatesAndObstaclesWithTheCloseZone) {
   Config c = one_step();
   c.cost.w = only(&Weights::l3, 510);
   Problem p = at_origin(0, Vec2(3, 3));
@@ -123,7 +123,7 @@ TEST(Cost, MatesAndObstaclesWithTheCloseZone) {
   EXPECT_NEAR(eval(o, q, Controls::Zero()), 500 * (1 - 0.5 / 1.5) + 2000 * (1 - 0.5 / 0.55), 1e-9);
 }
 
-TEST(Cost, EffortAndRest) {
+TEST(NmpfcCost, EffortAndRest) {
   Config c = one_step();
   c.cost.w = only(&Weights::l5, 5);
   c.cost.nc = 1;
@@ -146,7 +146,7 @@ TEST(Cost, EffortAndRest) {
   EXPECT_NEAR(eval(r, at_origin(0, Vec2(2, 0), Vec2(0.5, -0.2)), v), 0, 1e-12);
 }
 
-TEST(Cost, HorizonSumsFromN1ToNp) {
+TEST(NmpfcCost, HorizonSumsFromN1ToNp) {
   Config c;
   c.cost.w = only(&Weights::l0, 505);
   c.cost.np = 3;
@@ -160,7 +160,7 @@ TEST(Cost, HorizonSumsFromN1ToNp) {
   EXPECT_NEAR(eval(c, at_origin(0, Vec2(2, 0)), u), 505 * 1.1, 1e-9);
 }
 
-TEST(Cost, TermsThatVanish) {
+TEST(NmpfcCost, TermsThatVanish) {
   Config c;
   Problem p = at_origin(0.3, Vec2(2, 1));  // static target, no obstacles
   p.n_mates = 2;
@@ -179,7 +179,7 @@ TEST(Cost, TermsThatVanish) {
   }
 }
 
-TEST(Cost, FacingWrapsAroundPi) {
+TEST(NmpfcCost, FacingWrapsAroundPi) {
   Config c = one_step();
   c.cost.w = only(&Weights::l1, 918);
   // Heading pi - 0.05; target bearing atan2(-0.1, -2) = -pi + atan(0.05): the short way round
@@ -197,7 +197,7 @@ TEST(Cost, FacingWrapsAroundPi) {
   EXPECT_GT(g[2], 0);
 }
 
-TEST(Cost, PrintedFacingTermHasNoTurnRateGradient) {
+TEST(NmpfcCost, PrintedFacingTermHasNoTurnRateGradient) {
   Config c;
   c.cost.w = only(&Weights::l1, 918);
   c.cost.facing = Facing::Current;
@@ -241,7 +241,7 @@ struct GradientCase {
 
 }  // namespace
 
-TEST(Cost, ExactGradientMatchesCentralDifferences) {
+TEST(NmpfcCost, ExactGradientMatchesCentralDifferences) {
   const GradientCase cases[] = {
       {"track", CostMode::Track, Merge::Information, Proximity::OneSided, Facing::Predicted, 0},
       {"follow", CostMode::Follow, Merge::Information, Proximity::OneSided, Facing::Predicted, 0},

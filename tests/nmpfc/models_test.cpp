@@ -10,7 +10,7 @@
 
 using namespace cohort::nmpfc;
 
-TEST(Models, OmniStepRotatesTheBodyCommandByTheNewHeading) {
+TEST(NmpfcModels, OmniStepRotatesTheBodyCommandByTheNewHeading) {
   // Eq. 3-4: theta' = 0.5 + 0.1 * 2 = 0.7; (vx, vy) = R(0.7) (1, 0.5).
   // cos 0.7 = 0.7648421873, sin 0.7 = 0.6442176872:
   // vx = 0.7648421873 - 0.5 * 0.6442176872 = 0.4427333437, vy = 0.6442176872 + 0.5 * 0.7648421873
@@ -21,7 +21,7 @@ TEST(Models, OmniStepRotatesTheBodyCommandByTheNewHeading) {
   EXPECT_NEAR(n.y, 2.10266387809, 1e-10);
 }
 
-TEST(Models, BodyAndWorldVelocitiesAreInverse) {
+TEST(NmpfcModels, BodyAndWorldVelocitiesAreInverse) {
   const Vec2 w = world_velocity(BodyCmd{0.3, -0.7, 0}, 2.0);
   const BodyCmd b = body_command(w, 0.4, 2.0);
   EXPECT_NEAR(b.v, 0.3, 1e-15);
@@ -33,7 +33,7 @@ TEST(Models, BodyAndWorldVelocitiesAreInverse) {
   EXPECT_NEAR(f.y(), 1, 1e-15);
 }
 
-TEST(Models, TargetFrictionDecaysVelocityThenMoves) {
+TEST(NmpfcModels, TargetFrictionDecaysVelocityThenMoves) {
   // Eq. 6-7: v' = 0.9 (1, 2) = (0.9, 1.8); p' = (0, 0) + 0.1 v' = (0.09, 0.18).
   const TargetState n = step_target(TargetState{Vec2(0, 0), Vec2(1, 2)}, 0.9, 0.1);
   EXPECT_NEAR(n.velocity.x(), 0.9, 1e-15);
@@ -42,7 +42,7 @@ TEST(Models, TargetFrictionDecaysVelocityThenMoves) {
   EXPECT_NEAR(n.position.y(), 0.18, 1e-15);
 }
 
-TEST(Models, RelativeGeometry) {
+TEST(NmpfcModels, RelativeGeometry) {
   const Vec2 u = velocity_direction(Vec2(3, 4));  // eq. 8
   EXPECT_NEAR(u.x(), 0.6, 1e-15);
   EXPECT_NEAR(u.y(), 0.8, 1e-15);
@@ -56,7 +56,7 @@ TEST(Models, RelativeGeometry) {
   EXPECT_EQ(relative_to(Vec2(1, 5), Vec2(3, 2)), Vec2(-2, 3));               // eq. 13-14: robot - other
 }
 
-TEST(Models, AngleWrap) {
+TEST(NmpfcModels, AngleWrap) {
   EXPECT_NEAR(wrap_angle(3 * kPi / 2), -kPi / 2, 1e-15);
   EXPECT_NEAR(wrap_angle(-3 * kPi / 2), kPi / 2, 1e-15);
   EXPECT_NEAR(wrap_angle(kPi), kPi, 1e-15);
@@ -67,7 +67,7 @@ TEST(Models, AngleWrap) {
   EXPECT_NEAR(angle_diff(-kPi + 0.1, kPi - 0.1), 0.2, 1e-15);
 }
 
-TEST(Covariance, ObservationAndCanonicalForms) {
+TEST(NmpfcCovariance, ObservationAndCanonicalForms) {
   const Mat2 polar = polar_covariance(0.2, 0.1, 0.5);  // eq. 15
   EXPECT_NEAR(polar(0, 0), 0.04, 1e-15);
   EXPECT_NEAR(polar(0, 1), 0.01, 1e-15);
@@ -84,7 +84,7 @@ TEST(Covariance, ObservationAndCanonicalForms) {
   EXPECT_NEAR(can(1, 1), 0.0024, 1e-15);
 }
 
-TEST(Covariance, RotationIntoTheWorldFrame) {
+TEST(NmpfcCovariance, RotationIntoTheWorldFrame) {
   // Target straight up at 2 m: the line of sight is y, so y carries K1 d^2.
   const Mat2 up = world_covariance(Vec2(0, 2), 0.01, 0.0012);
   EXPECT_NEAR(up(0, 0), 0.0024, 1e-15);
@@ -104,7 +104,7 @@ TEST(Covariance, RotationIntoTheWorldFrame) {
   EXPECT_GT(at.determinant(), 0);
 }
 
-TEST(Covariance, InformationMergeOfTwoCrossedEstimates) {
+TEST(NmpfcCovariance, InformationMergeOfTwoCrossedEstimates) {
   // diag(1, 4) and diag(4, 1): information diag(1.25, 1.25), covariance diag(0.8, 0.8);
   // mean 0.8 (diag(1, .25) (0, 0) + diag(.25, 1) (1, 1)) = (0.2, 0.8).
   const Estimate e[2] = {{Vec2(0, 0), Eigen::Vector2d(1, 4).asDiagonal()},
@@ -119,7 +119,7 @@ TEST(Covariance, InformationMergeOfTwoCrossedEstimates) {
   EXPECT_LT((merge_covariances(covs, 2) - m.cov).norm(), 1e-15);
 }
 
-TEST(Covariance, IntersectionOfTwoCrossedEstimates) {
+TEST(NmpfcCovariance, IntersectionOfTwoCrossedEstimates) {
   // q(w) = det(w diag(1, .25) + (1 - w) diag(.25, 1)) = (.25 + .75 w)(1 - .75 w), maximal at
   // w = 0.5 where q = 0.625^2: covariance diag(1.6, 1.6), mean 1.6 * 0.5 diag(.25, 1) (1, 1).
   const Estimate a{Vec2(0, 0), Eigen::Vector2d(1, 4).asDiagonal()};
@@ -137,7 +137,7 @@ TEST(Covariance, IntersectionOfTwoCrossedEstimates) {
   }
 }
 
-TEST(Covariance, IntersectionEdgeCases) {
+TEST(NmpfcCovariance, IntersectionEdgeCases) {
   // A much better estimate takes all the weight; an estimate with itself stays itself.
   const Estimate good{Vec2(1, 2), 0.01 * Mat2::Identity()}, poor{Vec2(5, 5), Mat2::Identity()};
   const Intersection ci = intersect(good, poor);
@@ -153,7 +153,7 @@ TEST(Covariance, IntersectionEdgeCases) {
   EXPECT_GT(intersect(c, d).estimate.cov.determinant(), merge_information(both, 2).cov.determinant());
 }
 
-TEST(Covariance, InformationTraceGradientMatchesCentralDifferences) {
+TEST(NmpfcCovariance, InformationTraceGradientMatchesCentralDifferences) {
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> u(-3, 3);
   for (int k = 0; k < 50; ++k) {

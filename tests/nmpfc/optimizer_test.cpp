@@ -32,7 +32,7 @@ Problem random_problem(std::mt19937& gen, CostMode mode) {
 
 }  // namespace
 
-TEST(Limits, ClampsAndStops) {
+TEST(NmpfcLimits, ClampsAndStops) {
   Limits l;  // 1.5 m/s, 3 rad/s, 2 m/s^2, 12 rad/s^2
   const BodyCmd s = clamp_speed(BodyCmd{3, 4, 5}, l);
   EXPECT_NEAR(s.v, 0.9, 1e-15);
@@ -56,7 +56,7 @@ TEST(Limits, ClampsAndStops) {
   }
 }
 
-TEST(Rprop, EveryIterationEndsNoWorseAndLimitsHold) {
+TEST(NmpfcRprop, EveryIterationEndsNoWorseAndLimitsHold) {
   std::mt19937 gen(3);
   std::uniform_real_distribution<double> u(-3, 3);
   for (int trial = 0; trial < 200; ++trial) {
@@ -82,7 +82,7 @@ TEST(Rprop, EveryIterationEndsNoWorseAndLimitsHold) {
   }
 }
 
-TEST(Rprop, ExactGradientSolvesAsWellAsTheFiniteDifferenceBaseline) {
+TEST(NmpfcRprop, ExactGradientSolvesAsWellAsTheFiniteDifferenceBaseline) {
   std::mt19937 gen(9);
   double exact_sum = 0, fd_sum = 0, start_sum = 0;
   for (int trial = 0; trial < 50; ++trial) {
@@ -103,7 +103,7 @@ TEST(Rprop, ExactGradientSolvesAsWellAsTheFiniteDifferenceBaseline) {
   EXPECT_NEAR(exact_sum, fd_sum, 0.02 * fd_sum);
 }
 
-TEST(Solve, WarmStartShiftsTheMoves) {
+TEST(NmpfcSolve, WarmStartShiftsTheMoves) {
   Controls u = Controls::Zero();
   set_move(u, 0, BodyCmd{1, 2, 3});
   set_move(u, 1, BodyCmd{4, 5, 6});
@@ -123,7 +123,7 @@ TEST(Solve, WarmStartShiftsTheMoves) {
   EXPECT_LT(again.stats.start - again.stats.final, 0.01 * first.stats.final + 1e-9);
 }
 
-TEST(Solve, SymmetricSaddleIsLeftOnTheLeft) {
+TEST(NmpfcSolve, SymmetricSaddleIsLeftOnTheLeft) {
   // A robot exactly behind a mate on the line to the target: no sideways gradient at all.
   Config c;
   Problem p;
