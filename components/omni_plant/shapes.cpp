@@ -2,6 +2,7 @@
 
 #include <ccd/ccd.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cohort::geom {
@@ -146,8 +147,62 @@ bool intersects(const Shape& a, const Shape& b) {
   return ccdMPRIntersect(&a, &b, &ccd()) != 0;
 }
 
+namespace {
+
+// Disc b against disc a: exact.
+std::optional<Contact> disc_disc(const Shape& a, const Shape& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double d2 = dx * dx + dy * dy, r = a.a + b.a;
+  if (d2 > r * r) return std::nullopt;
+  const double d = std::sqrt(d2);
+  Contact c;
+  c.depth = r - d;
+  if (d > 0)
+    c.nx = dx / d, c.ny = dy / d;
+  else
+    c.nx = 1, c.ny = 0;
+  c.px = a.x + c.nx * (a.a - 0.5 * c.depth);
+  c.py = a.y + c.ny * (a.a - 0.5 * c.depth);
+  return c;
+}
+
+// Disc d against box: exact least translation, also when the disc's centre is inside the box
+// (libccd's MPR follows the line between the centres, which for a disc near the end of a long wall
+// leaves through the wall's far end). `flip` turns the normal round (disc first).
+std::optional<Contact> box_disc(const Shape& box, const Shape& d, bool flip) {
+  const double c = std::cos(box.theta), s = std::sin(box.theta);
+  const double rx = d.x - box.x, ry = d.y - box.y;
+  const double lx = c * rx + s * ry, ly = -s * rx + c * ry;  // disc centre in the box frame
+  const double qx = std::clamp(lx, -box.a, box.a), qy = std::clamp(ly, -box.b, box.b);
+  double nx, ny, depth;
+  if (qx != lx || qy != ly) {  // centre outside: towards the closest point
+    const double ex = lx - qx, ey = ly - qy;
+    const double dist = std::sqrt(ex * ex + ey * ey);
+    if (dist > d.a) return std::nullopt;
+    nx = ex / dist, ny = ey / dist, depth = d.a - dist;
+  } else if (box.a - std::abs(lx) < box.b - std::abs(ly)) {  // inside: out through the nearest face
+    nx = lx >= 0 ? 1 : -1, ny = 0, depth = d.a + box.a - std::abs(lx);
+  } else {
+    nx = 0, ny = ly >= 0 ? 1 : -1, depth = d.a + box.b - std::abs(ly);
+  }
+  Contact k;
+  k.depth = depth;
+  k.nx = c * nx - s * ny;
+  k.ny = s * nx + c * ny;
+  k.px = d.x - k.nx * (d.a - 0.5 * depth);
+  k.py = d.y - k.ny * (d.a - 0.5 * depth);
+  if (flip) k.nx = -k.nx, k.ny = -k.ny;
+  return k;
+}
+
+}  // namespace
+
 std::optional<Contact> penetration(const Shape& a, const Shape& b) {
   if (!may_touch(a, b)) return std::nullopt;
+  using K = Shape::Kind;
+  if (a.kind == K::Disc && b.kind == K::Disc) return disc_disc(a, b);
+  if (a.kind == K::Box && b.kind == K::Disc) return box_disc(a, b, false);
+  if (a.kind == K::Disc && b.kind == K::Box) return box_disc(b, a, true);
   ccd_real_t depth = 0;
   ccd_vec3_t dir;
   ccd_vec3_t pos;

@@ -51,7 +51,8 @@ bool may_touch(const Shape& a, const Shape& b);
 /// Whether a and b overlap (libccd MPR; touching counts).
 bool intersects(const Shape& a, const Shape& b);
 
-/// The overlap of a and b, or nothing when they are apart (libccd MPR penetration).
+/// The overlap of a and b, or nothing when they are apart: the least translation, in closed form
+/// for disc-disc and disc-box pairs (the plant's bodies are discs), libccd MPR otherwise.
 std::optional<Contact> penetration(const Shape& a, const Shape& b);
 
 }  // namespace cohort::geom

@@ -32,6 +32,35 @@ TEST(Shapes, LongWallPushesAlongItsNormal) {
   EXPECT_NEAR(c->ny, 1.0, 1e-6);
 }
 
+TEST(Shapes, DiscDeepNearTheEndOfAWallLeavesThroughTheNearestFace) {
+  // The north wall of a 12 x 8 field (x in [-6.5, 6.5], y in [4, 4.5]) and a ball pressed 6 cm
+  // into it near the field's corner: the way out is down, 6 cm, not 0.66 m out of the wall's end.
+  const auto c = penetration(Shape::box(0, 4.25, 13, 0.5, 0), Shape::disc(5.95, 3.95, 0.11));
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->depth, 0.06, 1e-12);
+  EXPECT_NEAR(c->nx, 0.0, 1e-12);
+  EXPECT_NEAR(c->ny, -1.0, 1e-12);
+  // Its centre inside the wall: still out through the nearest face.
+  const auto d = penetration(Shape::box(0, 4.25, 13, 0.5, 0), Shape::disc(6.3, 4.1, 0.11));
+  ASSERT_TRUE(d);
+  EXPECT_NEAR(d->depth, 0.11 + 0.1, 1e-12);
+  EXPECT_NEAR(d->ny, -1.0, 1e-12);
+  // Disc first: the normal turns round.
+  const auto e = penetration(Shape::disc(5.95, 3.95, 0.11), Shape::box(0, 4.25, 13, 0.5, 0));
+  ASSERT_TRUE(e);
+  EXPECT_NEAR(e->ny, 1.0, 1e-12);
+}
+
+TEST(Shapes, DiscAtABoxCornerIsPushedAwayFromTheCorner) {
+  // Unit box at the origin, disc centre (0.6, 0.6): 0.1414 from the corner, radius 0.25.
+  const auto c = penetration(Shape::box(0, 0, 1, 1, 0), Shape::disc(0.6, 0.6, 0.25));
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->depth, 0.25 - 0.1 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(c->nx, std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(c->ny, std::sqrt(0.5), 1e-12);
+  EXPECT_FALSE(penetration(Shape::box(0, 0, 1, 1, 0), Shape::disc(0.7, 0.7, 0.25)));
+}
+
 TEST(Shapes, TurnedBoxUsesItsOwnAxes) {
   // A unit box turned 45 degrees reaches sqrt(0.5) along x: a disc of radius 0.25 at x = 0.9
   // overlaps it by 0.25 - (0.9 - 0.7071).

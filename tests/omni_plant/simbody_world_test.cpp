@@ -228,6 +228,29 @@ TEST(SimbodyWorld, WallContactIsCountedOnceWithItsTime) {
   EXPECT_NEAR(w.collisions_begun()[0].time, 0.89, 0.011);
 }
 
+TEST(SimbodyWorld, BallPinnedIntoACornerStaysOnTheField) {
+  // A robot drives the ball into the north-east corner at full speed and keeps pushing.
+  const double kPi = std::acos(-1.0);
+  WorldSpec s = one_robot(4.6, 2.6, kPi / 4);
+  s.walls = true;
+  s.max_speed = 2.0;
+  s.max_acceleration = 6.0;
+  s.ball_x = 5.0;
+  s.ball_y = 3.0;
+  SimbodyWorld w(s);
+  w.set_command(0, 2.0, 0.0, 0.0);
+  double worst = 0;
+  for (int k = 1; k <= 500; ++k) {
+    w.advance_to(0.01 * k);
+    worst = std::max({worst, w.ball().x + 0.11 - 6.0, w.ball().y + 0.11 - 4.0, w.robot(0).x + 0.25 - 6.0,
+                      w.robot(0).y + 0.25 - 4.0});
+  }
+  // Soft contacts: the pinned ball sinks a few centimetres into the walls (60 N through two
+  // springs), but never through them.
+  EXPECT_LT(worst, 0.1);
+  EXPECT_GT(w.ball().x, 5.5);
+}
+
 TEST(SimbodyWorld, RobotPushesTheBall) {
   WorldSpec s = one_robot(-1, 0, 0);
   s.ball_x = 0;
