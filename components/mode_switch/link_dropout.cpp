@@ -1,0 +1,73 @@
+#include "components/mode_switch/link_dropout.h"
+
+#include <limits>
+
+namespace cohort {
+namespace {
+
+constexpr double kNever = std::numeric_limits<double>::max();
+
+bool silent(double t, double at, double until) {
+  return t >= at && t < until;
+}
+
+}  // namespace
+
+TeamDropout::TeamDropout(Builder& b)
+    : in_(b.input<msgs::TeamStates>("in", "the team's states")),
+      out_(b.output<msgs::TeamStates>("out", "the same, without the silent robot's news")),
+      last_(b.state<msgs::RobotState>("last", {}, "the silent robot's last relayed state")) {
+  b.doc(
+      "Relays team states; robot `robot` falls silent on [at, until) (left out, or frozen at its last "
+      "state).");
+  b.rate(100);
+  b.feedthrough(true);
+  robot_ =
+      static_cast<std::int32_t>(b.integer("robot", std::nullopt, 1, 1000, "the robot that falls silent"));
+  at_ = b.real("at", std::nullopt, "s", 0.0, kNever, "when it falls silent");
+  until_ = b.real("until", kNever, "s", 0.0, kNever, "when it is heard again (default: never)");
+  freeze_ = b.text("style", std::string("drop"), {"drop", "freeze"},
+                   "drop: leave its entry out; freeze: repeat its last state") == "freeze";
+  if (until_ <= at_) b.problem("until", "must be later than `at`");
+}
+
+void TeamDropout::step(Context& ctx) const {
+  const msgs::TeamStates* in = ctx.get(in_);
+  if (!in) return;
+  msgs::RobotState& last = ctx.state(last_);
+  const bool quiet = silent(ctx.time(), at_, until_);
+  msgs::TeamStates out;
+  for (const auto& r : in->robots) {
+    if (r.id != robot_) {
+      out.robots.push_back(r);
+    } else if (!quiet) {
+      last = r;
+      out.robots.push_back(r);
+    } else if (freeze_ && last.id == robot_) {
+      out.robots.push_back(last);
+    }
+  }
+  ctx.publish(out_, out);
+}
+
+CmdDropout::CmdDropout(Builder& b)
+    : in_(b.input<msgs::BodyVelocity>("in", "a controller's commands")),
+      out_(b.output<msgs::BodyVelocity>("out", "the same, none while silent")),
+      seen_(b.state<std::uint64_t>("seen", 0, "publish count of the last relayed command")) {
+  b.doc("Relays velocity commands, none on [at, until).");
+  b.rate(100);
+  b.feedthrough(true);
+  at_ = b.real("at", std::nullopt, "s", 0.0, kNever, "when the commands stop");
+  until_ = b.real("until", kNever, "s", 0.0, kNever, "when they resume (default: never)");
+  if (until_ <= at_) b.problem("until", "must be later than `at`");
+}
+
+void CmdDropout::step(Context& ctx) const {
+  const Sample<msgs::BodyVelocity> s = ctx.sample(in_);
+  std::uint64_t& seen = ctx.state(seen_);
+  if (!s || s.seq == seen) return;  // relay each command once, as its producer published it
+  seen = s.seq;
+  if (!silent(ctx.time(), at_, until_)) ctx.publish(out_, *s.value);
+}
+
+}  // namespace cohort
