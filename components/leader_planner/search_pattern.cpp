@@ -26,7 +26,7 @@ Polyline lawnmower(const LawnmowerSpec& spec, P2 from) {
   inset(r.min.y, r.max.y, spec.margin.y, y0, y1);
 
   // Work in (u, w): u along the lanes, w across them.
-  const bool along_x = (x1 - x0) >= (y1 - y0);
+  const bool along_x = ((x1 - x0) >= (y1 - y0)) == spec.along_longer;
   double u0 = along_x ? x0 : y0, u1 = along_x ? x1 : y1;
   double w0 = along_x ? y0 : x0, w1 = along_x ? y1 : x1;
   const double fu = along_x ? from.x : from.y;

@@ -6,8 +6,9 @@
 namespace cohort::planner {
 namespace {
 
-LawnmowerSpec spec_of(const SearchConfig& c, const Rect& area) {
-  return {area, c.spacing, c.margin};
+// Passes alternate the lane direction (see search_pattern.h).
+LawnmowerSpec spec_of(const SearchConfig& c, const Rect& area, std::uint32_t sweep) {
+  return {area, c.spacing, c.margin, sweep % 2 == 0};
 }
 
 Rect grown(const Rect& r, double m) {
@@ -17,7 +18,7 @@ Rect grown(const Rect& r, double m) {
 // Starts a new pass over the area from where the robot is.
 void new_pattern(SearchState& s, const SearchConfig& c, const Rect& area, P2 robot) {
   s.area = area;
-  s.pattern = lawnmower(spec_of(c, area), robot);
+  s.pattern = lawnmower(spec_of(c, area, s.sweep), robot);
   s.next = 0;
 }
 

@@ -14,8 +14,8 @@ bool silent(double t, double at, double until) {
 }  // namespace
 
 TeamDropout::TeamDropout(Builder& b)
-    : in_(b.input<msgs::TeamStates>("in", "the team's states")),
-      out_(b.output<msgs::TeamStates>("out", "the same, without the silent robot's news")),
+    : in_(b.input<msgs::TeamStates>("states", "the team's states (named as the plant's output)")),
+      out_(b.output<msgs::TeamStates>("states", "the same, without the silent robot's news")),
       last_(b.state<msgs::RobotState>("last", {}, "the silent robot's last relayed state")) {
   b.doc(
       "Relays team states; robot `robot` falls silent on [at, until) (left out, or frozen at its last "
@@ -51,9 +51,10 @@ void TeamDropout::step(Context& ctx) const {
 }
 
 CmdDropout::CmdDropout(Builder& b)
-    : in_(b.input<msgs::BodyVelocity>("in", "a controller's commands")),
-      out_(b.output<msgs::BodyVelocity>("out", "the same, none while silent")),
-      seen_(b.state<std::uint64_t>("seen", 0, "publish count of the last relayed command")) {
+    : in_(b.input<msgs::BodyVelocity>(
+          "commands", "the robot's controllers' commands (named as the plant's input)", Need::Many)),
+      out_(b.output<msgs::BodyVelocity>("commands", "the same, none while silent")),
+      seen_(b.state<std::uint64_t>("seen", 0, "publish counts summed over the inputs at the last relay")) {
   b.doc("Relays velocity commands, none on [at, until).");
   b.rate(100);
   b.feedthrough(true);
@@ -63,11 +64,21 @@ CmdDropout::CmdDropout(Builder& b)
 }
 
 void CmdDropout::step(Context& ctx) const {
-  const Sample<msgs::BodyVelocity> s = ctx.sample(in_);
+  // Each command is relayed once, as its producer published it; publish counts are summed over
+  // the connections so that a new sample on any of them is noticed.
   std::uint64_t& seen = ctx.state(seen_);
-  if (!s || s.seq == seen) return;  // relay each command once, as its producer published it
-  seen = s.seq;
-  if (!silent(ctx.time(), at_, until_)) ctx.publish(out_, *s.value);
+  std::uint64_t total = 0;
+  const msgs::BodyVelocity* newest = nullptr;
+  std::int64_t newest_ns = -1;
+  for (std::size_t k = 0; k < ctx.count(in_); ++k) {
+    const Sample<msgs::BodyVelocity> s = ctx.sample(in_, k);
+    if (!s) continue;
+    total += s.seq;
+    if (s.stamp_ns > newest_ns) newest = s.value, newest_ns = s.stamp_ns;
+  }
+  if (total == seen) return;
+  seen = total;
+  if (newest && !silent(ctx.time(), at_, until_)) ctx.publish(out_, *newest);
 }
 
 }  // namespace cohort

@@ -25,8 +25,8 @@ class TeamDropout : public Component {
   bool freeze_ = false;
 };
 
-/// Relays velocity commands, except on [at, until): a silent robot's controller sends nothing
-/// (the plant then stops the robot after its command timeout).
+/// Relays velocity commands (the newest of its connections), except on [at, until): a silent
+/// robot's controllers send nothing (the plant then stops the robot after its command timeout).
 class CmdDropout : public Component {
  public:
   explicit CmdDropout(Builder& b);

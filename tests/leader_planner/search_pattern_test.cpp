@@ -70,6 +70,20 @@ TEST(Lawnmower, LanesRunAlongTheLongerSide) {
   expect_point(p[5], 3.5, 9.5);
 }
 
+TEST(Lawnmower, AlternatePassesRunAlongTheShorterSide) {
+  LawnmowerSpec spec;
+  spec.area = {{-6, -4}, {6, 4}};
+  spec.along_longer = false;
+  // Inset x in [-4.8, 4.8]: 9.6 m across at most 3 m apart -> 5 lanes 2.4 m apart, along y.
+  const Polyline p = lawnmower(spec, {-4.8, 2.8});  // where the first pass ended
+  ASSERT_EQ(p.size(), 10u);
+  expect_point(p[0], -4.8, 2.8);
+  expect_point(p[1], -4.8, -2.8);
+  expect_point(p[2], -2.4, -2.8);
+  expect_point(p[9], 4.8, -2.8);
+  EXPECT_NEAR(length(p), 5 * 5.6 + 9.6, 1e-9);
+}
+
 TEST(Lawnmower, EveryPointOfTheInsetAreaIsWithinHalfASpacingOfALane) {
   std::mt19937 gen(3);
   for (double spacing : {0.7, 1.3, 2.0, 3.0, 5.0}) {

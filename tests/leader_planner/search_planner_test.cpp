@@ -81,6 +81,12 @@ TEST(SearchPlanner, CoversTheWholePatternAroundObstaclesAndStartsAgain) {
   }
   EXPECT_EQ(s.sweep, 1u);
   for (bool v : visited) EXPECT_TRUE(v);
+  // The next pass runs across: from the corner where this one ended, along y.
+  ASSERT_GE(s.pattern.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.pattern[0].x, -4.8);
+  EXPECT_DOUBLE_EQ(s.pattern[0].y, 2.8);
+  EXPECT_DOUBLE_EQ(s.pattern[1].x, -4.8);
+  EXPECT_DOUBLE_EQ(s.pattern[1].y, -2.8);
   EXPECT_GE(ompl, 2);  // both blocked lanes needed OMPL
   // Pattern length 34.4 m plus detours at 1 m/s, less what reaching each of the 6 points within
   // 0.4 m lets the robot cut.

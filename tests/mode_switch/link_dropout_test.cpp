@@ -25,9 +25,9 @@ msgs::TeamStates team_at(double t) {
 TEST(TeamDropout, DropsTheSilentRobotOnItsWindow) {
   auto h = Harness::of<TeamDropout>({{"robot", std::int64_t{2}}, {"at", 1.0}, {"until", 2.0}});
   for (double t : {0.5, 1.0, 1.5, 2.0}) {
-    h.set("in", team_at(t));
+    h.set("states", team_at(t));
     h.step(t);
-    const msgs::TeamStates* out = h.out<msgs::TeamStates>("out");
+    const msgs::TeamStates* out = h.out<msgs::TeamStates>("states");
     ASSERT_NE(out, nullptr);
     const bool quiet = t >= 1.0 && t < 2.0;
     EXPECT_EQ(out->robots.size(), quiet ? 2u : 3u) << t;
@@ -40,11 +40,11 @@ TEST(TeamDropout, DropsTheSilentRobotOnItsWindow) {
 TEST(TeamDropout, FreezeRepeatsTheLastStateHeard) {
   auto h =
       Harness::of<TeamDropout>({{"robot", std::int64_t{1}}, {"at", 1.0}, {"style", std::string("freeze")}});
-  h.set("in", team_at(0.9));
+  h.set("states", team_at(0.9));
   h.step(0.9);
-  h.set("in", team_at(3.0));
+  h.set("states", team_at(3.0));
   h.step(3.0);
-  const msgs::RobotState* r = h.out<msgs::TeamStates>("out")->find(1);
+  const msgs::RobotState* r = h.out<msgs::TeamStates>("states")->find(1);
   ASSERT_NE(r, nullptr);
   EXPECT_DOUBLE_EQ(r->stamp, 0.9);
   EXPECT_DOUBLE_EQ(r->pose.x, 0.9);
@@ -57,13 +57,13 @@ TEST(CmdDropout, RelaysEachCommandOnceOutsideTheWindow) {
   msgs::BodyVelocity c;
   c.id = 4;
   c.v = 0.5;
-  h.set("in", c);
+  h.set("commands", c);
   h.step(0.5);
-  EXPECT_EQ(h.writes("out"), 1u);
-  EXPECT_DOUBLE_EQ(h.out<msgs::BodyVelocity>("out")->v, 0.5);
+  EXPECT_EQ(h.writes("commands"), 1u);
+  EXPECT_DOUBLE_EQ(h.out<msgs::BodyVelocity>("commands")->v, 0.5);
   h.step(0.6);  // nothing new published
-  EXPECT_EQ(h.writes("out"), 1u);
-  h.set("in", c);
+  EXPECT_EQ(h.writes("commands"), 1u);
+  h.set("commands", c);
   h.step(1.0);  // silent from here on
-  EXPECT_EQ(h.writes("out"), 1u);
+  EXPECT_EQ(h.writes("commands"), 1u);
 }
