@@ -1,0 +1,46 @@
+# One robot of the paper's team (section 2, Fig. 2): its omnidirectional camera, its cooperative
+# target estimator (fusing its own and its two mates' observations) and its NMPFC, wired to the
+# plant. Included once per robot by team3.yaml.
+args:
+  id: null                  # robot id (1-based, as in the paper)
+  mate_a: null              # the two teammates whose cameras this robot's estimator also fuses
+  mate_b: null
+  p_val: 0.0                # P_val of (18d): -1 behind the moving ball, 0 beside it, 1 in front
+  v_max: 1.5                # [m/s] 1.5 in the simulations, 0.7 on the real robots (section 3)
+  noise: false              # vision noise of eq. 16: off in the simulations, on in the real replicas
+  estimator: fused          # fused, or best_ball as the paper's real robots chose their ball
+  k1: 0.01                  # K1 of eq. 17, the same for camera, estimator and controller
+  k2: 0.0012                # K2 of eq. 17 [m]
+  b_fc: 0.97                # B_FC of eq. 7 per NMPFC step T = 0.1 s (the plant uses the same)
+  velocity_decay: 0.304592  # -ln(B_FC) / T [1/s]: the estimator's model of the rolling ball
+  lambda_a: 300             # NMPFC weight of (18a), which the paper does not give (Table 1 has
+                            # lambda_0..5): 300 spreads the team around the ball in every scenario
+  accel_noise: 0.05         # [m^2/s^3] the estimator's process noise: smooth enough for noisy
+                            # vision, quick enough for a kicked ball (its gate lets the kick through)
+components:
+  - name: "vision_${id}"
+    type: vision
+    rate: 25
+    params: {id: "${id}", k1: "${k1}", k2: "${k2}", noise: "${noise}"}
+  - name: "estimator_${id}"
+    type: estimator
+    rate: 25
+    params: {id: "${id}", mode: "${estimator}", velocity_decay: "${velocity_decay}", accel_noise: "${accel_noise}"}
+  - name: "nmpfc_${id}"
+    type: nmpfc
+    rate: 10
+    params: {id: "${id}", p_val: "${p_val}", v_max: "${v_max}", k1: "${k1}", k2: "${k2}", b_fc: "${b_fc}",
+             lambda_a: "${lambda_a}"}
+connections:
+  - {from: plant.states, to: "vision_${id}.states"}
+  - {from: plant.ball, to: "vision_${id}.ball"}
+  - {from: plant.obstacles, to: "vision_${id}.obstacles"}
+  - {from: plant.boxes, to: "vision_${id}.boxes"}
+  - {from: "vision_${id}.observation", to: "estimator_${id}.own"}
+  - {from: "vision_${mate_a}.observation", to: "estimator_${id}.mates"}
+  - {from: "vision_${mate_b}.observation", to: "estimator_${id}.mates"}
+  - {from: plant.states, to: "estimator_${id}.team"}
+  - {from: plant.states, to: "nmpfc_${id}.team"}
+  - {from: "estimator_${id}.target", to: "nmpfc_${id}.target"}
+  - {from: plant.obstacles, to: "nmpfc_${id}.obstacles"}
+  - {from: "nmpfc_${id}.cmd", to: plant.commands}

@@ -1,0 +1,32 @@
+# The paper's three-robot team on the simulated 12 x 8 m field with walls: the plant and three
+# robots (robot.yaml). The scenarios of graphs/paper/ include this file with their start poses.
+args:
+  robots: null              # [[id, x, y, theta], ...]: the start poses
+  ball_position: [0.0, 0.0]  # [m]
+  kicks: []                 # plant kicks [[t, vx, vy]]
+  pushes: []                # plant pushes [[t_start, t_end, body, fx, fy]]
+  p_val_1: 0.0
+  p_val_2: 0.0
+  p_val_3: 0.0
+  v_max: 1.5
+  noise: false
+  estimator: fused
+include:
+  - file: robot.yaml
+    with: {id: 1, mate_a: 2, mate_b: 3, p_val: "${p_val_1}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
+  - file: robot.yaml
+    with: {id: 2, mate_a: 1, mate_b: 3, p_val: "${p_val_2}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
+  - file: robot.yaml
+    with: {id: 3, mate_a: 1, mate_b: 2, p_val: "${p_val_3}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
+components:
+  - name: plant
+    type: omni_plant
+    rate: 100                  # 10 ms steps of two 5 ms SemiExplicitEuler substeps
+    params:
+      robots: "${robots}"
+      ball_position: "${ball_position}"
+      ball_friction: 0.97      # B_FC per 0.1 s, as the NMPFC predicts it
+      ball_friction_period: 0.1
+      walls: true
+      kicks: "${kicks}"
+      pushes: "${pushes}"

@@ -1,0 +1,97 @@
+#include "tests/world/scenario_run.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "components/all_components.h"
+#include "components/msgs/merged.h"
+#include "components/msgs/robot.h"
+#include "components/msgs/target.h"
+#include "components/msgs/world.h"
+#include "framework/exec/executor.h"
+#include "framework/graph/loader.h"
+
+namespace cohort::world_test {
+
+namespace {
+const Registry& registry() {
+  static const Registry reg = [] {
+    Registry r;
+    register_all_components(r);
+    return r;
+  }();
+  return reg;
+}
+}  // namespace
+
+Run run_scenario(const RunSpec& spec) {
+  Run run;
+  LoadOptions opts;
+  opts.overrides = spec.overrides;
+  opts.seed = spec.seed;
+  Diagnostics diag;
+  const std::string path = std::string(COHORT_SOURCE_DIR) + "/" + spec.graph;
+  auto g = load_graph(path, registry(), opts, diag);
+  if (!g) {
+    std::string all;
+    for (const auto& e : diag.items()) all += e.str() + "\n";
+    ADD_FAILURE() << "cannot load " << path << ":\n" << all;
+    return run;
+  }
+  Executor ex(*g, registry());
+  const int states = ex.find_topic("plant.states");
+  const int ball = ex.find_topic("plant.ball");
+  const int collisions = ex.find_topic("plant.collisions");
+  const int merged = ex.find_topic("estimator_1.merged");
+  if (states < 0 || ball < 0 || collisions < 0) {
+    ADD_FAILURE() << spec.graph << " has no plant.states, plant.ball or plant.collisions";
+    return run;
+  }
+  const auto frame_ns = static_cast<std::int64_t>(spec.frame_period * 1e9 + 0.5);
+  const Slot* ball_slot = ex.topics()[ball].slot;
+  ex.on_publish(states, [&](const Topic&, const Slot& s) {
+    if (s.stamp_ns % frame_ns != 0) return;
+    const auto& team = *static_cast<const msgs::TeamStates*>(s.data);
+    const auto& b = *static_cast<const msgs::BallTruth*>(ball_slot->data);
+    metrics::Frame f;
+    f.t = static_cast<double>(s.stamp_ns) * 1e-9;
+    for (const auto& r : team.robots) f.robots.push_back({r.id, {r.pose.x, r.pose.y, r.pose.theta}});
+    // The tap runs after the plant's step, which wrote the ball too: it is as current.
+    f.target_present = b.present;
+    f.target = {b.position.x, b.position.y};
+    f.target_velocity = {b.velocity.x, b.velocity.y};
+    run.frames.push_back(f);
+  });
+  ex.on_publish(collisions, [&](const Topic&, const Slot& s) {
+    const auto& log = *static_cast<const msgs::CollisionLog*>(s.data);
+    const std::size_t fresh = log.total - run.collisions_total;
+    for (std::size_t k = log.recent.size() - std::min<std::size_t>(fresh, log.recent.size());
+         k < log.recent.size(); ++k)
+      run.contacts.push_back({log.recent[k].time, log.recent[k].a, log.recent[k].b});
+    run.collisions_total = log.total;
+  });
+  if (merged >= 0)
+    ex.on_publish(merged, [&](const Topic&, const Slot& s) {
+      const auto& m = *static_cast<const msgs::MergedCovariance*>(s.data);
+      if (m.observers > 0) run.observed_merged_det.add(m.stamp, m.det);
+    });
+  const RunResult r = ex.run({});
+  run.sim_s = r.sim_s;
+  run.wall_s = r.wall_s;
+  return run;
+}
+
+std::string robots_override(const std::vector<metrics::RobotSample>& robots) {
+  std::string s = "plant.robots=[";
+  char buf[128];
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const auto& r = robots[i];
+    std::snprintf(buf, sizeof buf, "%s[%d, %.6f, %.6f, %.6f]", i ? ", " : "", r.id, r.pose.x, r.pose.y,
+                  r.pose.theta);
+    s += buf;
+  }
+  return s + "]";
+}
+
+}  // namespace cohort::world_test

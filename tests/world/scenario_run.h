@@ -1,0 +1,35 @@
+// Runs a graph of graphs/paper/ in process and collects what the scenario tests judge: the true
+// poses and ball (frames for the metrics library), the plant's collisions and the estimators'
+// Sigma_Merged.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "components/metrics/formation_metrics.h"
+
+namespace cohort::world_test {
+
+struct RunSpec {
+  std::string graph;                   ///< path relative to the repository top
+  std::vector<std::string> overrides;  ///< "component.param=value"
+  std::uint64_t seed = 1;
+  double frame_period = 0.1;  ///< how often a frame is taken [s]
+};
+
+struct Run {
+  std::vector<metrics::Frame> frames;      ///< truth, every frame_period
+  std::vector<metrics::Contact> contacts;  ///< every collision the plant reported
+  std::uint32_t collisions_total = 0;      ///< the plant's count at the end
+  metrics::Series observed_merged_det;     ///< estimator_1's det Sigma_Merged of accepted observations
+  double sim_s = 0, wall_s = 0;
+};
+
+/// Loads and runs the graph; fails the current test (and returns an empty run) if it does not load.
+Run run_scenario(const RunSpec& spec);
+
+/// `plant.robots=[[id, x, y, theta], ...]` for these poses.
+std::string robots_override(const std::vector<metrics::RobotSample>& robots);
+
+}  // namespace cohort::world_test
