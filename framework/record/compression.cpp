@@ -26,8 +26,8 @@ std::optional<Compression> parse_compression(std::string_view s) {
 namespace {
 LZ4F_preferences_t lz4_prefs(std::size_t n) {
   LZ4F_preferences_t p{};
-  p.frameInfo.blockSizeID = LZ4F_max4MB;
-  p.frameInfo.blockMode = LZ4F_blockLinked;
+  p.frameInfo.blockSizeID = LZ4F_max64KB;  // small decoder buffers; same speed and ratio here
+  p.frameInfo.blockMode = LZ4F_blockIndependent;
   p.frameInfo.contentSize = n;  // lets readers check the size before decompressing
   p.compressionLevel = 0;       // the fast default
   return p;
