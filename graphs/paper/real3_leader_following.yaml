@@ -4,19 +4,20 @@
 # P_val = -1 (robot 2, ahead of the leader) and 0 (robot 3, beside it). Section 3: the leader
 # moves at 0.5 m/s, the followers at up to 0.7 m/s; camera noise on and the "best ball" choice
 # as on the real robots (there is no ball here, so they only matter once one appears). The
-# search covers the 12 x 8 m field with the two lanes of Sim 3 (y = -3 and y = 3).
+# search covers the 12 x 8 m field with two lanes like Sim 3's, inset 1.8 m so that robot 2, 1.2 m
+# ahead of the leader, stays off the walls at the turns (lanes y = -2.2 and 2.2, x in +-4.2).
 description: "Real experiment 3: the leader following (section 3.2.3), simulated replica"
 clock: {mode: simulated, step: 0.001, duration: 60.0, seed: 1}
 include:
   - file: ../target_loss/search_robot.yaml
     with: {id: 1, mate_a: 2, mate_b: 3, leader: 1, v_max: 0.7, leader_speed: 0.5, noise: true,
-           estimator: best_ball, initial: follow, margin: [1.5, 1.0], spacing: 6.0}
+           estimator: best_ball, initial: follow, margin: [1.8, 1.8], spacing: 6.0}
   - file: ../target_loss/search_robot.yaml
     with: {id: 2, mate_a: 1, mate_b: 3, leader: 1, p_val_follow: -1.0, v_max: 0.7, leader_speed: 0.5,
-           noise: true, estimator: best_ball, initial: follow, margin: [1.5, 1.0], spacing: 6.0}
+           noise: true, estimator: best_ball, initial: follow, margin: [1.8, 1.8], spacing: 6.0}
   - file: ../target_loss/search_robot.yaml
     with: {id: 3, mate_a: 1, mate_b: 2, leader: 1, p_val_follow: 0.0, v_max: 0.7, leader_speed: 0.5,
-           noise: true, estimator: best_ball, initial: follow, margin: [1.5, 1.0], spacing: 6.0}
+           noise: true, estimator: best_ball, initial: follow, margin: [1.8, 1.8], spacing: 6.0}
 components:
   - name: plant
     type: omni_plant

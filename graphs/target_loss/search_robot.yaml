@@ -29,7 +29,7 @@ args:
   t_leader: 0.5             # [s] a robot whose state is silent this long is dead
   initial: track            # mode before anything is known (track or follow)
   area: [-6.0, -4.0, 6.0, 4.0]  # [m] area the leader searches: [x_min, y_min, x_max, y_max]
-  margin: [1.2, 1.2]        # [m] lawnmower lanes' inset from the area's edges
+  margin: [1.8, 1.8]        # [m] lawnmower lanes' inset from the area's edges (D_val + room)
   spacing: 3.0              # [m] largest distance between lawnmower lanes
   team_source: plant        # whose `states` the mode switch hears (a team_dropout in leader_lost)
   cmd_sink: plant           # who takes this robot's `commands` (a cmd_dropout for a dying robot)

@@ -64,8 +64,8 @@ TEST(LeaderPlannerComponent, PlansOnlyWhileThisRobotLeadsASearch) {
   EXPECT_EQ(p->revision, 1u);
   ASSERT_EQ(p->points.size(), 3u);
   EXPECT_DOUBLE_EQ(p->points[0].x, 4.3);
-  EXPECT_DOUBLE_EQ(p->points[1].x, 4.8);  // nearest lane end of the default field
-  EXPECT_DOUBLE_EQ(p->points[1].y, -2.8);
+  EXPECT_DOUBLE_EQ(p->points[1].x, 4.2);  // nearest lane end of the default field, inset 1.8 m
+  EXPECT_DOUBLE_EQ(p->points[1].y, -2.2);
   const msgs::Waypoint* w = h.out<msgs::Waypoint>("waypoint");
   ASSERT_NE(w, nullptr);
   EXPECT_EQ(w->index, 0);
@@ -82,7 +82,7 @@ TEST(LeaderPlannerComponent, AvoidsObstaclesFromItsInputAndParameters) {
                                        {"footprint", 0.25},
                                        {"clearance", 0.15}});
   msgs::Obstacles obs;
-  obs.discs.push_back({{0.0, -2.8}, 0.5});
+  obs.discs.push_back({{0.0, -2.2}, 0.5});
   h.set("obstacles", obs);
   h.set("team", team_at(4.3, -3.1));
   h.set("mode", mode(msgs::FormationMode::Follow, 2));
@@ -90,15 +90,15 @@ TEST(LeaderPlannerComponent, AvoidsObstaclesFromItsInputAndParameters) {
   const msgs::Path* p = h.out<msgs::Path>("path");
   ASSERT_NE(p, nullptr);
   EXPECT_GT(p->points.size(), 3u);  // a detour around the disc
-  EXPECT_GE(min_clearance(*p, 0.0, -2.8, 0.5), 0.4 - 1e-6);
-  EXPECT_DOUBLE_EQ(p->points[p->points.size() - 1].x, -4.8);
+  EXPECT_GE(min_clearance(*p, 0.0, -2.2, 0.5), 0.4 - 1e-6);
+  EXPECT_DOUBLE_EQ(p->points[p->points.size() - 1].x, -4.2);
 }
 
 TEST(LeaderPlannerComponent, AvoidsBoxesFromThePlant) {
   auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}});
   msgs::Boxes boxes;
   msgs::Box b;
-  b.center = {2.0, -2.8};
+  b.center = {2.0, -2.2};
   b.size_x = 0.6;
   b.size_y = 1.0;
   boxes.boxes.push_back(b);
@@ -114,7 +114,7 @@ TEST(LeaderPlannerComponent, AvoidsBoxesFromThePlant) {
     for (int k = 0; k <= 1000; ++k) {
       const double x = p->points[i].x + (p->points[i + 1].x - p->points[i].x) * k / 1000.0;
       const double y = p->points[i].y + (p->points[i + 1].y - p->points[i].y) * k / 1000.0;
-      const double u = std::fmax(std::fabs(x - 2.0) - 0.3, 0.0), v = std::fmax(std::fabs(y + 2.8) - 0.5, 0.0);
+      const double u = std::fmax(std::fabs(x - 2.0) - 0.3, 0.0), v = std::fmax(std::fabs(y + 2.2) - 0.5, 0.0);
       closest = std::fmin(closest, std::hypot(u, v));
     }
   EXPECT_GE(closest, 0.4 - 1e-3);
@@ -134,8 +134,8 @@ TEST(LeaderPlannerComponent, ANewLeadStartsAFreshSearchAndTheAreaInputReplacesTh
   const msgs::Path* p = h.out<msgs::Path>("path");
   ASSERT_NE(p, nullptr);
   EXPECT_EQ(p->revision, 2u);
-  EXPECT_DOUBLE_EQ(p->points[1].x, -4.8);  // the corner nearest to the robot now
-  EXPECT_DOUBLE_EQ(p->points[1].y, 2.8);
+  EXPECT_DOUBLE_EQ(p->points[1].x, -4.2);  // the corner nearest to the robot now
+  EXPECT_DOUBLE_EQ(p->points[1].y, 2.2);
 
   msgs::SearchArea a;
   a.min = {-2, -2};
@@ -151,7 +151,7 @@ TEST(LeaderPlannerComponent, SameSeedSamePaths) {
   auto run = [](std::uint64_t seed) {
     auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}}, seed);
     msgs::Obstacles obs;
-    obs.discs.push_back({{0.0, -2.8}, 0.5});
+    obs.discs.push_back({{0.0, -2.2}, 0.5});
     h.set("obstacles", obs);
     h.set("team", team_at(4.3, -3.1));
     h.set("mode", mode(msgs::FormationMode::Follow, 2));
