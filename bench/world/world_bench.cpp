@@ -1,0 +1,145 @@
+// world_bench: the whole closed loop of Simulation 1 (graphs/paper/sim1_convergence.yaml: plant,
+// three cameras, estimators and NMPFCs) against the plant alone, in the same process and run.
+//
+// "Plant alone" is the same graph file with every component but the plant removed: same plant
+// parameters, rate and clock step, so the difference is what the rest of the loop costs. Each
+// iteration runs the scenario's full 20 s. Counters: sim_x, simulated seconds per second of wall
+// time (the real-time factor), and sim_x_cpu per second of this thread's CPU time, which the
+// other users of a shared machine disturb less.
+//
+// After the runs it prints the budgets of issue 4: the closed loop at least 35x real time and at
+// least 70% of the plant alone's speed. With --world_bench_check it exits 1 when one is missed.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "components/all_components.h"
+#include "framework/exec/executor.h"
+#include "framework/graph/loader.h"
+
+namespace {
+
+using namespace cohort;
+
+const Registry& registry() {
+  static const Registry reg = [] {
+    Registry r;
+    register_all_components(r);
+    return r;
+  }();
+  return reg;
+}
+
+const GraphSpec& sim1() {
+  static const GraphSpec g = [] {
+    Diagnostics diag;
+    auto s = load_graph(std::string(COHORT_SOURCE_DIR) + "/graphs/paper/sim1_convergence.yaml", registry(),
+                        {}, diag);
+    if (!s) {
+      diag.print(std::cerr);
+      std::exit(2);
+    }
+    return *s;
+  }();
+  return g;
+}
+
+GraphSpec plant_alone() {
+  GraphSpec g = sim1();
+  std::vector<ComponentSpec> keep;
+  for (const auto& c : g.components)
+    if (c.name == "plant") keep.push_back(c);
+  g.components = keep;
+  g.connections.clear();
+  return g;
+}
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void run_graph(benchmark::State& state, const GraphSpec& g) {
+  double sim = 0, cpu = 0;
+  for (auto _ : state) {
+    const double c0 = thread_cpu_s();
+    Executor ex(g, registry());
+    const RunResult r = ex.run({});
+    cpu += thread_cpu_s() - c0;
+    sim += r.sim_s;
+  }
+  state.counters["sim_x"] = benchmark::Counter(sim, benchmark::Counter::kIsRate);
+  state.counters["sim_x_cpu"] = cpu > 0 ? sim / cpu : 0;
+}
+
+void BM_Sim1ClosedLoop(benchmark::State& state) {
+  run_graph(state, sim1());
+}
+void BM_Sim1PlantAlone(benchmark::State& state) {
+  static const GraphSpec g = plant_alone();
+  run_graph(state, g);
+}
+BENCHMARK(BM_Sim1ClosedLoop)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Sim1PlantAlone)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Real-time factors of one run of g: per wall second and per CPU second.
+struct Rates {
+  double wall = 0, cpu = 0;
+};
+Rates time_once(const GraphSpec& g) {
+  const auto w0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_s();
+  Executor ex(g, registry());
+  const RunResult r = ex.run({});
+  const double cpu = thread_cpu_s() - c0;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  return {r.sim_s / wall, r.sim_s / cpu};
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool check = false;
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--world_bench_check") == 0) {
+      check = true;
+      for (int j = i; j + 1 < argc; ++j) argv[j] = argv[j + 1];
+      --argc;
+      break;
+    }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::RunSpecifiedBenchmarks() == 0) return 0;
+  benchmark::Shutdown();
+  // The budgets, from runs that alternate between the two graphs so that both see the same load
+  // of a shared machine; medians of seven pairs.
+  const GraphSpec alone = plant_alone();
+  std::vector<double> loop_w, loop_c, plant_w, plant_c;
+  for (int k = 0; k < 7; ++k) {
+    const Rates a = time_once(sim1()), b = time_once(alone);
+    loop_w.push_back(a.wall), loop_c.push_back(a.cpu), plant_w.push_back(b.wall), plant_c.push_back(b.cpu);
+  }
+  const double rt = median(loop_w), rt_cpu = median(loop_c);
+  const double ratio = rt / median(plant_w), ratio_cpu = rt_cpu / median(plant_c);
+  const bool ok_rt = rt >= 35, ok_ratio = ratio >= 0.70;
+  std::printf(
+      "\nworld_bench (alternating runs, medians of 7): closed loop %.1fx real time (%.1fx per CPU second), "
+      "plant alone %.1fx (%.1fx)\n",
+      rt, rt_cpu, median(plant_w), median(plant_c));
+  std::printf("world_bench: budget >= 35x real time: %s (%.1fx)\n", ok_rt ? "met" : "MISSED", rt);
+  std::printf("world_bench: budget >= 70%% of the plant alone: %s (%.0f%% wall, %.0f%% CPU)\n",
+              ok_ratio ? "met" : "MISSED", 100 * ratio, 100 * ratio_cpu);
+  return check && !(ok_rt && ok_ratio) ? 1 : 0;
+}
