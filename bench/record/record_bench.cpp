@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <thread>
@@ -41,6 +42,14 @@ const std::vector<Sample>& pool() {
   return p;
 }
 
+// CPU time of the whole process, every thread [s]: with other work on the machine, wall-clock
+// rates vary, this does much less.
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 std::string bench_path(const char* name) {
   return (std::filesystem::temp_directory_path() / (std::string("cohort_record_bench_") + name)).string();
 }
@@ -50,6 +59,7 @@ void BM_RecorderThroughput(benchmark::State& state) {
   const auto& msgs = pool();
   const std::string path = bench_path("recorder.mcap");
   std::uint64_t bytes = 0, dropped = 0, retries = 0;
+  double cpu = 0;
   for (auto _ : state) {
     // Starting a recording (file, queue, threads) is not part of its throughput.
     state.PauseTiming();
@@ -60,6 +70,7 @@ void BM_RecorderThroughput(benchmark::State& state) {
     const auto a = rec->add_channel("/robot1/state", cohort::msg_type<Sample>());
     const auto b = rec->add_channel("/robot2/state", cohort::msg_type<Sample>());
     state.ResumeTiming();
+    const double cpu0 = process_cpu_s();
     for (int i = 0; i < kMessages; ++i) {
       // Count every message: when the queue is full, wait a little and retry, so nothing is
       // dropped and the measured rate is what the writer sustains.
@@ -69,6 +80,7 @@ void BM_RecorderThroughput(benchmark::State& state) {
       }
     }
     const RecordSummary s = rec->finish();
+    cpu += process_cpu_s() - cpu0;
     bytes = s.bytes;
     dropped += s.dropped;
   }
@@ -76,6 +88,7 @@ void BM_RecorderThroughput(benchmark::State& state) {
   state.counters["file_MB"] = static_cast<double>(bytes) / 1e6;
   state.counters["dropped"] = static_cast<double>(dropped);
   state.counters["full_queue_retries"] = static_cast<double>(retries);
+  state.counters["cpu_ns_per_msg"] = 1e9 * cpu / static_cast<double>(state.iterations() * kMessages);
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_RecorderThroughput)
@@ -118,6 +131,7 @@ void BM_PlainWrite(benchmark::State& state) {
   const std::string path = bench_path("plain.bin");
   std::vector<std::uint8_t> buf(1u << 20);
   std::uint64_t bytes = 0;
+  double cpu = 0;
   for (auto _ : state) {
     state.PauseTiming();
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -126,6 +140,7 @@ void BM_PlainWrite(benchmark::State& state) {
       state.SkipWithError("cannot create the output file");
       return;
     }
+    const double cpu0 = process_cpu_s();
     std::size_t used = 0;
     bytes = 0;
     auto flush = [&] {
@@ -146,11 +161,13 @@ void BM_PlainWrite(benchmark::State& state) {
       used += m.size();
     }
     ok = ok && flush();
+    cpu += process_cpu_s() - cpu0;
     ::close(fd);
     if (!ok) state.SkipWithError("write failed");
   }
   state.SetItemsProcessed(state.iterations() * kMessages);
   state.counters["file_MB"] = static_cast<double>(bytes) / 1e6;
+  state.counters["cpu_ns_per_msg"] = 1e9 * cpu / static_cast<double>(state.iterations() * kMessages);
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_PlainWrite)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();

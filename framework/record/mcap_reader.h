@@ -8,6 +8,8 @@
 // record outside chunks is kept, and what was lost is reported in issues() with its offset.
 // A chunk with a bad CRC is reported and skipped in either mode. Nothing read from the file is
 // trusted as a size before it has been checked against what is there.
+//
+// A reader and its cursors are used by one thread at a time.
 #pragma once
 
 #include <cstdint>

@@ -31,7 +31,12 @@ McapWriter::McapWriter(const std::string& path, WriterOptions options)
   chunk_.records.reserve(options_.chunk_size + 4096);
   out_.bytes(kMagic, kMagicSize);
   write_header(out_, Header{options_.profile, options_.library});
-  flush_out(true);  // a file that exists always starts with a readable Header
+  try {
+    flush_out(true);  // a file that exists always starts with a readable Header
+  } catch (...) {
+    ::close(fd_);
+    throw;
+  }
   if (options_.background_compression) thread_ = std::thread([this] { run_background(); });
 }
 

@@ -32,6 +32,10 @@ Recorder::Slot* Recorder::slot(std::uint16_t id) const {
 
 std::uint16_t Recorder::add_channel(const std::string& topic, const MsgType* type) {
   if (type == nullptr) throw std::invalid_argument("recorder: channel " + topic + " has no message type");
+  if (options_.encode_in == EncodeIn::Writer && type->size > ring_.max_payload())
+    throw std::invalid_argument("recorder: " + type->name + " (" + std::to_string(type->size) +
+                                " bytes) is too large for a queue of " + std::to_string(ring_.capacity()) +
+                                " bytes; raise RecorderOptions::queue_bytes");
   std::lock_guard<std::mutex> lock(channels_mutex_);
   const std::uint32_t id = channel_count_.load(std::memory_order_relaxed) + 1;
   if (id > 0xFFFF) throw std::invalid_argument("recorder: too many channels (at most 65535)");
