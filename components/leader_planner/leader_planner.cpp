@@ -40,6 +40,9 @@ LeaderPlanner::LeaderPlanner(Builder& b)
   const double radius = b.real("footprint", 0.25, "m", 0.0, 5.0, "radius of the robot's disc footprint");
   const double clearance = b.real("clearance", 0.15, "m", 0.0, 5.0, "extra distance kept from obstacles");
   footprint_ = radius + clearance;
+  robot_radius_ = radius;
+  silent_after_ = b.real("silent_after", 0.5, "s", 0.0, 60.0,
+                         "a mate whose state is silent this long is an obstacle where it was last heard");
   const Table boxes = b.table("static_boxes", Table{}, 5, "m, m, m, m, rad", -1e3, 1e3,
                               "boxes known beforehand, as the plant's: [cx, cy, size_x, size_y, theta]");
   for (const auto& row : boxes) {
@@ -64,6 +67,10 @@ LeaderPlanner::LeaderPlanner(Builder& b)
 
 void LeaderPlanner::step(Context& ctx) const {
   Memory& mem = ctx.state(memory_);
+  const msgs::TeamStates* team = ctx.get(team_);
+  if (team)
+    for (const auto& r : team->robots)
+      planner::hear(mem.heard, r.id, r.stamp, {r.pose.x, r.pose.y}, ctx.time());
   const msgs::Mode* mode = ctx.get(mode_);
   const bool leading = mode && mode->mode == msgs::FormationMode::Follow && mode->leader_id == id_;
   if (!leading) {
@@ -71,7 +78,6 @@ void LeaderPlanner::step(Context& ctx) const {
     mem.active = false;
     return;
   }
-  const msgs::TeamStates* team = ctx.get(team_);
   const msgs::RobotState* me = team ? team->find(id_) : nullptr;
   if (!me) {
     ctx.warn("leader_planner: own state missing from team");
@@ -86,6 +92,8 @@ void LeaderPlanner::step(Context& ctx) const {
   if (const msgs::Boxes* bx = ctx.get(boxes_in_))
     for (const auto& x : bx->boxes)
       map.add(planner::BoxObstacle{{x.center.x, x.center.y}, 0.5 * x.size_x, 0.5 * x.size_y, x.theta});
+  for (const planner::P2& p : planner::silent_positions(mem.heard, id_, ctx.time(), silent_after_))
+    map.add(planner::DiscObstacle{p, robot_radius_});
 
   planner::Rect area = area_;
   if (const msgs::SearchArea* a = ctx.get(area_in_)) {

@@ -2,9 +2,12 @@
 // pattern over the area and publishes a collision-free path through its next points (OMPL
 // RRT-Connect where the straight way is blocked; see search_planner.h and ompl_planner.h).
 // Otherwise it publishes nothing, and a later lead starts a fresh search from where the robot is.
+// Mates whose state stopped advancing are planned around at their last known position
+// (silent_robots.h): connect `team` to what this robot hears of the team.
 #pragma once
 
 #include "components/leader_planner/search_planner.h"
+#include "components/leader_planner/silent_robots.h"
 #include "components/msgs/boxes.h"
 #include "components/msgs/mode.h"
 #include "components/msgs/path.h"
@@ -23,6 +26,7 @@ class LeaderPlanner : public Component {
   struct Memory {
     bool active = false;  ///< leading a search now
     planner::SearchState search;
+    std::vector<planner::HeardRobot> heard;  ///< every member's newest stamp, heard always
   };
 
  private:
@@ -39,6 +43,8 @@ class LeaderPlanner : public Component {
   planner::Rect area_;  ///< area from the parameters [m]
   planner::SearchConfig config_;
   double footprint_ = 0.25;                  ///< robot disc plus clearance [m]
+  double robot_radius_ = 0.25;               ///< a silent mate's disc [m]
+  double silent_after_ = 0.5;                ///< a mate silent this long is an obstacle [s]
   std::vector<planner::BoxObstacle> boxes_;  ///< static boxes from the parameters
 };
 

@@ -4,10 +4,12 @@
 # Track, cost (19) toward the leader in Follow; the leader in Follow is driven by its path
 # follower instead (each publishes only when the other does not; the plant keeps the newest).
 #
-# This repeats graphs/team/robot.yaml rather than including it because that file has no
-# argument for the NMPFC's p_val_follow (P_val of 19c, which Sim 3 and Real 3 set per robot) nor
-# for the camera's range (the target-loss scenarios use a short one, so that the search has to
-# search). With those two arguments there, this file would include it and add the layer only.
+# This repeats graphs/team/robot.yaml (same components, rates and settings: keep them in step)
+# rather than including it, because that file has no argument for the NMPFC's p_val_follow
+# (P_val of 19c, which Sim 3 and Real 3 set per robot) nor for the camera's range (the
+# target-loss scenarios use a short one, so that the search has to search), and wires its NMPFC's
+# cmd to the plant (a silent robot's commands must go through a cmd_dropout). With those as
+# arguments there, this file would include it and add the layer only.
 args:
   id: null                  # robot id (1-based, as in the paper)
   mate_a: null              # the two teammates whose cameras this robot's estimator also fuses
@@ -24,6 +26,8 @@ args:
   k2: 0.0012                # K2 of eq. 17 [m]
   b_fc: 0.97                # B_FC of eq. 7 per NMPFC step T = 0.1 s (the plant uses the same)
   velocity_decay: 0.304592  # -ln(B_FC) / T [1/s]
+  lambda_a: 300             # NMPFC weight of (18a), as graphs/team/robot.yaml sets it
+  accel_noise: 0.05         # [m^2/s^3] the estimator's process noise, as graphs/team/robot.yaml
   t_lost: 1.0               # [s] no robot saw the target this long: search
   t_found: 0.5              # [s] the fused estimate visible this long: track again
   t_leader: 0.5             # [s] a robot whose state is silent this long is dead
@@ -31,7 +35,7 @@ args:
   area: [-6.0, -4.0, 6.0, 4.0]  # [m] area the leader searches: [x_min, y_min, x_max, y_max]
   margin: [1.8, 1.8]        # [m] lawnmower lanes' inset from the area's edges (D_val + room)
   spacing: 3.0              # [m] largest distance between lawnmower lanes
-  team_source: plant        # whose `states` the mode switch hears (a team_dropout in leader_lost)
+  team_source: plant        # whose `states` mode switch and planner hear (a team_dropout in leader_lost)
   cmd_sink: plant           # who takes this robot's `commands` (a cmd_dropout for a dying robot)
 components:
   - name: "vision_${id}"
@@ -41,7 +45,7 @@ components:
   - name: "estimator_${id}"
     type: estimator
     rate: 25
-    params: {id: "${id}", mode: "${estimator}", velocity_decay: "${velocity_decay}"}
+    params: {id: "${id}", mode: "${estimator}", velocity_decay: "${velocity_decay}", accel_noise: "${accel_noise}"}
   - name: "nmpfc_${id}"
     type: nmpfc
     rate: 10
@@ -53,6 +57,7 @@ components:
       k1: "${k1}"
       k2: "${k2}"
       b_fc: "${b_fc}"
+      lambda_a: "${lambda_a}"
   - name: "mode_${id}"
     type: mode_switch
     rate: 100
@@ -87,7 +92,7 @@ connections:
   - {from: "nmpfc_${id}.cmd", to: "${cmd_sink}.commands"}
   - {from: "${team_source}.states", to: "mode_${id}.team"}
   - {from: "estimator_${id}.target", to: "mode_${id}.target"}
-  - {from: plant.states, to: "planner_${id}.team"}
+  - {from: "${team_source}.states", to: "planner_${id}.team"}
   - {from: "mode_${id}.mode", to: "planner_${id}.mode"}
   - {from: plant.obstacles, to: "planner_${id}.obstacles"}
   - {from: plant.boxes, to: "planner_${id}.boxes"}

@@ -121,6 +121,31 @@ TEST(LeaderPlannerComponent, AvoidsBoxesFromThePlant) {
   EXPECT_GT(p->points.size(), 3u);
 }
 
+TEST(LeaderPlannerComponent, PlansAroundAMateThatFellSilent) {
+  auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}});
+  // Robot 1 stands on the first lane (y = -2.2) and stops publishing at t = 0.
+  auto team = [](double t) {
+    msgs::TeamStates s = team_at(4.3, -3.1, t);
+    for (auto& r : s.robots)
+      if (r.id == 1) r.pose = {1.0, -2.2, 0}, r.stamp = 0;
+    return s;
+  };
+  h.set("mode", mode(msgs::FormationMode::Follow, 2));
+  h.set("team", team(0.0));
+  h.step(0.0);
+  const msgs::Path* p = h.out<msgs::Path>("path");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->points.size(), 3u);  // still live: the straight lane
+  for (int k = 1; k <= 12; ++k) {
+    h.set("team", team(0.05 * k));
+    h.step(0.05 * k);
+  }
+  p = h.out<msgs::Path>("path");
+  EXPECT_GT(p->revision, 1u);
+  // Silent for 0.5 s: a disc of the robot's radius, kept clear by footprint + clearance.
+  EXPECT_GE(min_clearance(*p, 1.0, -2.2, 0.25), 0.4 - 1e-6);
+}
+
 TEST(LeaderPlannerComponent, ANewLeadStartsAFreshSearchAndTheAreaInputReplacesTheParameter) {
   auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}});
   h.set("team", team_at(4.3, -3.1));

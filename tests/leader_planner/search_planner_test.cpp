@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "components/leader_planner/search_planner.h"
+#include "components/leader_planner/silent_robots.h"
 
 using namespace cohort::planner;
 
@@ -187,4 +188,18 @@ TEST(SearchPlanner, SameSeedAndInputsGiveTheSamePaths) {
   };
   EXPECT_EQ(run(5), run(5));
   EXPECT_NE(run(5), run(6));
+}
+
+TEST(SilentRobots, AMateIsSilentOnceItsStampStopsAdvancing) {
+  std::vector<HeardRobot> r;
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.1 * k;
+    hear(r, 1, t, {1, 1}, t);                       // live
+    hear(r, 2, std::min(t, 0.3), {2.0 + t, 2}, t);  // stamp stops at 0.3
+    hear(r, 3, t, {3, 3}, t);                       // this robot
+  }
+  const std::vector<P2> s = silent_positions(r, 3, 1.0, 0.5);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].x, 2.3);  // where it was when last heard
+  EXPECT_TRUE(silent_positions(r, 3, 0.75, 0.5).empty());
 }

@@ -1,0 +1,26 @@
+#include "components/leader_planner/silent_robots.h"
+
+namespace cohort::planner {
+
+void hear(std::vector<HeardRobot>& robots, std::int32_t id, double stamp, P2 position, double now) {
+  for (HeardRobot& r : robots) {
+    if (r.id != id) continue;
+    if (stamp > r.stamp) {
+      r.stamp = stamp;
+      r.heard = now;
+      r.position = position;
+    }
+    return;
+  }
+  robots.push_back({id, stamp, now, position});
+}
+
+std::vector<P2> silent_positions(const std::vector<HeardRobot>& robots, std::int32_t self, double now,
+                                 double silent_after) {
+  std::vector<P2> out;
+  for (const HeardRobot& r : robots)
+    if (r.id != self && now - r.heard >= silent_after) out.push_back(r.position);
+  return out;
+}
+
+}  // namespace cohort::planner
