@@ -51,7 +51,9 @@ double process_cpu_s() {
 }
 
 std::string bench_path(const char* name) {
-  return (std::filesystem::temp_directory_path() / (std::string("cohort_record_bench_") + name)).string();
+  return (std::filesystem::temp_directory_path() /
+          (std::string("cohort_record_bench_") + std::to_string(::getpid()) + "_" + name))
+      .string();
 }
 
 void BM_RecorderThroughput(benchmark::State& state) {
