@@ -146,6 +146,25 @@ TEST(PaperScenario, Real4KeepFormation) {
   run_and_judge(kReal4);
 }
 
+TEST(PaperScenario, SameSeedSameRunOtherSeedOtherNoise) {
+  RunSpec spec;
+  spec.graph = kReal1.graph;
+  spec.overrides = {"clock.duration=5"};
+  const world_test::Run a = run_scenario(spec), b = run_scenario(spec);
+  spec.seed = 2;
+  const world_test::Run c = run_scenario(spec);
+  ASSERT_FALSE(a.frames.empty());
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  const auto& fa = a.frames.back().robots;
+  const auto& fb = b.frames.back().robots;
+  const auto& fc = c.frames.back().robots;
+  for (std::size_t i = 0; i < fa.size(); ++i) {
+    EXPECT_EQ(fa[i].pose.x, fb[i].pose.x);
+    EXPECT_EQ(fa[i].pose.theta, fb[i].pose.theta);
+    EXPECT_NE(fa[i].pose.x, fc[i].pose.x);  // the cameras' noise follows the graph seed
+  }
+}
+
 // --- start jitter over seeds --------------------------------------------------------------------
 
 struct Start {
