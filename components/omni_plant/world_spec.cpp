@@ -21,6 +21,14 @@ std::vector<SpecProblem> WorldSpec::problems() const {
       if (std::hypot(robots[i].x - robots[j].x, robots[i].y - robots[j].y) < 2 * robot_radius)
         add("robots", "robots " + std::to_string(robots[i].id) + " and " + std::to_string(robots[j].id) +
                           " overlap at the start");
+  const auto statics = static_shapes();
+  for (const auto& r : robots)
+    for (std::size_t k = 0; k < statics.size(); ++k)
+      if (geom::penetration(statics[k], geom::Shape::disc(r.x, r.y, robot_radius)))
+        add("robots", "robot " + std::to_string(r.id) + " starts inside " +
+                          (k < discs.size()                  ? "obstacle disc " + std::to_string(k)
+                           : k < discs.size() + boxes.size() ? "box " + std::to_string(k - discs.size())
+                                                             : std::string("a wall")));
   auto body_ok = [&](int b) { return b == 0 || robot_index(b) >= 0; };
   for (std::size_t i = 0; i < pushes.size(); ++i) {
     if (!body_ok(pushes[i].body))

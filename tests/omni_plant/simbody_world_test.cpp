@@ -291,6 +291,15 @@ TEST(SimbodyWorld, BadSpecIsRejectedWithItsProblem) {
   o.robots = {{1, 0, 0, 0}, {2, 0.3, 0, 0}};
   ASSERT_EQ(o.problems().size(), 1u);
   EXPECT_EQ(o.problems()[0].param, "robots");
+  WorldSpec w;
+  w.robots = {{1, 5.9, 0, 0}};
+  w.walls = true;
+  w.discs = {geom::Shape::disc(0, 0, 0.3), geom::Shape::disc(2, 2, 0.3)};
+  EXPECT_TRUE(w.problems().at(0).message.find("inside a wall") != std::string::npos)
+      << w.problems()[0].message;
+  w.robots = {{1, 2.2, 2, 0}};
+  EXPECT_TRUE(w.problems().at(0).message.find("obstacle disc 1") != std::string::npos)
+      << w.problems()[0].message;
 }
 
 }  // namespace
