@@ -84,7 +84,8 @@ RpropStats rprop_minimize(F&& f, Project&& project, Vec& x, int n, const Vec& st
         // stepped over a minimum or a kink: shrink them (if none did, shrink all that moved).
         // Forget the signs, so the next try grows nothing.
         bool flipped = false;
-        for (int k = 0; k < n; ++k) flipped = flipped || (dir[k] != 0 && g_trial[k] * g[k] < 0);
+        for (int k = 0; k < n && !p.shrink_all_on_reject; ++k)
+          flipped = flipped || (dir[k] != 0 && g_trial[k] * g[k] < 0);
         for (int k = 0; k < n; ++k) {
           if (dir[k] != 0 && (!flipped || g_trial[k] * g[k] < 0))
             step[k] = std::max(step[k] * p.eta_minus, p.step_min);

@@ -98,6 +98,10 @@ struct RpropParams {
   double step0_w = 0.2;    ///< first step of the turn-rate coordinate [rad/s]
   double step_min = 1e-6;  ///< smallest step [m/s or rad/s]
   double tol = 1e-5;       ///< stop when every step is below this [m/s or rad/s]
+  /// On a rejected step shrink only the coordinates whose gradient changed sign across it
+  /// (default), or every coordinate that moved (plain global backtracking, which stalls when one
+  /// coordinate sits on a 1-norm kink: all shrink together and the step is never accepted).
+  bool shrink_all_on_reject = false;
 };
 
 /// The coordinates RPROP moves in.

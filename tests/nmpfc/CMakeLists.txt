@@ -6,3 +6,8 @@ cohort_test(nmpfc_algo_test SOURCES models_test.cpp cost_test.cpp optimizer_test
 cohort_test(nmpfc_alloc_test SOURCES alloc_test.cpp DEPS cohort_nmpfc_algo)
 cohort_test(nmpfc_closed_loop_test SOURCES closed_loop_test.cpp DEPS nmpfc_test_loop)
 cohort_test(nmpfc_component_test SOURCES component_test.cpp DEPS cohort_nmpfc)
+
+# The evidence table of components/nmpfc/README.md (an executable, not a test).
+add_executable(nmpfc_ablation ablation.cpp)
+target_link_libraries(nmpfc_ablation PRIVATE nmpfc_test_loop)
+cohort_warnings(nmpfc_ablation)

@@ -11,7 +11,13 @@ using namespace cohort::nmpfc::test;
 
 namespace {
 
+// 20 jittered seeds per line start (the "at least 20"); the sanitizer build, which only
+// looks for memory and UB errors and runs ~20x slower, checks 4 of them.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSeeds = 4;
+#else
 constexpr int kSeeds = 20;
+#endif
 constexpr double kJitter = 0.05;  // [m] and [rad]
 
 LoopSetup scenario(std::vector<Pose> start, double v_max) {
