@@ -7,7 +7,12 @@
 #include <limits>
 
 #include "components/nmpfc/nmpfc_component.h"
+#include "framework/core/registry.h"
 #include "framework/core/testing.h"
+
+namespace cohort {
+void register_nmpfc(Registry& r);
+}
 
 using namespace cohort;
 using cohort::nmpfc::NmpfcComponent;
@@ -77,6 +82,15 @@ TEST(NmpfcComponent, DeclaresTheAgreedInterface) {
   EXPECT_THROW(Harness::of<NmpfcComponent>(
                    {{"id", std::int64_t{1}}, {"n1", std::int64_t{5}}, {"np", std::int64_t{3}}}),
                std::invalid_argument);
+}
+
+TEST(NmpfcComponent, IsRegisteredAsNmpfc) {
+  Registry r;
+  register_nmpfc(r);
+  ASSERT_TRUE(r.has("nmpfc"));
+  EXPECT_TRUE(r.schema("nmpfc").param("lambda_a"));
+  const Instance i = r.make("nmpfc", {{"id", std::int64_t{3}}, {"p_val", std::int64_t{1}}, {"v_max", 0.7}});
+  EXPECT_TRUE(i.problems.empty());
 }
 
 TEST(NmpfcComponent, DrivesTowardsTheTargetAndReportsItsPlan) {
