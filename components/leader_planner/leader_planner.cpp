@@ -1,6 +1,7 @@
 #include "components/leader_planner/leader_planner.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace cohort {
 
@@ -42,7 +43,10 @@ LeaderPlanner::LeaderPlanner(Builder& b)
   footprint_ = radius + clearance;
   robot_radius_ = radius;
   silent_after_ = b.real("silent_after", 0.5, "s", 0.0, 60.0,
-                         "a mate whose state is silent this long is an obstacle where it was last heard");
+                         "a mate whose state is silent this long is an obstacle where it may have stopped");
+  silent_coast_ =
+      b.real("silent_coast", 1.0, "s", 0.0, 60.0,
+             "how long a silent mate may keep moving at its last velocity (watchdog and braking)");
   const Table boxes = b.table("static_boxes", Table{}, 5, "m, m, m, m, rad", -1e3, 1e3,
                               "boxes known beforehand, as the plant's: [cx, cy, size_x, size_y, theta]");
   for (const auto& row : boxes) {
@@ -58,7 +62,8 @@ LeaderPlanner::LeaderPlanner(Builder& b)
   config_.deviation =
       b.real("deviation", 1.0, "m", 0.05, 100.0, "distance from the path that forces a replan");
   config_.bounds_margin =
-      b.real("bounds_margin", 0.0, "m", 0.0, 100.0, "how far beyond the area a path may go around obstacles");
+      b.real("bounds_margin", 0.0, "m", 0.0, 100.0,
+             "how far beyond the area the footprint may go around obstacles (0: the area edge is a wall)");
   config_.max_iterations = static_cast<int>(
       b.integer("max_iterations", 5000, 10, 1000000, "RRT-Connect iterations per leg before giving up"));
   config_.range = b.real("range", 0.0, "m", 0.0, 100.0, "RRT-Connect edge length (0: OMPL's default)");
@@ -70,7 +75,8 @@ void LeaderPlanner::step(Context& ctx) const {
   const msgs::TeamStates* team = ctx.get(team_);
   if (team)
     for (const auto& r : team->robots)
-      planner::hear(mem.heard, r.id, r.stamp, {r.pose.x, r.pose.y}, ctx.time());
+      planner::hear(mem.heard, r.id, r.stamp, {r.pose.x, r.pose.y}, {r.velocity.vx, r.velocity.vy},
+                    ctx.time());
   const msgs::Mode* mode = ctx.get(mode_);
   const bool leading = mode && mode->mode == msgs::FormationMode::Follow && mode->leader_id == id_;
   if (!leading) {
@@ -92,8 +98,8 @@ void LeaderPlanner::step(Context& ctx) const {
   if (const msgs::Boxes* bx = ctx.get(boxes_in_))
     for (const auto& x : bx->boxes)
       map.add(planner::BoxObstacle{{x.center.x, x.center.y}, 0.5 * x.size_x, 0.5 * x.size_y, x.theta});
-  for (const planner::P2& p : planner::silent_positions(mem.heard, id_, ctx.time(), silent_after_))
-    map.add(planner::DiscObstacle{p, robot_radius_});
+  for (const auto& s : planner::silent_reaches(mem.heard, id_, ctx.time(), silent_after_, silent_coast_))
+    map.add(planner::DiscObstacle{s.center, robot_radius_ + s.reach});
 
   planner::Rect area = area_;
   if (const msgs::SearchArea* a = ctx.get(area_in_)) {

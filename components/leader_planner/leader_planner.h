@@ -2,7 +2,7 @@
 // pattern over the area and publishes a collision-free path through its next points (OMPL
 // RRT-Connect where the straight way is blocked; see search_planner.h and ompl_planner.h).
 // Otherwise it publishes nothing, and a later lead starts a fresh search from where the robot is.
-// Mates whose state stopped advancing are planned around at their last known position
+// Mates whose state stopped advancing are planned around where they may have stopped
 // (silent_robots.h): connect `team` to what this robot hears of the team.
 #pragma once
 
@@ -45,6 +45,7 @@ class LeaderPlanner : public Component {
   double footprint_ = 0.25;                  ///< robot disc plus clearance [m]
   double robot_radius_ = 0.25;               ///< a silent mate's disc [m]
   double silent_after_ = 0.5;                ///< a mate silent this long is an obstacle [s]
+  double silent_coast_ = 1.0;                ///< how long it may move on at its last velocity [s]
   std::vector<planner::BoxObstacle> boxes_;  ///< static boxes from the parameters
 };
 

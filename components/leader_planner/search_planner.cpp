@@ -143,7 +143,8 @@ SearchStep search_step(SearchState& s, const SearchConfig& c, const ObstacleMap&
     from = free;
   }
 
-  const Rect bounds = grown(s.area, c.bounds_margin);
+  // The area's edge is a boundary (the field's walls): the footprint stays inside it.
+  const Rect bounds = grown(s.area, c.bounds_margin - map.footprint());
   int legs = 0, attempts = 0;
   std::size_t idx = s.next;
   while (legs < c.horizon && attempts < c.max_attempts) {

@@ -21,7 +21,7 @@ struct SearchConfig {
   double reach_tolerance = 0.4;  ///< a pattern point is reached within this distance [m]
   int horizon = 2;               ///< pattern legs ahead that each path covers
   double deviation = 1.0;        ///< distance from the path that forces a replan [m]
-  double bounds_margin = 0.0;    ///< how far beyond the area paths may go around obstacles [m]
+  double bounds_margin = 0.0;    ///< how far beyond the area the footprint may go around obstacles [m]
   double escape_radius = 2.0;    ///< how far to look for a free point near a blocked one [m]
   int max_iterations = 20000;    ///< RRT-Connect iterations per leg
   double range = 0.0;            ///< RRT-Connect edge length [m] (0: OMPL's default)

@@ -194,12 +194,13 @@ TEST(SilentRobots, AMateIsSilentOnceItsStampStopsAdvancing) {
   std::vector<HeardRobot> r;
   for (int k = 0; k <= 10; ++k) {
     const double t = 0.1 * k;
-    hear(r, 1, t, {1, 1}, t);                       // live
-    hear(r, 2, std::min(t, 0.3), {2.0 + t, 2}, t);  // stamp stops at 0.3
-    hear(r, 3, t, {3, 3}, t);                       // this robot
+    hear(r, 1, t, {1, 1}, {0, 0}, t);                           // live
+    hear(r, 2, std::min(t, 0.3), {2.0 + t, 2}, {1.0, 0.5}, t);  // stamp stops at 0.3
+    hear(r, 3, t, {3, 3}, {0, 0}, t);                           // this robot
   }
-  const std::vector<P2> s = silent_positions(r, 3, 1.0, 0.5);
+  const std::vector<SilentReach> s = silent_reaches(r, 3, 1.0, 0.5, 0.8);
   ASSERT_EQ(s.size(), 1u);
-  EXPECT_DOUBLE_EQ(s[0].x, 2.3);  // where it was when last heard
-  EXPECT_TRUE(silent_positions(r, 3, 0.75, 0.5).empty());
+  EXPECT_DOUBLE_EQ(s[0].center.x, 2.3);                        // where it was when last heard
+  EXPECT_NEAR(s[0].reach, 0.8 * std::hypot(1.0, 0.5), 1e-12);  // as far as its last speed takes it
+  EXPECT_TRUE(silent_reaches(r, 3, 0.75, 0.5, 0.8).empty());
 }
