@@ -68,6 +68,7 @@ void BM_RecorderThroughput(benchmark::State& state) {
     RecorderOptions o;
     o.writer.compression = Compression::Lz4;
     o.encode_in = state.range(0) == 0 ? EncodeIn::Writer : EncodeIn::Caller;
+    o.writer.compression_threads = static_cast<int>(state.range(1));
     auto rec = std::make_unique<Recorder>(path, o);
     const auto a = rec->add_channel("/robot1/state", cohort::msg_type<Sample>());
     const auto b = rec->add_channel("/robot2/state", cohort::msg_type<Sample>());
@@ -94,9 +95,11 @@ void BM_RecorderThroughput(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_RecorderThroughput)
-    ->ArgName("encode_in_caller")
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"encode_in_caller", "compression_threads"})
+    ->Args({0, 2})
+    ->Args({1, 2})
+    ->Args({0, 1})
+    ->Args({1, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3)
     ->UseRealTime();

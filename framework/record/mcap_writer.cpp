@@ -18,14 +18,18 @@ const char* cohort_version() {
 }
 
 namespace {
-// Jobs waiting for the background thread: two keeps it busy while bounding memory to ~3 chunks.
+// Jobs waiting for a worker beyond the ones being compressed: bounds memory to a few chunks.
 constexpr std::size_t kQueuedJobs = 2;
 }  // namespace
 
 McapWriter::McapWriter(const std::string& path, WriterOptions options)
-    : path_(path), options_(std::move(options)), compressor_(options_.compression, options_.zstd_level) {
+    : path_(path), options_(std::move(options)) {
   if (options_.chunk_size == 0) options_.chunk_size = 1;
   if (options_.library.empty()) options_.library = std::string("cohort ") + cohort_version();
+  if (options_.compression_threads < 0) options_.compression_threads = 0;
+  const int contexts = std::max(1, options_.compression_threads);
+  for (int k = 0; k < contexts; ++k)
+    compressors_.push_back(std::make_unique<Compressor>(options_.compression, options_.zstd_level));
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) fail("cannot create");
   chunk_.records.reserve(options_.chunk_size + 4096);
@@ -37,7 +41,8 @@ McapWriter::McapWriter(const std::string& path, WriterOptions options)
     ::close(fd_);
     throw;
   }
-  if (options_.background_compression) thread_ = std::thread([this] { run_background(); });
+  for (int k = 0; k < options_.compression_threads; ++k)
+    workers_.emplace_back([this, k] { run_worker(static_cast<std::size_t>(k)); });
 }
 
 McapWriter::~McapWriter() {
@@ -45,13 +50,14 @@ McapWriter::~McapWriter() {
     finish();
   } catch (...) {  // NOLINT(bugprone-empty-catch): a destructor must not throw; finish() reports
   }
-  if (thread_.joinable()) {
+  if (!workers_.empty()) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stop_ = true;
     }
     work_cv_.notify_all();
-    thread_.join();
+    for (auto& w : workers_) w.join();
+    workers_.clear();
   }
   if (fd_ >= 0) ::close(fd_);
 }
@@ -175,8 +181,9 @@ void McapWriter::submit(bool with_chunk) {
   if (with_chunk) std::swap(job, chunk_), std::swap(job.prefix, chunk_.prefix);
   if (chunk_.records.size() == 0 && chunk_.records.data() == nullptr)
     chunk_.records.reserve(options_.chunk_size + 4096);
-  if (!thread_.joinable()) {
-    emit(job);
+  if (workers_.empty()) {
+    encode(job, *compressors_[0]);
+    put(job);
     std::lock_guard<std::mutex> lock(mutex_);
     spare_.push_back(std::move(job));
     return;
@@ -185,88 +192,120 @@ void McapWriter::submit(bool with_chunk) {
     std::unique_lock<std::mutex> lock(mutex_);
     idle_cv_.wait(lock, [this] { return queue_.size() < kQueuedJobs || error_; });
     if (error_) std::rethrow_exception(error_);
+    job.seq = next_seq_++;
     queue_.push_back(std::move(job));
   }
   work_cv_.notify_one();
 }
 
 void McapWriter::wait_idle() {
-  if (!thread_.joinable()) return;
+  if (workers_.empty()) return;
   std::unique_lock<std::mutex> lock(mutex_);
-  idle_cv_.wait(lock, [this] { return (queue_.empty() && !busy_) || error_; });
+  idle_cv_.wait(lock, [this] { return (queue_.empty() && busy_ == 0) || error_; });
   if (error_) std::rethrow_exception(error_);
 }
 
-void McapWriter::run_background() {
+void McapWriter::run_worker(std::size_t k) {
+  Compressor& compressor = *compressors_[k];
   for (;;) {
     Job job;
+    bool failed;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       work_cv_.wait(lock, [this] { return stop_ || !queue_.empty(); });
       if (queue_.empty()) return;
       job = std::move(queue_.front());
       queue_.pop_front();
-      busy_ = !error_;
+      ++busy_;
+      failed = error_ != nullptr;
     }
-    if (busy_) {
+    idle_cv_.notify_all();  // a queue slot is free
+    std::exception_ptr err;
+    if (!failed) {
       try {
-        emit(job);
+        encode(job, compressor);
       } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        error_ = std::current_exception();
+        err = std::current_exception();
+      }
+    }
+    {
+      // Wait for this job's turn: jobs are written in the order they were submitted.
+      std::unique_lock<std::mutex> lock(mutex_);
+      turn_cv_.wait(lock, [&] { return next_put_ == job.seq; });
+      if (err && !error_) error_ = err;
+      failed = error_ != nullptr;
+    }
+    if (!failed) {
+      try {
+        put(job);  // alone: every other worker waits for its turn above
+      } catch (...) {
+        err = std::current_exception();
       }
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      busy_ = false;
+      if (err && !error_) error_ = err;
+      ++next_put_;
+      --busy_;
       spare_.push_back(std::move(job));
     }
+    turn_cv_.notify_all();
     idle_cv_.notify_all();
   }
 }
 
-void McapWriter::emit(Job& j) {
+void McapWriter::encode(Job& j, Compressor& compressor) const {
+  j.encoded.clear();
+  if (j.records.empty()) return;
+  ChunkIndex& ci = j.index;
+  ci.message_start_time = j.start_time;
+  ci.message_end_time = j.end_time;
+  ci.chunk_start_offset = 0;  // made absolute by put()
+  ci.message_index_offsets.clear();
+  ci.compression = mcap_name(options_.compression);
+  ci.uncompressed_size = j.records.size();
+
+  ByteBuffer& out = j.encoded;
+  out.u8(static_cast<std::uint8_t>(Op::Chunk));
+  out.u64(0);  // content length, patched below
+  out.u64(j.start_time);
+  out.u64(j.end_time);
+  out.u64(j.records.size());
+  out.u32(crc32(j.records.data(), j.records.size()));
+  out.str(ci.compression);
+  const std::size_t size_at = out.size();
+  out.u64(0);  // compressed size, patched below
+  ci.compressed_size = compressor.compress(j.records.data(), j.records.size(), out);
+  out.patch_u64(size_at, ci.compressed_size);
+  ci.chunk_length = out.size();
+  out.patch_u64(1, ci.chunk_length - kRecordPrefix);
+
+  for (std::size_t k = 0; k < j.used_indexes; ++k) {
+    auto& [id, entries] = j.indexes[k];
+    const auto by_time = [](const auto& a, const auto& b) { return a.first < b.first; };
+    if (!std::is_sorted(entries.begin(), entries.end(), by_time))
+      std::stable_sort(entries.begin(), entries.end(), by_time);
+    ci.message_index_offsets[id] = out.size();  // relative until put()
+    out.u8(static_cast<std::uint8_t>(Op::MessageIndex));
+    out.u64(2 + 4 + 16 * entries.size());
+    out.u16(id);
+    out.u32(static_cast<std::uint32_t>(16 * entries.size()));
+    for (const auto& [t, off] : entries) {
+      out.u64(t);
+      out.u64(off);
+    }
+  }
+  ci.message_index_length = out.size() - ci.chunk_length;
+}
+
+void McapWriter::put(Job& j) {
   if (!j.prefix.empty()) out_.bytes(j.prefix.data(), j.prefix.size());
   if (!j.records.empty()) {
-    ChunkIndex ci;
-    ci.message_start_time = j.start_time;
-    ci.message_end_time = j.end_time;
-    ci.chunk_start_offset = file_pos_ + out_.size();
-    ci.compression = mcap_name(options_.compression);
-    ci.uncompressed_size = j.records.size();
-
-    const std::size_t at = out_.size();
-    out_.u8(static_cast<std::uint8_t>(Op::Chunk));
-    out_.u64(0);  // content length, patched below
-    out_.u64(j.start_time);
-    out_.u64(j.end_time);
-    out_.u64(j.records.size());
-    out_.u32(crc32(j.records.data(), j.records.size()));
-    out_.str(ci.compression);
-    const std::size_t size_at = out_.size();
-    out_.u64(0);  // compressed size, patched below
-    ci.compressed_size = compressor_.compress(j.records.data(), j.records.size(), out_);
-    out_.patch_u64(size_at, ci.compressed_size);
-    ci.chunk_length = out_.size() - at;
-    out_.patch_u64(at + 1, ci.chunk_length - kRecordPrefix);
-
-    const std::uint64_t index_start = file_pos_ + out_.size();
-    for (std::size_t k = 0; k < j.used_indexes; ++k) {
-      auto& [id, entries] = j.indexes[k];
-      const auto by_time = [](const auto& a, const auto& b) { return a.first < b.first; };
-      if (!std::is_sorted(entries.begin(), entries.end(), by_time))
-        std::stable_sort(entries.begin(), entries.end(), by_time);
-      ci.message_index_offsets[id] = file_pos_ + out_.size();
-      out_.u8(static_cast<std::uint8_t>(Op::MessageIndex));
-      out_.u64(2 + 4 + 16 * entries.size());
-      out_.u16(id);
-      out_.u32(static_cast<std::uint32_t>(16 * entries.size()));
-      for (const auto& [t, off] : entries) {
-        out_.u64(t);
-        out_.u64(off);
-      }
-    }
-    ci.message_index_length = file_pos_ + out_.size() - index_start;
+    const std::uint64_t base = file_pos_ + out_.size();
+    ChunkIndex ci = j.index;
+    ci.chunk_start_offset = base;
+    for (auto& [id, off] : ci.message_index_offsets) off += base;
+    out_.bytes(j.encoded.data(), j.encoded.size());
     chunk_indexes_.push_back(std::move(ci));
   }
   flush_out(true);
@@ -317,13 +356,14 @@ void McapWriter::finish() {
   } catch (...) {
     failed = std::current_exception();
   }
-  if (thread_.joinable()) {
+  if (!workers_.empty()) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stop_ = true;
     }
     work_cv_.notify_all();
-    thread_.join();
+    for (auto& w : workers_) w.join();
+    workers_.clear();
   }
   if (failed) std::rethrow_exception(failed);
   write_data_end(out_, data_crc_.value());

@@ -6,9 +6,10 @@
 // (Schemas, Channels, Statistics, Metadata Indexes, Chunk Indexes), one Summary Offset per group,
 // the Footer with the summary CRC, and the magic again.
 //
-// Calls are not thread-safe: one thread writes. With `background_compression` a second thread
-// compresses and writes full chunks while the caller fills the next one (compression is most of
-// the cost of recording).
+// Calls are not thread-safe: one thread writes. With `compression_threads` > 0, full chunks are
+// compressed on threads of the writer's own (several chunks at once) while the caller fills the
+// next one, and written in order: compression is most of the cost of recording, and the file is
+// the same byte for byte whatever the number of threads.
 #pragma once
 
 #include <condition_variable>
@@ -16,6 +17,7 @@
 #include <deque>
 #include <exception>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -46,9 +48,9 @@ struct WriterOptions {
   /// A chunk spans at most this much log time [ns] (0: no limit). Bounds what a crash loses at
   /// low data rates, and depends only on the messages, so simulated runs stay byte-identical.
   std::uint64_t chunk_duration_ns = 1'000'000'000;
-  bool background_compression = false;  ///< compress and write chunks on a thread of the writer's own
-  std::string profile;                  ///< MCAP profile; "" is none
-  std::string library;                  ///< Header library; "" means "cohort <version>"
+  int compression_threads = 0;  ///< threads compressing and writing chunks; 0: the caller's
+  std::string profile;          ///< MCAP profile; "" is none
+  std::string library;          ///< Header library; "" means "cohort <version>"
 };
 
 class McapWriter {
@@ -79,8 +81,8 @@ class McapWriter {
   /// Adds a Metadata record (indexed in the summary).
   void add_metadata(const Metadata& m);
 
-  /// Writes the open chunk and everything pending to the file now (waiting for the background
-  /// thread): a crash after this loses nothing written before it.
+  /// Writes the open chunk and everything pending to the file now (waiting for the compression
+  /// threads): a crash after this loses nothing written before it.
   void flush();
   /// Closes the file: last chunk, Data End, summary, footer. Idempotent. Throws RecordError.
   void finish();
@@ -88,12 +90,12 @@ class McapWriter {
 
   const std::string& path() const { return path_; }
   /// Statistics of everything written so far (as the summary will hold them); chunk_count is
-  /// exact after flush() when compressing in the background.
+  /// exact after flush() when compressing on threads.
   const Statistics& statistics() const;
-  /// Chunk indexes of the chunks in the file, in file order. With background compression call
-  /// this only after flush() or finish().
+  /// Chunk indexes of the chunks in the file, in file order. With compression threads call this
+  /// only after flush() or finish().
   const std::vector<ChunkIndex>& chunk_indexes() const { return chunk_indexes_; }
-  /// The file offset the next record goes to. With background compression: only after flush().
+  /// The file offset the next record goes to. With compression threads: only after flush().
   std::uint64_t position() const { return file_pos_ + out_.size() + pending_.size(); }
   /// Uncompressed bytes in the chunk being built.
   std::size_t open_chunk_bytes() const { return chunk_.records.size(); }
@@ -113,13 +115,17 @@ class McapWriter {
     // Message Index entries (log_time, offset in records) per channel, in first-message order.
     std::vector<std::pair<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>>> indexes;
     std::size_t used_indexes = 0;  // entries of `indexes` in use (the rest are kept for reuse)
+    std::uint64_t seq = 0;         // jobs are written in this order
+    ByteBuffer encoded;            // the Chunk record and its Message Indexes
+    ChunkIndex index;              // offsets relative to the chunk's start until written
   };
 
   void close_chunk();
   void submit(bool with_chunk);
   void wait_idle();
-  void emit(Job& job);  // writes a job: on the background thread, or the caller's when there is none
-  void run_background();
+  void encode(Job& job, Compressor& c) const;  // compresses: any thread, several jobs at once
+  void put(Job& job);                          // writes: one job at a time, in seq order
+  void run_worker(std::size_t k);
   void flush_out(bool data_section);
   void write_all(const std::uint8_t* p, std::size_t n);
   [[noreturn]] void fail(const std::string& what) const;
@@ -137,23 +143,24 @@ class McapWriter {
   ByteBuffer pending_;        // records outside chunks not yet handed on
   Job chunk_;                 // the chunk being built
 
-  // Output side: owned by the background thread while jobs are in flight, else by the caller.
+  // Output side: owned by the worker whose turn it is while jobs are in flight, else the caller.
   int fd_ = -1;
   std::uint64_t file_pos_ = 0;  // bytes already handed to the OS
   ByteBuffer out_;              // bytes about to be written
   Crc32 data_crc_;              // over every data-section byte written so far
   std::vector<ChunkIndex> chunk_indexes_;
-  Compressor compressor_;
+  std::vector<std::unique_ptr<Compressor>> compressors_;  // one per worker (or one for the caller)
 
-  // Background compression.
-  std::thread thread_;
+  // Compression threads.
+  std::vector<std::thread> workers_;
   std::mutex mutex_;
-  std::condition_variable work_cv_, idle_cv_;
-  std::deque<Job> queue_;   // jobs to write, in order
+  std::condition_variable work_cv_, turn_cv_, idle_cv_;
+  std::deque<Job> queue_;   // jobs not yet taken by a worker, in order
   std::vector<Job> spare_;  // written jobs, kept so their buffers are reused
-  bool busy_ = false;       // the thread is writing a job
+  std::size_t busy_ = 0;    // jobs taken by workers and not yet written
+  std::uint64_t next_seq_ = 0, next_put_ = 0;
   bool stop_ = false;
-  std::exception_ptr error_;  // the first failure of the background thread
+  std::exception_ptr error_;  // the first failure of a worker
 };
 
 }  // namespace cohort::record

@@ -31,7 +31,7 @@ struct RecorderOptions {
   WriterOptions writer = [] {
     WriterOptions w;
     w.compression = Compression::Lz4;  // fast enough to keep up with any control loop
-    w.background_compression = true;   // chunks compress while the next one fills
+    w.compression_threads = 2;         // chunks compress (two at a time) while the next one fills
     return w;
   }();
   std::size_t queue_bytes = 16u << 20;  ///< queue capacity [bytes]; a full queue drops messages

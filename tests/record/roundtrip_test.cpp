@@ -144,15 +144,15 @@ INSTANTIATE_TEST_SUITE_P(AllCompressions, RoundTrip,
                                                                                : "zstd");
                          });
 
-TEST(Writer, BackgroundCompressionWritesTheSameBytes) {
-  // The same messages with and without the compression thread give identical files: the thread
-  // changes when chunks are written, never what or in which order.
+TEST(Writer, CompressionThreadsWriteTheSameBytes) {
+  // The same messages with 0, 1 or 3 compression threads give identical files: threads change
+  // when chunks are written, never what or in which order.
   ScratchDir dir;
-  auto write = [&](const std::string& name, bool background) {
+  auto write = [&](const std::string& name, int threads) {
     WriterOptions o;
     o.compression = Compression::Lz4;
     o.chunk_size = 1500;
-    o.background_compression = background;
+    o.compression_threads = threads;
     McapWriter w(dir.file(name), o);
     const auto a = w.add_channel("/robot1/state", msg_type<msgs::RobotState>());
     w.add_metadata(run_metadata("g.yaml", "x", 1));
@@ -169,11 +169,11 @@ TEST(Writer, BackgroundCompressionWritesTheSameBytes) {
     EXPECT_EQ(w.statistics().message_count, 700u);
     return read_bytes(dir.file(name));
   };
-  const auto inline_bytes = write("inline.mcap", false);
-  const auto background_bytes = write("background.mcap", true);
-  EXPECT_EQ(inline_bytes, background_bytes);
+  const auto inline_bytes = write("inline.mcap", 0);
+  EXPECT_TRUE(write("one.mcap", 1) == inline_bytes);
+  EXPECT_TRUE(write("three.mcap", 3) == inline_bytes);
   McapReader r;
-  ASSERT_TRUE(r.open(dir.file("background.mcap"))) << r.error();
+  ASSERT_TRUE(r.open(dir.file("three.mcap"))) << r.error();
   EXPECT_TRUE(r.issues().empty()) << r.issues_text();
   EXPECT_EQ(read_all(r).size(), 700u);
   ASSERT_NE(r.find_metadata("mid"), nullptr);
