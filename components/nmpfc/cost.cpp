@@ -160,7 +160,7 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
     }
     // Rest: velocity relative to the centre, 1-norm along and across the line of sight at k.
     if (w.rest > 0) {
-      const Vec2 rel = vel[i] - s.center_vel[i];
+      const Vec2 rel = vel[i] - s.rest_vel[i];
       const AbsValue ar = abs_of(s.radial.dot(rel), eps);
       const AbsValue at = abs_of(s.tangential.dot(rel), eps);
       t.rest += w.rest * (ar.value + at.value);

@@ -82,8 +82,12 @@ NmpfcComponent::NmpfcComponent(Builder& b)
   c.k1 = b.real("k1", 0.01, "", 1e-12, 1e6, "K1 of eq. 17 (= Ka)");
   c.k2 = b.real("k2", 0.0012, "m", 1e-12, 1e6, "K2 of eq. 17 (= Kb + Ka Kb)");
   c.b_fc = b.real("b_fc", 1.0, "", 0, 1, "ball friction per prediction step, eq. 7 (1 = constant velocity)");
-  c.moving_speed =
-      b.real("moving_speed", 0.2, "m/s", 0, 100, "target (leader) speed from which (18d)/(19c) count fully");
+  c.still_speed =
+      b.real("still_speed", 0.1, "m/s", 0, 100,
+             "target (leader) speed below which it counts as still in (18d)/(19c) and the rest term");
+  c.moving_speed = b.real("moving_speed", 0.3, "m/s", 0, 100,
+                          "target (leader) speed from which (18d)/(19c) and the rest term count it fully");
+  if (c.moving_speed < c.still_speed) b.problem("moving_speed", "moving_speed must be >= still_speed");
   c.smoothing = b.real("smoothing", 0, "", 0, 1, "epsilon smoothing every 1-norm (0 = exact)");
   c.facing = choose(b.text("facing", "predicted", {"predicted", "current"},
                            "heading in (18c)/(19b): predicted theta(k+i) or the printed theta(k)"),

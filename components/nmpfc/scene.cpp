@@ -39,7 +39,10 @@ void prepare(const Config& c, const Problem& p, Scene& s) {
     s.center_vel[i] = t.velocity;
     const double speed = t.velocity.norm();
     s.center_dir[i] = velocity_direction(t.velocity);
-    s.moving[i] = cs.moving_speed > 0 ? std::min(speed / cs.moving_speed, 1.0) : (speed > 0 ? 1.0 : 0.0);
+    const double span = cs.moving_speed - cs.still_speed;
+    s.moving[i] = span > 0 ? std::clamp((speed - cs.still_speed) / span, 0.0, 1.0)
+                           : (speed > cs.still_speed ? 1.0 : 0.0);
+    s.rest_vel[i] = s.moving[i] * t.velocity;
   }
   const Vec2 r0 = s.center[0] - p.pose.position();
   s.center_distance = r0.norm();

@@ -54,8 +54,9 @@ struct Scene {
   BodyCmd previous;
   std::array<Vec2, kMaxHorizon + 1> center;      ///< target (leader) position [m]
   std::array<Vec2, kMaxHorizon + 1> center_vel;  ///< its velocity [m/s]
+  std::array<Vec2, kMaxHorizon + 1> rest_vel;    ///< moving * center_vel: the rest term's reference [m/s]
   std::array<Vec2, kMaxHorizon + 1> center_dir;  ///< eq. 8, zero at rest
-  std::array<double, kMaxHorizon + 1> moving;    ///< weight of (18d)/(19c) in [0, 1]
+  std::array<double, kMaxHorizon + 1> moving;    ///< weight of (18d)/(19c) in [0, 1] (still_speed ramp)
   bool covariance = false;                       ///< (18a) is evaluated
   /// 1 / det of the merged covariance of the whole team spread evenly at D_val: (18a) is
   /// lambda_a det(Sigma_merged) / det(Sigma_ideal), so lambda_a is what the ideal formation

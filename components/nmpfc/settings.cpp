@@ -28,8 +28,10 @@ std::string validate(const Config& c) {
   if (!(s.p_val >= -1 && s.p_val <= 1)) return "p_val must be in [-1, 1]";
   if (!positive(s.k1) || !positive(s.k2)) return "k1 and k2 must be > 0";
   if (!non_negative(s.b_fc) || s.b_fc > 1) return "b_fc must be in [0, 1]";
-  if (!non_negative(s.moving_speed) || !positive(s.cov_min_distance) || !non_negative(s.smoothing))
-    return "moving_speed, cov_min_distance and smoothing must be finite, >= 0 (cov_min_distance > 0)";
+  if (!non_negative(s.still_speed) || !(s.moving_speed >= s.still_speed) || !std::isfinite(s.moving_speed))
+    return "still_speed and moving_speed must be finite with 0 <= still_speed <= moving_speed";
+  if (!positive(s.cov_min_distance) || !non_negative(s.smoothing))
+    return "cov_min_distance must be > 0 and smoothing >= 0";
   const Limits& l = c.limits;
   if (!positive(l.v_max) || !positive(l.w_max) || !positive(l.a_max) || !positive(l.alpha_max))
     return "v_max, w_max, a_max and alpha_max must be > 0";

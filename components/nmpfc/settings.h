@@ -60,20 +60,23 @@ struct Weights {
 /// The cost function and the prediction.
 struct CostSettings {
   Weights w;
-  double d_val = 1.2;              ///< D_val: wanted distance to the target or leader [m]
-  double d_m = 1.5;                ///< D_M: mates closer than this cost [m]
-  double d_o = 1.5;                ///< D_O: obstacle edges closer than this cost [m]
-  double d_close = 0.8;            ///< mates' centres closer than this cost Weights::close more [m]
-  double d_close_o = 0.55;         ///< obstacle edges closer than this cost Weights::close more [m]
-  double p_val = 0;                ///< P_val in [-1, 1]: place relative to the target's (leader's) velocity
-  int n1 = 1;                      ///< N1: first predicted step that costs (> 0)
-  int np = 7;                      ///< Np: last predicted step (<= 7)
-  int nc = 2;                      ///< Nc: control moves; the last one is held to Np
-  double T = 0.1;                  ///< prediction step [s]
-  double k1 = 0.01;                ///< K1 of eq. 17 (= Ka) [1]
-  double k2 = 0.0012;              ///< K2 of eq. 17 (= Kb + Ka Kb) [m]
-  double b_fc = 1.0;               ///< ball friction per step, eq. 7 (1 = constant velocity)
-  double moving_speed = 0.2;       ///< target (leader) speed from which (18d)/(19c) count fully [m/s]
+  double d_val = 1.2;       ///< D_val: wanted distance to the target or leader [m]
+  double d_m = 1.5;         ///< D_M: mates closer than this cost [m]
+  double d_o = 1.5;         ///< D_O: obstacle edges closer than this cost [m]
+  double d_close = 0.8;     ///< mates' centres closer than this cost Weights::close more [m]
+  double d_close_o = 0.55;  ///< obstacle edges closer than this cost Weights::close more [m]
+  double p_val = 0;         ///< P_val in [-1, 1]: place relative to the target's (leader's) velocity
+  int n1 = 1;               ///< N1: first predicted step that costs (> 0)
+  int np = 7;               ///< Np: last predicted step (<= 7)
+  int nc = 2;               ///< Nc: control moves; the last one is held to Np
+  double T = 0.1;           ///< prediction step [s]
+  double k1 = 0.01;         ///< K1 of eq. 17 (= Ka) [1]
+  double k2 = 0.0012;       ///< K2 of eq. 17 (= Kb + Ka Kb) [m]
+  double b_fc = 1.0;        ///< ball friction per step, eq. 7 (1 = constant velocity)
+  /// (18d)/(19c) and the rest term's reference velocity ramp from 0 at still_speed to full at
+  /// moving_speed: a static ball whose estimate jitters (noisy vision: ~0.1 m/s) stays static.
+  double still_speed = 0.1;        ///< [m/s]
+  double moving_speed = 0.3;       ///< [m/s]
   double cov_min_distance = 0.05;  ///< distance below which eq. 17 is held constant [m]
   double smoothing = 0;            ///< epsilon of |x| ~ sqrt(x^2 + eps^2) - eps; 0 = exact 1-norm
   Facing facing = Facing::Predicted;

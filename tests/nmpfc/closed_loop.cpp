@@ -22,12 +22,19 @@ LoopResult run_loop(const LoopSetup& s) {
   const int steps = static_cast<int>(std::lround(s.duration * s.rate));
   double iterations = 0;
   double ok_since = -1;
+  std::mt19937 noise(s.noise_seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  double late_sum = 0;
+  int late_count = 0;
 
   for (int k = 0; k < steps; ++k) {
     const double t = k * period;
     // Every robot solves on the same snapshot.
     std::vector<BodyCmd> next(n);
     const bool follow = s.leader >= 0;
+    TargetState seen = target;
+    seen.position += s.target_position_noise * Vec2(gauss(noise), gauss(noise));
+    seen.velocity += s.target_velocity_noise * Vec2(gauss(noise), gauss(noise));
     for (int r = 0; r < n; ++r) {
       if (r == s.leader) {
         const Vec2 v = s.leader_velocity ? s.leader_velocity(t) : Vec2::Zero();
@@ -42,7 +49,7 @@ LoopResult run_loop(const LoopSetup& s) {
       p.pose = pose[r];
       p.previous = cmd[r];
       p.dt = period;
-      p.center = follow ? TargetState{pose[s.leader].position(), vel[s.leader]} : target;
+      p.center = follow ? TargetState{pose[s.leader].position(), vel[s.leader]} : seen;
       for (int j = 0; j < n; ++j) {
         if (j == r) continue;
         p.mates[p.n_mates++] = Mate{pose[j].position(), vel[j]};
@@ -71,6 +78,8 @@ LoopResult run_loop(const LoopSetup& s) {
       ok = ok && std::fabs(rel.norm() - s.config.cost.d_val) <= s.distance_tol && face <= s.facing_tol &&
            (vel[r] - cv).norm() < s.speed_tol;
     }
+    if (t >= s.duration - 5)
+      for (int r = 0; r < n; ++r) late_sum += vel[r].norm(), ++late_count;
     if (ok && ok_since < 0) ok_since = t;
     if (!ok) ok_since = -1;
 
@@ -94,6 +103,7 @@ LoopResult run_loop(const LoopSetup& s) {
     }
   }
   res.converged_at = ok_since;
+  res.late_speed = late_count ? late_sum / late_count : 0;
   res.mean_iterations = res.solves ? iterations / res.solves : 0;
   res.final_pose = pose;
   for (int r = 0; r < n; ++r) {

@@ -18,6 +18,10 @@ struct LoopSetup {
   /// Follow mode: index of the leader robot (-1: everyone tracks the target). The leader is
   /// not controlled by the NMPFC; it drives with leader_velocity(t) (world frame) facing it.
   int leader = -1;
+  /// Noise of the target estimate every robot sees (white, Gaussian, seeded): position [m] and
+  /// velocity [m/s] standard deviations, as a noisy camera and estimator would give.
+  double target_position_noise = 0, target_velocity_noise = 0;
+  unsigned noise_seed = 1;
   std::function<Vec2(double)> leader_velocity;
   double rate = 10;                 ///< control rate [Hz]
   double duration = 25;             ///< [s]
@@ -41,6 +45,7 @@ struct LoopResult {
   std::vector<Vec2> final_velocity;
   double mean_iterations = 0;       ///< RPROP iterations per solve
   double max_speed = 0, max_w = 0;  ///< largest commanded |(v, vn)| [m/s] and |w| [rad/s]
+  double late_speed = 0;            ///< mean robot speed over the last 5 s [m/s]
   int solves = 0;
 };
 

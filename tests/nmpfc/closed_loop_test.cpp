@@ -168,3 +168,23 @@ TEST(NmpfcClosedLoop, KeepsTheFormationAroundAMovingBall) {
   const Vec2 ball = Vec2(0.5 * 15, 0);
   EXPECT_GT(r.final_pose[2].x, ball.x() + 1.0);
 }
+
+TEST(NmpfcClosedLoop, ANoisyEstimateOfAStillBallKeepsTheCircle) {
+  // Real 1 with the estimate jittering by 3 cm and 0.08 m/s (as the noisy-vision replicas give):
+  // below still_speed the ball counts as still, so (18d) stays off and rest means rest.
+  LoopSetup s = scenario(real1_start(), 0.7);
+  s.target_position_noise = 0.03;
+  s.target_velocity_noise = 0.08;
+  s.duration = 30;
+  const LoopResult r = run_loop(s);
+  EXPECT_EQ(r.collisions, 0);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.final_distance[i], 1.2, 0.1) << i;
+    EXPECT_LE(std::fabs(r.final_facing[i]), 10 * kPi / 180) << i;
+  }
+  EXPECT_LT(r.late_speed, 0.2);
+  s.config.cost.still_speed = 0;  // the ramp from zero: the noise drives (18d) and the rest term
+  s.config.cost.moving_speed = 0.2;
+  EXPECT_GT(run_loop(s).late_speed, r.late_speed * 1.3);
+  RecordProperty("late_speed", std::to_string(r.late_speed));
+}

@@ -72,9 +72,11 @@ TEST(NmpfcCost, PositionTermEighteenD) {
   EXPECT_NEAR(eval(c, p, Controls::Zero()), 0, 1e-9);
   c.cost.p_val = 1;
   EXPECT_NEAR(eval(c, p, Controls::Zero()), 297 * 2.0, 1e-9);
-  // Slower than moving_speed (0.2 m/s): weighted by speed / moving_speed = 0.5.
+  // Between still_speed (0.1 m/s) and moving_speed (0.3 m/s) the weight ramps: 0.2 m/s -> 0.5;
+  // below still_speed (estimate jitter of a resting ball) the term is off.
   c.cost.p_val = 0;
-  EXPECT_NEAR(eval(c, at_origin(0, Vec2(2, 0), Vec2(0.1, 0)), Controls::Zero()), 297 * 0.5, 1e-9);
+  EXPECT_NEAR(eval(c, at_origin(0, Vec2(2, 0), Vec2(0.2, 0)), Controls::Zero()), 297 * 0.5, 1e-9);
+  EXPECT_EQ(eval(c, at_origin(0, Vec2(2, 0), Vec2(0.05, 0.05)), Controls::Zero()), 0);
 }
 
 TEST(NmpfcCost, FollowTermsNineteen) {
@@ -142,8 +144,12 @@ TEST(NmpfcCost, EffortAndRest) {
   Controls v = Controls::Zero();
   set_move(v, 0, BodyCmd{0.5, -0.2, 0});
   EXPECT_NEAR(eval(r, p, v), 20 * (0.5 + 0.2), 1e-12);
-  // A robot moving with a moving target is at rest relative to it.
+  // A robot moving with a moving target is at rest relative to it ...
   EXPECT_NEAR(eval(r, at_origin(0, Vec2(2, 0), Vec2(0.5, -0.2)), v), 0, 1e-12);
+  // ... but a target slower than still_speed counts as still: rest means rest on the ground.
+  Controls still = Controls::Zero();
+  set_move(still, 0, BodyCmd{0.05, 0.02, 0});
+  EXPECT_NEAR(eval(r, at_origin(0, Vec2(2, 0), Vec2(0.05, 0.02)), still), 20 * (0.05 + 0.02), 1e-12);
 }
 
 TEST(NmpfcCost, HorizonSumsFromN1ToNp) {
