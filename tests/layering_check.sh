@@ -1,49 +1,34 @@
 #!/usr/bin/env bash
-# Enforces the include direction of DESIGN.md / README "Architecture":
-#   framework/core      -> the standard library only
-#   framework/*         -> never components/
-#   components/<x>/     -> never another component family (only msgs and framework/core)
-#   component algorithms (files a family lists as algorithm sources) -> never framework/
-#   nothing             -> tests/
+# Enforces the include direction of README "Architecture":
+#   framework/core        -> the standard library only
+#   framework/*           -> never components/ or tests/
+#   components/msgs       -> only framework/core/msg.h and other messages
+#   components/<family>/  -> its own family, components/msgs, framework/core; never another family
+#   algorithm files (each family lists them in ALGORITHM_FILES) -> never framework/ or msgs
 set -u
-root=${1:-.}
-cd "$root" || exit 2
-fail=0
-report() { echo "layering: $1"; fail=1; }
-
-while IFS= read -r f; do
-  grep -nE '^\s*#\s*include\s*"' "$f" | while IFS= read -r line; do
-    inc=$(echo "$line" | sed -E 's/.*#\s*include\s*"([^"]+)".*/\1/')
-    case "$f" in
-      framework/core/*) case "$inc" in framework/core/*) ;; *) echo "$f: core includes $inc";; esac ;;
-      framework/*) case "$inc" in components/*|tests/*) echo "$f: framework includes $inc";; esac ;;
-      components/msgs/*) case "$inc" in components/msgs/*|framework/core/msg.h) ;; *) echo "$f: msgs include $inc";; esac ;;
-      components/*)
-        fam=$(echo "$f" | cut -d/ -f2)
-        case "$inc" in
-          components/"$fam"/*|components/msgs/*|framework/core/*|components/all_components.h) ;;
-          components/*) echo "$f: component family '$fam' includes another family: $inc";;
-          framework/*) echo "$f: component includes $inc (only framework/core is allowed)";;
-          tests/*) echo "$f: includes tests: $inc";;
-        esac ;;
-    esac
-  done
-done < <(git ls-files '*.h' '*.cpp' '*.hpp' 2>/dev/null || find framework components -name '*.h' -o -name '*.cpp') > /tmp/layering.$$ 
-if [ -s /tmp/layering.$$ ]; then cat /tmp/layering.$$; rm -f /tmp/layering.$$; exit 1; fi
-rm -f /tmp/layering.$$
-
-# Algorithm files (named *_algo or listed in a family's ALGO sources) must not know the framework:
-# every family's algorithm library is checked by CMake (it does not link cohort_core), so here we
-# only make sure no algorithm header includes framework/.
-for d in components/*/; do
-  fam=$(basename "$d")
-  [ "$fam" = msgs ] && continue
-  [ -f "$d/ALGORITHM_FILES" ] || continue
-  while IFS= read -r a; do
-    [ -z "$a" ] && continue
-    if grep -qE '#\s*include\s*"(framework|components/msgs)/' "$d/$a" 2>/dev/null; then
-      echo "layering: algorithm file $d$a includes the framework or messages"; exit 1
-    fi
-  done < "$d/ALGORITHM_FILES"
-done
+cd "${1:-.}" || exit 2
+files=$(git ls-files 'framework/*.h' 'framework/*.cpp' 'components/*.h' 'components/*.cpp' 2>/dev/null)
+[ -n "$files" ] || files=$(find framework components -name '*.h' -o -name '*.cpp')
+algo=$(for f in components/*/ALGORITHM_FILES; do [ -f "$f" ] || continue; d=$(dirname "$f");
+       sed -e '/^\s*$/d' -e "s|^|$d/|" "$f"; done)
+# One pass: "file:include" for every quoted include, checked by awk against the rules.
+# shellcheck disable=SC2086
+grep -HoE '^\s*#\s*include\s*"[^"]+"' $files | sed -E 's/:\s*#\s*include\s*"/:/; s/"$//' |
+  awk -v algo="$algo" '
+    BEGIN { n = split(algo, a, "\n"); for (i = 1; i <= n; i++) is_algo[a[i]] = 1; bad = 0 }
+    {
+      split($0, p, ":"); f = p[1]; inc = p[2]; split(f, parts, "/"); fam = parts[2]
+      msg = ""
+      if (f ~ /^framework\/core\//) { if (inc !~ /^framework\/core\//) msg = "core includes " inc }
+      else if (f ~ /^framework\//) { if (inc ~ /^(components|tests)\//) msg = "framework includes " inc }
+      else if (f ~ /^components\/msgs\//) { if (inc !~ /^components\/msgs\// && inc != "framework/core/msg.h") msg = "messages include " inc }
+      else if (f ~ /^components\//) {
+        if (inc ~ /^tests\//) msg = "includes tests: " inc
+        else if (inc ~ /^framework\// && inc !~ /^framework\/core\//) msg = "component includes " inc " (only framework/core is allowed)"
+        else if (inc ~ /^components\// && inc !~ ("^components/(" fam "|msgs)/") && inc != "components/all_components.h") msg = "family " fam " includes another family: " inc
+        if (msg == "" && (f in is_algo) && inc ~ /^(framework|components\/msgs)\//) msg = "algorithm file includes " inc
+      }
+      if (msg != "") { print "layering: " f ": " msg; bad = 1 }
+    }
+    END { exit bad }' || exit 1
 echo "layering: ok"
