@@ -14,7 +14,7 @@ ARGS       ?=
 DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config \
   libeigen3-dev libompl-dev libsimbody-dev libccd-dev cyclonedds-dev cyclonedds-tools \
   libyaml-cpp-dev nlohmann-json3-dev libzstd-dev liblz4-dev libcli11-dev libgtest-dev \
-  libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 graphviz
+  libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 graphviz gnuplot-nox nodejs
 
 CMAKE_LAUNCHER := $(shell command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo -G Ninja)
