@@ -47,7 +47,8 @@ struct Weights {
   double l5 = 5.00;  ///< (18g)/(19f) change of control [s/m, s/rad]
   /// cohort's rest term: 1-norm of the robot's velocity relative to the target (or leader),
   /// along and across the line of sight, over the horizon [s/m]. Not in the paper: without it a
-  /// robot that arrives with sideways speed circles the target at no cost.
+  /// robot that arrives with sideways speed circles the target at no cost. The target's velocity
+  /// enters scaled by the still_speed ramp (CostSettings).
   double rest = 20;
   /// cohort's close zone, added to (18e-f)/(19d-e) inside d_close / d_close_o: the paper's
   /// "its weights change if the robot is too close". The linear potential alone pushes with
@@ -92,9 +93,9 @@ struct Limits {
   double alpha_max = 12.0;  ///< angular acceleration [rad/s^2]
 };
 
-/// iRprop- with global backtracking (see rprop.h).
+/// iRprop- with backtracking that keeps every iteration monotone (see rprop.h).
 struct RpropParams {
-  int iterations = 60;     ///< most iterations (the paper: 20)
+  int iterations = 100;    ///< most iterations (the paper: 20); tol usually stops far earlier
   double eta_plus = 1.2;   ///< step growth while the gradient keeps its sign
   double eta_minus = 0.5;  ///< step shrink on a sign change or a rejected step
   double step0_v = 0.1;    ///< first step of the speed coordinates [m/s]
@@ -129,7 +130,7 @@ struct Config {
   bool cull = true;  ///< skip mates and obstacles the robot cannot reach within D_M/D_O
   /// Deterministic symmetry breaking: a robot with a mate within D_M between itself and the
   /// target (nearer to it) takes an exactly zero tangential gradient as "pass on the left"
-  /// (counter-clockwise about the target). Needs Coordinates::Target.
+  /// (seen facing the target; clockwise about it). Needs Coordinates::Target.
   bool symmetry_break = true;
 };
 

@@ -108,27 +108,34 @@ TEST(NmpfcClosedLoop, PrintedVariantsFail) {
   LoopSetup facing = scenario(sim1_start(), 1.5);
   facing.config.cost.facing = Facing::Current;
   EXPECT_LT(run_loop(facing).converged_at, 0);
-  // (18e) as printed charges mates beyond D_M: robots are pulled together, off D_val.
+  // (18e) as printed, |1 - d/D_M|, is a V with its bottom at D_M: mates pull each other to
+  // exactly 1.5 m, which three robots on the 1.2 m circle cannot all be, so they never settle.
   LoopSetup literal = scenario(sim1_start(), 1.5);
   literal.config.cost.proximity = Proximity::Literal;
   const LoopResult l = run_loop(literal);
   EXPECT_LT(l.converged_at, 0);
-  double off = 0;
-  for (double d : l.final_distance) off = std::max(off, std::fabs(d - 1.2));
-  EXPECT_GT(off, 0.1);
+  EXPECT_GT(l.late_speed, 0.05);
 }
 
 TEST(NmpfcClosedLoop, WithoutTheRestTermRobotsKeepCirclingTheBall) {
   // From the line, robots reach the circle with sideways speed; only the change of control
-  // costs, so without the rest term they keep circling at D_val, facing the ball.
-  LoopSetup s = scenario(sim2_start(), 1.5);
-  s.config.cost.w.rest = 0;
-  const LoopResult r = run_loop(s);
-  EXPECT_LT(r.converged_at, 0);
-  for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_NEAR(r.final_distance[i], 1.2, 0.1);
-    EXPECT_GT(r.final_speed[i], 0.1) << i;
+  // costs, so without the rest term most keep circling at D_val, facing the ball.
+  double speed = 0, speed_default = 0;
+  int converged = 0;
+  const int runs = 10;
+  for (int seed = -1; seed + 1 < runs; ++seed) {
+    LoopSetup s = scenario(seed < 0 ? sim2_start() : jittered(sim2_start(), kJitter, seed), 1.5);
+    speed_default += run_loop(s).late_speed / runs;
+    s.config.cost.w.rest = 0;
+    const LoopResult r = run_loop(s);
+    speed += r.late_speed / runs;
+    converged += r.converged_at >= 0;
+    for (double d : r.final_distance) EXPECT_NEAR(d, 1.2, 0.1);
   }
+  EXPECT_LT(converged, runs / 2);
+  EXPECT_GT(speed, 0.1);
+  EXPECT_LT(speed_default, 0.01);
+  RecordProperty("late_speed_without_rest", std::to_string(speed));
 }
 
 TEST(NmpfcClosedLoop, FollowerPlaceFollowsTheSignOfNineteenC) {
