@@ -50,6 +50,13 @@ double process_cpu_s() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// CPU time of the calling thread [s]: what push() costs the control loop.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 std::string bench_path(const char* name) {
   return (std::filesystem::temp_directory_path() /
           (std::string("cohort_record_bench_") + std::to_string(::getpid()) + "_" + name))
@@ -61,7 +68,7 @@ void BM_RecorderThroughput(benchmark::State& state) {
   const auto& msgs = pool();
   const std::string path = bench_path("recorder.mcap");
   std::uint64_t bytes = 0, dropped = 0, retries = 0;
-  double cpu = 0;
+  double cpu = 0, caller_cpu = 0;
   for (auto _ : state) {
     // Starting a recording (file, queue, threads) is not part of its throughput.
     state.PauseTiming();
@@ -74,6 +81,7 @@ void BM_RecorderThroughput(benchmark::State& state) {
     const auto b = rec->add_channel("/robot2/state", cohort::msg_type<Sample>());
     state.ResumeTiming();
     const double cpu0 = process_cpu_s();
+    const double caller0 = thread_cpu_s();
     for (int i = 0; i < kMessages; ++i) {
       // Count every message: when the queue is full, wait a little and retry, so nothing is
       // dropped and the measured rate is what the writer sustains.
@@ -82,6 +90,7 @@ void BM_RecorderThroughput(benchmark::State& state) {
         std::this_thread::sleep_for(std::chrono::microseconds(20));
       }
     }
+    caller_cpu += thread_cpu_s() - caller0;
     const RecordSummary s = rec->finish();
     cpu += process_cpu_s() - cpu0;
     bytes = s.bytes;
@@ -92,6 +101,7 @@ void BM_RecorderThroughput(benchmark::State& state) {
   state.counters["dropped"] = static_cast<double>(dropped);
   state.counters["full_queue_retries"] = static_cast<double>(retries);
   state.counters["cpu_ns_per_msg"] = 1e9 * cpu / static_cast<double>(state.iterations() * kMessages);
+  state.counters["push_cpu_ns"] = 1e9 * caller_cpu / static_cast<double>(state.iterations() * kMessages);
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_RecorderThroughput)
