@@ -30,6 +30,7 @@ enable_testing()
 
 add_subdirectory(framework)
 add_subdirectory(components)
+add_subdirectory(tools)
 add_subdirectory(tests)
 if(COHORT_BENCH)
   add_subdirectory(bench)

@@ -5,10 +5,11 @@
 #   components/msgs       -> only framework/core/msg.h and other messages
 #   components/<family>/  -> its own family, components/msgs, framework/core; never another family
 #   algorithm files (each family lists them in ALGORITHM_FILES) -> never framework/ or msgs
+#   tools/                -> framework/ and components/ (the composition point), never tests/
 set -u
 cd "${1:-.}" || exit 2
-files=$(git ls-files 'framework/*.h' 'framework/*.cpp' 'components/*.h' 'components/*.cpp' 2>/dev/null)
-[ -n "$files" ] || files=$(find framework components -name '*.h' -o -name '*.cpp')
+files=$(git ls-files 'framework/*.h' 'framework/*.cpp' 'components/*.h' 'components/*.cpp' 'tools/*.h' 'tools/*.cpp' 2>/dev/null)
+[ -n "$files" ] || files=$(find framework components tools -name '*.h' -o -name '*.cpp')
 algo=$(for f in components/*/ALGORITHM_FILES; do [ -f "$f" ] || continue; d=$(dirname "$f");
        sed -e '/^\s*$/d' -e "s|^|$d/|" "$f"; done)
 # One pass: "file:include" for every quoted include, checked by awk against the rules.
@@ -19,7 +20,8 @@ grep -HoE '^\s*#\s*include\s*"[^"]+"' $files | sed -E 's/:\s*#\s*include\s*"/:/;
     {
       split($0, p, ":"); f = p[1]; inc = p[2]; split(f, parts, "/"); fam = parts[2]
       msg = ""
-      if (f ~ /^framework\/core\//) { if (inc !~ /^framework\/core\//) msg = "core includes " inc }
+      if (f ~ /^tools\//) { if (inc ~ /^tests\//) msg = "tools include tests: " inc }
+      else if (f ~ /^framework\/core\//) { if (inc !~ /^framework\/core\//) msg = "core includes " inc }
       else if (f ~ /^framework\//) { if (inc ~ /^(components|tests)\//) msg = "framework includes " inc }
       else if (f ~ /^components\/msgs\//) { if (inc !~ /^components\/msgs\// && inc != "framework/core/msg.h") msg = "messages include " inc }
       else if (f ~ /^components\//) {

@@ -21,6 +21,11 @@ enum Exit : int {
 /// framework names it without including components/, so the include direction holds.
 void register_all_components(Registry& r);
 
+/// Defined by tools/report (recording analysis that needs the robotics messages and metrics):
+/// adds its subcommands (export, metrics, plot). Named here, defined there, so that no framework
+/// file includes components/.
+void add_report_commands(CLI::App& app, int& exit_code);
+
 /// Each add_* registers a subcommand whose callback stores its exit code in `exit_code`.
 void add_run_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_check_command(CLI::App& app, const Registry& reg, int& exit_code);

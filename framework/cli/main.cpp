@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cohort::add_check_command(app, reg, exit_code);
   cohort::add_components_command(app, reg, exit_code);
   cohort::add_graph_command(app, reg, exit_code);
+  cohort::add_report_commands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,1 @@
+cohort_library(cohort_report SOURCES report_commands.cpp DEPS cohort_core CLI11::CLI11)
