@@ -43,8 +43,8 @@ enum NmpfcWarning : std::uint32_t {
   kNmpfcTargetAtRobot = 1u << 5,       ///< target (or leader) at zero distance
   kNmpfcLeaderMissing = 1u << 6,       ///< Follow mode, leader id not in the team
   kNmpfcLeaderNotFinite = 1u << 7,     ///< leader pose or velocity NaN/inf
-  kNmpfcMateDropped = 1u << 8,         ///< a mate with a NaN/inf state was ignored
-  kNmpfcObstacleDropped = 1u << 9,     ///< an obstacle with NaN/inf or negative radius was ignored
+  kNmpfcMateNotFinite = 1u << 8,       ///< a mate's pose or velocity NaN/inf
+  kNmpfcObstacleNotFinite = 1u << 9,   ///< an obstacle NaN/inf, or its radius < 0
   kNmpfcSolutionNotFinite = 1u << 10,  ///< the optimizer produced NaN (should never happen)
 };
 

@@ -185,7 +185,6 @@ void NmpfcComponent::step(Context& ctx) const {
   p.pose = Pose{own->pose.x, own->pose.y, own->pose.theta};
   p.previous = previous;
   p.dt = ctx.period();
-  std::uint32_t bits = 0;
   if (follow) {
     const msgs::RobotState* leader = team->find(mode->leader_id);
     if (!leader)
@@ -205,23 +204,19 @@ void NmpfcComponent::step(Context& ctx) const {
   if ((p.center.position - p.pose.position()).norm() < kZeroDistance)
     return stop(ctx, mem, previous, msgs::kNmpfcTargetAtRobot, "nmpfc: target at zero distance");
 
+  // A mate or an obstacle we cannot place is one we might hit: stop, as for any bad input.
   for (const msgs::RobotState& r : team->robots) {
     if (r.id == id_) continue;
-    if (!finite(r)) {
-      bits |= msgs::kNmpfcMateDropped;
-      ctx.warn("nmpfc: mate state not finite, ignored");
-      continue;
-    }
+    if (!finite(r))
+      return stop(ctx, mem, previous, msgs::kNmpfcMateNotFinite, "nmpfc: mate state not finite");
     if (p.n_mates < kMaxMates)
       p.mates[p.n_mates++] = Mate{Vec2(r.pose.x, r.pose.y), Vec2(r.velocity.vx, r.velocity.vy)};
   }
   if (const msgs::Obstacles* obs = ctx.get(obstacles_)) {
     for (const msgs::Disc& d : obs->discs) {
-      if (!finite(d.center) || !std::isfinite(d.radius) || d.radius < 0) {
-        bits |= msgs::kNmpfcObstacleDropped;
-        ctx.warn("nmpfc: obstacle not finite or negative radius, ignored");
-        continue;
-      }
+      if (!finite(d.center) || !std::isfinite(d.radius) || d.radius < 0)
+        return stop(ctx, mem, previous, msgs::kNmpfcObstacleNotFinite,
+                    "nmpfc: obstacle not finite or negative radius");
       if (p.n_obstacles < kMaxObstacles)
         p.obstacles[p.n_obstacles++] = DiscObstacle{Vec2(d.center.x, d.center.y), d.radius};
     }
@@ -233,7 +228,7 @@ void NmpfcComponent::step(Context& ctx) const {
   const Solution sol = solve(c, p, start);
   const BodyCmd u = sol.command;
   if (!std::isfinite(u.v) || !std::isfinite(u.vn) || !std::isfinite(u.w))
-    return stop(ctx, mem, previous, bits | msgs::kNmpfcSolutionNotFinite, "nmpfc: solution not finite");
+    return stop(ctx, mem, previous, msgs::kNmpfcSolutionNotFinite, "nmpfc: solution not finite");
 
   ctx.publish(cmd_, to_msg(u, id_));
   mem.sent_last = true;
@@ -261,7 +256,7 @@ void NmpfcComponent::step(Context& ctx) const {
   plan.iterations = sol.stats.iterations;
   plan.accepted = sol.stats.accepted;
   plan.evaluations = sol.stats.evaluations;
-  plan.warnings = bits;
+  plan.warnings = 0;
 }
 
 }  // namespace cohort::nmpfc

@@ -3,7 +3,8 @@
 // Inputs: team (own state found by `id`), target, mode, obstacles. Outputs: cmd (body-frame
 // velocity with id), plan (trajectory, cost terms, iterations, warnings). In Follow mode the
 // leader (mode.leader_id == id) publishes no cmd: its path follower drives it. A bad or missing
-// input gives a braking command within the limits and a counted warning, never NaN.
+// input (NaN/inf anywhere, own state or leader missing, no target, target at zero distance)
+// gives a braking command within the limits and a counted warning, never NaN.
 #pragma once
 
 #include "components/msgs/mode.h"

@@ -272,6 +272,31 @@ TEST(NmpfcComponent, BadInputsStopSafelyWithACountedWarning) {
         h.set("mode", m);
       },
       "nmpfc: leader state not finite", msgs::kNmpfcLeaderNotFinite);
+  expect_stop(
+      [](Harness& h) {
+        msgs::TeamStates t = team3();
+        t.robots[1].pose.y = kNaN;
+        h.set("team", t);
+      },
+      "nmpfc: mate state not finite", msgs::kNmpfcMateNotFinite);
+  expect_stop(
+      [](Harness& h) {
+        msgs::TeamStates t = team3();
+        t.robots[2].velocity.vx = kInf;
+        h.set("team", t);
+      },
+      "nmpfc: mate state not finite", msgs::kNmpfcMateNotFinite);
+  for (const msgs::Disc& bad :
+       {msgs::Disc{{kNaN, 0}, 0.3}, msgs::Disc{{1, 1}, kInf}, msgs::Disc{{1, 1}, -1}}) {
+    expect_stop(
+        [&](Harness& h) {
+          msgs::Obstacles obs;
+          obs.discs.push_back(msgs::Disc{{2.5, -1.0}, 0.3});
+          obs.discs.push_back(bad);
+          h.set("obstacles", obs);
+        },
+        "nmpfc: obstacle not finite or negative radius", msgs::kNmpfcObstacleNotFinite);
+  }
 }
 
 TEST(NmpfcComponent, NoInputsAtAllGiveAStopFromRest) {
@@ -285,26 +310,17 @@ TEST(NmpfcComponent, NoInputsAtAllGiveAStopFromRest) {
   EXPECT_EQ(h.warnings("nmpfc: no team states"), 1u);
 }
 
-TEST(NmpfcComponent, BadMatesAndObstaclesAreDroppedNotFatal) {
+TEST(NmpfcComponent, AnObstacleCounts) {
   Harness h = make(1);
-  msgs::TeamStates t = team3();
-  t.robots[1].pose.y = kNaN;
-  t.robots[2].velocity.vx = kInf;
-  h.set("team", t);
+  h.set("team", team3());
   h.set("target", ball());
   msgs::Obstacles obs;
-  obs.discs.push_back(msgs::Disc{{kNaN, 0}, 0.3});
-  obs.discs.push_back(msgs::Disc{{1, 1}, -1});
   obs.discs.push_back(msgs::Disc{{2.5, -1.0}, 0.3});
   h.set("obstacles", obs);
   h.step(0.0);
   const auto* plan = h.out<msgs::NmpfcPlan>("plan");
   EXPECT_EQ(plan->status, msgs::NmpfcStatus::Solved);
-  EXPECT_TRUE(plan->warnings & msgs::kNmpfcMateDropped);
-  EXPECT_TRUE(plan->warnings & msgs::kNmpfcObstacleDropped);
-  EXPECT_GT(plan->terms.obstacles, 0) << "the good obstacle counts";
-  EXPECT_EQ(h.warnings("nmpfc: mate state not finite, ignored"), 2u);
-  EXPECT_EQ(h.warnings("nmpfc: obstacle not finite or negative radius, ignored"), 2u);
+  EXPECT_GT(plan->terms.obstacles, 0);
   expect_safe(*h.out<msgs::BodyVelocity>("cmd"), msgs::BodyVelocity{});
 }
 
