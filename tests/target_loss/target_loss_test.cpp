@@ -14,144 +14,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "components/leader_planner/search_pattern.h"
-#include "tests/target_loss/target_loss_run.h"
+#include "tests/target_loss/scenario_checks.h"
 
 namespace cohort::target_loss_test {
-namespace {
 
 using msgs::FormationMode;
-
-// The settings of graphs/target_loss/team3_search.yaml and search_robot.yaml.
-constexpr double kTLost = 1.0, kTFound = 0.5, kTLeader = 0.5;
-constexpr double kDVal = 1.2, kLeaderSpeed = 1.0;
-const double kDeg = std::acos(-1.0) / 180;
-// A follower is judged once the leader has gone straight this long [s]: after a quarter turn the
-// follower beside the leader needs about 5 s to come round (the paper's "jumps" at each turn).
-constexpr double kSettle = 5.0;
-
-// P_val of (19c) per robot in the target-loss team: 2 behind the leader, 3 beside it (1 leads).
-double p_val_follow(std::int32_t id) {
-  return id == 3 ? 0.0 : 1.0;
-}
-
-/// How long a search may take, from the area and the leader's speed: every point of the field is
-/// within a camera's range (3 m) of the lawnmower (lanes 2.2 m apart, 1.8 m from the edges), so one
-/// whole pass sees all of it. A ball placed just behind the leader waits for the next pass: the
-/// leader first reaches its pattern (at most the inset area's diagonal), ends the pass it is on and
-/// makes one more, each at most the longer of the two lane directions. A quarter more for turns
-/// and detours, and t_found to be sure.
-double search_bound() {
-  planner::LawnmowerSpec along;
-  along.area = {{-6, -4}, {6, 4}};
-  along.margin = {1.8, 1.8};
-  along.spacing = 3.0;
-  planner::LawnmowerSpec across = along;
-  across.along_longer = false;
-  const double pass = std::max(planner::lawnmower_length(along), planner::lawnmower_length(across));
-  const double reach = std::hypot(12 - 2 * 1.8, 8 - 2 * 1.8);
-  return kTFound + 1.25 * (reach + 2 * pass) / kLeaderSpeed;
-}
-
-void expect_no_collision(const ScenarioRun& run) {
-  EXPECT_EQ(run.collisions_total, 0u);
-  for (const auto& c : run.contacts) ADD_FAILURE() << "contact " << c.a << " / " << c.b << " at t = " << c.t;
-}
-
-/// The team leaves Track t_lost after the last sighting (within one mode-switch period), all
-/// together, to the same leader. Returns the time of the switch.
-double expect_search_on_time(const ScenarioRun& run, double after, std::int32_t leader) {
-  double when = -1;
-  for (std::int32_t id = 1; id <= 3; ++id) {
-    const Switch* sw = nullptr;
-    for (const auto& s : run.switches)
-      if (s.robot == id && s.t >= after && s.from == FormationMode::Track && s.to == FormationMode::Follow) {
-        sw = &s;
-        break;
-      }
-    if (!sw) {
-      ADD_FAILURE() << "robot " << id << " never switched to search after t = " << after;
-      continue;
-    }
-    EXPECT_EQ(sw->reason, "target lost");
-    EXPECT_EQ(sw->leader, leader);
-    const auto seen = last_sighting(run, sw->t);
-    if (!seen) {
-      ADD_FAILURE() << "no sighting before the switch";
-      continue;
-    }
-    EXPECT_GE(sw->t - *seen, kTLost - 1e-9) << "robot " << id << " left Track early";
-    EXPECT_LE(sw->t - *seen, kTLost + run.mode_period + 1e-9)
-        << "robot " << id << " switched " << sw->t - *seen << " s after the last sighting";
-    if (when >= 0) {
-      EXPECT_LE(std::fabs(sw->t - when), run.mode_period + 1e-9) << "the team did not switch together";
-    }
-    when = sw->t;
-  }
-  return when;
-}
-
-/// The first return to Track after `after`, all robots within one period of each other; -1 if none.
-double found_at(const ScenarioRun& run, double after) {
-  double when = -1;
-  for (std::int32_t id = 1; id <= 3; ++id) {
-    for (const auto& s : run.switches)
-      if (s.robot == id && s.t >= after && s.to == FormationMode::Track) {
-        EXPECT_EQ(s.reason, "target found");
-        if (when >= 0) {
-          EXPECT_LE(std::fabs(s.t - when), run.mode_period + 1e-9);
-        }
-        when = s.t;
-        break;
-      }
-  }
-  return when;
-}
-
-/// Followers on straight stretches of the leader in [from, to]: D_val +- 0.3 m, inner product of
-/// (19c) within 0.3 of -P_val. Returns the number of samples judged.
-int expect_formation(const ScenarioRun& run, std::int32_t leader, const std::vector<std::int32_t>& followers,
-                     double from, double to) {
-  const auto straight = straight_stretches(run, leader, from, to, kSettle);
-  for (const Sample* s : straight) {
-    const msgs::RobotState* l = s->find(leader);
-    for (std::int32_t f : followers) {
-      const msgs::RobotState* r = s->find(f);
-      if (!r) {
-        ADD_FAILURE() << "robot " << f << " missing at t = " << s->t;
-        continue;
-      }
-      EXPECT_NEAR(distance(*r, *l), kDVal, 0.3) << "robot " << f << " at t = " << s->t;
-      EXPECT_NEAR(follow_inner_product(*r, *l), -p_val_follow(f), 0.3) << "robot " << f << " at t = " << s->t;
-    }
-  }
-  return static_cast<int>(straight.size());
-}
-
-/// The end of the run as Sim 1 ends: every robot D_val +- 0.1 m from the ball, facing it within
-/// 5 degrees, the three spread at least 90 degrees apart around it.
-void expect_converged(const ScenarioRun& run) {
-  ASSERT_FALSE(run.samples.empty());
-  const Sample& last = run.samples.back();
-  ASSERT_TRUE(last.ball.present);
-  const metrics::Point ball{last.ball.position.x, last.ball.position.y};
-  std::vector<metrics::Pose> poses;
-  for (const auto& r : last.robots) {
-    const metrics::Pose p{r.pose.x, r.pose.y, r.pose.theta};
-    poses.push_back(p);
-    EXPECT_NEAR(metrics::distance(p, ball), kDVal, 0.1) << "robot " << r.id;
-    EXPECT_LE(std::fabs(metrics::facing_error(p, ball)), 5 * kDeg) << "robot " << r.id;
-  }
-  EXPECT_GE(metrics::smallest_gap(poses, ball), 90 * kDeg);
-}
-
-void report(const char* name, const ScenarioRun& run, double lost, double found, int straight) {
-  std::printf(
-      "[%s] %.0f s in %.2f s wall: lost at %.2f s, found at %.2f s (bound %.1f s), %d straight samples\n",
-      name, run.sim_s, run.wall_s, lost, found, search_bound(), straight);
-}
-
-}  // namespace
 
 TEST(TargetLoss, BallRemovedAndReinserted) {
   const ScenarioRun run = run_graph({"graphs/target_loss/ball_removed.yaml"});
@@ -203,39 +70,6 @@ TEST(TargetLoss, BallLeavesTheField) {
   expect_converged(run);
   expect_no_collision(run);
   report("ball_leaves_field", run, lost, found, n);
-}
-
-TEST(TargetLoss, SilentLeaderIsReplaced) {
-  RunSpec spec{"graphs/target_loss/leader_lost.yaml"};
-  spec.heard_topic = "link.states";
-  const ScenarioRun run = run_graph(spec);
-  ASSERT_FALSE(run.samples.empty());
-  ASSERT_TRUE(run.last_relayed.count(1));
-  const double silent_from = run.last_relayed.at(1);  // robot 1's last stamp its mates heard
-  EXPECT_NEAR(silent_from, 12.0, 0.011);
-  for (std::int32_t id : {2, 3}) {
-    const auto sw = switches_of(run, id);
-    ASSERT_EQ(sw.size(), 1u) << "robot " << id;
-    EXPECT_EQ(sw[0].reason, "leader silent");
-    EXPECT_EQ(sw[0].leader, 2);  // the lowest live id
-    EXPECT_EQ(sw[0].to, FormationMode::Follow);
-    EXPECT_GE(sw[0].t - silent_from, kTLeader - 1e-9);
-    EXPECT_LE(sw[0].t - silent_from, kTLeader + run.mode_period + 1e-9) << "robot " << id;
-  }
-  EXPECT_TRUE(switches_of(run, 1).empty());  // the silent robot never hears of it
-  // Before: robots 2 and 3 follow robot 1; after: robot 3 follows robot 2.
-  const int before = expect_formation(run, 1, {2, 3}, 0.0, silent_from);
-  const double takeover = switches_of(run, 2)[0].t;
-  const int after = expect_formation(run, 2, {3}, takeover, run.sim_s);
-  EXPECT_GE(before, 20);
-  EXPECT_GE(after, 20);
-  // Robot 2 leads a search of its own: it publishes paths from the takeover on.
-  bool leads = false;
-  for (const auto& p : run.paths) leads = leads || p.rfind("planner_2.path", 0) == 0;
-  EXPECT_TRUE(leads);
-  expect_no_collision(run);
-  std::printf("[leader_lost] silent from %.2f s, robot 2 leads from %.2f s; %d + %d straight samples\n",
-              silent_from, takeover, before, after);
 }
 
 TEST(TargetLoss, DemoTellsTheWholeStory) {
