@@ -84,13 +84,27 @@ TEST(TargetLoss, DemoTellsTheWholeStory) {
   report("demo", run, lost, found, 0);
 }
 
-TEST(TargetLoss, SameSeedSameSearch) {
+TEST(TargetLoss, SameSeedSameSearchOtherSeedsOtherPaths) {
   const ScenarioRun a = run_graph({"graphs/target_loss/ball_occluded.yaml"});
   const ScenarioRun b = run_graph({"graphs/target_loss/ball_occluded.yaml"});
   ASSERT_FALSE(a.paths.empty());
   EXPECT_EQ(a.paths, b.paths);  // every planned path, to the last bit
   ASSERT_EQ(a.switches.size(), b.switches.size());
   for (std::size_t i = 0; i < a.switches.size(); ++i) EXPECT_EQ(a.switches[i].t, b.switches[i].t);
+  // The planner draws from the graph seed: other seeds plan other detours, with the same outcome.
+  for (std::uint64_t seed : {2u, 3u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    RunSpec spec{"graphs/target_loss/ball_occluded.yaml"};
+    spec.seed = seed;
+    const ScenarioRun c = run_graph(spec);
+    EXPECT_NE(c.paths, a.paths);
+    const double lost = expect_search_on_time(c, 6.0, 1);
+    const double found = found_at(c, lost);
+    ASSERT_GT(found, lost);
+    EXPECT_LE(found - lost, search_bound());
+    expect_converged(c);
+    expect_no_collision(c);
+  }
 }
 
 TEST(PaperScenario, Sim3LeaderFollowing) {
