@@ -120,21 +120,20 @@ TEST(NmpfcClosedLoop, PrintedVariantsFail) {
 TEST(NmpfcClosedLoop, WithoutTheRestTermRobotsKeepCirclingTheBall) {
   // From the line, robots reach the circle with sideways speed; only the change of control
   // costs, so without the rest term most keep circling at D_val, facing the ball.
-  double speed = 0, speed_default = 0;
+  // (LineStartsNeverCollide shows the defaults at rest by 20 s in every one of these runs.)
+  double speed = 0;
   int converged = 0;
-  const int runs = 10;
+  const int runs = kSeeds >= 20 ? 10 : 6;  // no rest: slower solves, so fewer under sanitizers
   for (int seed = -1; seed + 1 < runs; ++seed) {
     LoopSetup s = scenario(seed < 0 ? sim2_start() : jittered(sim2_start(), kJitter, seed), 1.5);
-    speed_default += run_loop(s).late_speed / runs;
     s.config.cost.w.rest = 0;
     const LoopResult r = run_loop(s);
     speed += r.late_speed / runs;
     converged += r.converged_at >= 0;
     for (double d : r.final_distance) EXPECT_NEAR(d, 1.2, 0.1);
   }
-  EXPECT_LT(converged, runs / 2);
+  EXPECT_LT(converged, runs / 2.0);
   EXPECT_GT(speed, 0.1);
-  EXPECT_LT(speed_default, 0.01);
   RecordProperty("late_speed_without_rest", std::to_string(speed));
 }
 
