@@ -41,7 +41,9 @@ function(cohort_test name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  # PROPERTIES takes name/value pairs: a list of labels must reach it as one escaped value.
+  string(REPLACE ";" "\\;" labels "${ARG_LABELS}")
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # cohort_bench(NAME SOURCES... [DEPS ...]): a Google Benchmark executable in build/bench/.
