@@ -41,8 +41,11 @@ function(cohort_test name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  # PROPERTIES takes name/value pairs: a list of labels must reach it as one escaped value.
-  string(REPLACE ";" "\\;" labels "${ARG_LABELS}")
+  # gtest_discover_tests (CMake 3.25) splits a list value of PROPERTIES into separate words, so the
+  # second label would become a property name. Several labels are joined into one word instead
+  # ("integration-no-sanitize"): ctest -L/-LE take regular expressions, so `-LE no-sanitize` and
+  # `-L integration` still select it.
+  string(JOIN "-" labels ${ARG_LABELS})
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
