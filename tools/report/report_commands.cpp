@@ -12,6 +12,7 @@ void add_report_commands(CLI::App& app, int& exit_code) {
 #ifdef COHORT_REPORT_TOOLS
   report::add_export_command(app, exit_code);
   report::add_metrics_command(app, exit_code);
+  report::add_plot_command(app, exit_code);
 #else
   (void)app;
   (void)exit_code;
