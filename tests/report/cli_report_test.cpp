@@ -1,2 +1,165 @@
-// placeholder, filled in below
+// `cohort export`, `cohort metrics` and `cohort plot` end to end through the binary, on the
+// fixture recording (and on a short recorded Sim 1 when `cohort run --record` exists).
 #include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/report/fixture_recording.h"
+
+namespace {
+
+const std::string kCohort = std::string(COHORT_BINARY_DIR) + "/cohort";
+const std::string kSrc = COHORT_SOURCE_DIR;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string scratch(const std::string& name) {
+  return ::testing::TempDir() + "report_cli_" + std::to_string(getpid()) + "_" + name;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+Result run(const std::string& args) {
+  static int calls = 0;
+  const std::string err_file = scratch("stderr_" + std::to_string(++calls) + ".txt");
+  Result r;
+  FILE* p = popen((kCohort + " " + args + " 2>" + err_file).c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = read(err_file);
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+class ReportCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    file_ = scratch("fixture.mcap");
+    cohort::report::testing::write_fixture(file_, true);
+  }
+  static void TearDownTestSuite() { std::filesystem::remove(file_); }
+  static std::string file_;
+};
+std::string ReportCli::file_;
+
+TEST_F(ReportCli, ExportWritesCsvPerChannel) {
+  const std::string dir = scratch("csv");
+  const Result r = run("export " + file_ + " --format csv --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("13 channels"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning: channel 'custom.blob'"), std::string::npos) << r.err;
+  const std::string ball = read(dir + "/plant.ball.csv");
+  EXPECT_EQ(ball.substr(0, ball.find('\n')),
+            "log_time_s,present,position.x,position.y,velocity.x,velocity.y,stamp");
+  EXPECT_NE(ball.find("\n3,1,0,0,1,0,3\n"), std::string::npos) << ball;
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(ReportCli, ExportRefusesOtherFormats) {
+  EXPECT_EQ(run("export " + file_ + " --format parquet --out " + scratch("x")).code, 2);
+}
+
+TEST_F(ReportCli, MetricsJsonOnStdout) {
+  const Result r = run("metrics " + file_ + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["collisions"], 1);
+  EXPECT_DOUBLE_EQ(j["min_pair_distance_m"].get<double>(), 0.5);
+  EXPECT_EQ(j["robots"][1]["role"], "leader");
+  EXPECT_EQ(j["mode_switches"].size(), 3u);
+  // --d-val moves the reference of converged_at: robot 3 is 2.5 m from the ball at t = 2 (track),
+  // then 3.4 and 3.25 m from the leader (follow).
+  const auto k = nlohmann::json::parse(run("metrics " + file_ + " --json --d-val 3.32").out);
+  EXPECT_DOUBLE_EQ(k["d_val_m"].get<double>(), 3.32);
+  EXPECT_DOUBLE_EQ(k["robots"][2]["converged_at_s"].get<double>(), 3.0);
+}
+
+TEST_F(ReportCli, MetricsTableForPeople) {
+  const Result r = run("metrics " + file_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("min pair distance  0.500 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("target lost"), std::string::npos) << r.out;
+}
+
+TEST_F(ReportCli, PlotWritesSvgAndPng) {
+  const std::string dir = scratch("plots");
+  const Result r = run("plot " + file_ + " --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << "no progress bar when stderr is not a terminal";
+  for (const char* n : {"xy_paths", "distance", "det_sigma_merged", "inner_product_facing"}) {
+    const std::string svg = read(dir + "/" + n + ".svg");
+    const std::string png = read(dir + "/" + n + ".png");
+    EXPECT_NE(svg.find("<svg"), std::string::npos) << n;
+    EXPECT_NE(svg.find("</svg>"), std::string::npos) << n;
+    ASSERT_GT(png.size(), 1000u) << n;
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << n;
+  }
+  EXPECT_NE(read(dir + "/robot_1.dat").find("\n4 1.2 0 "), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ReportCliErrors, BadFilesExitTwoWithAClearError) {
+  const std::string text = scratch("not.mcap");
+  std::ofstream(text) << "hello, not a recording\n";
+  for (const char* cmd : {"export", "metrics", "plot"}) {
+    const std::string out = std::string(" --out ") + scratch("out");
+    const std::string extra = std::string(cmd) == "metrics" ? "" : out;
+    Result r = run(std::string(cmd) + " " + text + extra);
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_NE(r.err.find("not an MCAP file"), std::string::npos) << cmd << ": " << r.err;
+    r = run(std::string(cmd) + " " + scratch("missing.mcap") + extra);
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_NE(r.err.find("no such file"), std::string::npos) << cmd << ": " << r.err;
+  }
+  std::filesystem::remove(text);
+}
+
+// A real recording, when `cohort run --record` is there: a few simulated seconds of Sim 1.
+TEST(ReportCliRecorded, Sim1ShortRun) {
+  if (run("run --help").out.find("--record") == std::string::npos)
+    GTEST_SKIP() << "cohort run has no --record yet";
+  const std::string file = scratch("sim1.mcap");
+  Result r = run("run " + kSrc + "/graphs/paper/sim1_convergence.yaml --duration 3 --record " + file);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("metrics " + file + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["duration_s"].get<double>(), 3.0, 0.05);
+  ASSERT_EQ(j["robots"].size(), 3u);
+  EXPECT_EQ(j["collisions"], 0);
+  EXPECT_EQ(j["sources"]["states"], "plant.states");
+  for (const auto& b : j["robots"]) {
+    EXPECT_EQ(b["role"], "tracker");
+    // They start 3.5-3.9 m from the ball and approach it.
+    EXPECT_LT(b["final_distance_m"].get<double>(), 3.9);
+  }
+  EXPECT_GT(j["det_sigma_merged_first"].get<double>(), j["det_sigma_merged_last"].get<double>());
+  const std::string dir = scratch("sim1_plots");
+  r = run("plot " + file + " --out " + dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/xy_paths.png"));
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(file);
+}
+
+}  // namespace
