@@ -1,5 +1,6 @@
-# The paper's three-robot team with the target-absence layer (search_robot.yaml) on the 12 x 8 m
-# field with walls, for the target-loss scenarios and the demo. Robot 1 is the preferred leader.
+# The paper's three-robot team with the target-absence layer (search_robot.yaml) on the plant of
+# graphs/team/plant.yaml (12 x 8 m field with walls), for the target-loss scenarios and the demo.
+# Robot 1 is the preferred leader.
 # The cameras see 3 m (the paper's simulations see the whole field; a short range makes losing
 # and finding the ball a matter of where the team is): three lawnmower lanes 2.2 m apart, inset
 # 1.8 m, then pass every point of the field within 1.8 m of the searching leader.
@@ -38,18 +39,7 @@ include:
     with: {id: 3, mate_a: 1, mate_b: 2, leader: "${leader}", p_val: "${p_val_3}", p_val_follow: "${p_val_follow_3}",
            vision_range: "${vision_range}", initial: "${initial}", team_source: "${team_source}",
            cmd_sink: "${cmd_sink_3}"}
-components:
-  - name: plant
-    type: omni_plant
-    rate: 100
-    params:
-      robots: "${robots}"
-      ball_present: "${ball_present}"
-      ball_position: "${ball_position}"
-      ball_friction: 0.97      # B_FC per 0.1 s, as the NMPFC predicts it
-      ball_friction_period: 0.1
-      walls: "${walls}"
-      obstacles: "${obstacles}"
-      kicks: "${kicks}"
-      ball_removals: "${ball_removals}"
-      teleports: "${teleports}"
+  - file: ../team/plant.yaml
+    with: {robots: "${robots}", ball_present: "${ball_present}", ball_position: "${ball_position}",
+           walls: "${walls}", obstacles: "${obstacles}", kicks: "${kicks}", ball_removals: "${ball_removals}",
+           teleports: "${teleports}"}

@@ -1,13 +1,17 @@
 # One robot of the paper's team (section 2, Fig. 2): its omnidirectional camera, its cooperative
 # target estimator (fusing its own and its two mates' observations) and its NMPFC, wired to the
-# plant. Included once per robot by team3.yaml.
+# plant. Included once per robot by team3.yaml, and by graphs/target_loss/search_robot.yaml, which
+# adds the target-absence layer on top.
 args:
   id: null                  # robot id (1-based, as in the paper)
   mate_a: null              # the two teammates whose cameras this robot's estimator also fuses
   mate_b: null
   p_val: 0.0                # P_val of (18d): -1 behind the moving ball, 0 beside it, 1 in front
+  p_val_follow: 1.0         # P_val of (19c): 1 behind the leader, 0 beside it, -1 ahead of it
+                            # (used only when a mode switch puts the NMPFC in Follow)
   v_max: 1.5                # [m/s] 1.5 in the simulations, 0.7 on the real robots (section 3)
   noise: false              # vision noise of eq. 16: off in the simulations, on in the real replicas
+  vision_range: 10.0        # [m] targets farther away are not seen
   estimator: fused          # fused, or best_ball as the paper's real robots chose their ball
   k1: 0.01                  # K1 of eq. 17, the same for camera, estimator and controller
   k2: 0.0012                # K2 of eq. 17 [m]
@@ -17,11 +21,12 @@ args:
                             # lambda_0..5): 300 spreads the team around the ball in every scenario
   accel_noise: 0.05         # [m^2/s^3] the estimator's process noise: smooth enough for noisy
                             # vision, quick enough for a kicked ball (its gate lets the kick through)
+  cmd_sink: plant           # who takes the NMPFC's `commands` (a cmd_dropout for a dying robot)
 components:
   - name: "vision_${id}"
     type: vision
     rate: 25
-    params: {id: "${id}", k1: "${k1}", k2: "${k2}", noise: "${noise}"}
+    params: {id: "${id}", k1: "${k1}", k2: "${k2}", noise: "${noise}", max_range: "${vision_range}"}
   - name: "estimator_${id}"
     type: estimator
     rate: 25
@@ -29,8 +34,8 @@ components:
   - name: "nmpfc_${id}"
     type: nmpfc
     rate: 10
-    params: {id: "${id}", p_val: "${p_val}", v_max: "${v_max}", k1: "${k1}", k2: "${k2}", b_fc: "${b_fc}",
-             lambda_a: "${lambda_a}"}
+    params: {id: "${id}", p_val: "${p_val}", p_val_follow: "${p_val_follow}", v_max: "${v_max}", k1: "${k1}",
+             k2: "${k2}", b_fc: "${b_fc}", lambda_a: "${lambda_a}"}
 connections:
   - {from: plant.states, to: "vision_${id}.states"}
   - {from: plant.ball, to: "vision_${id}.ball"}
@@ -43,4 +48,4 @@ connections:
   - {from: plant.states, to: "nmpfc_${id}.team"}
   - {from: "estimator_${id}.target", to: "nmpfc_${id}.target"}
   - {from: plant.obstacles, to: "nmpfc_${id}.obstacles"}
-  - {from: "nmpfc_${id}.cmd", to: plant.commands}
+  - {from: "nmpfc_${id}.cmd", to: "${cmd_sink}.commands"}

@@ -1,5 +1,6 @@
-# The paper's three-robot team on the simulated 12 x 8 m field with walls: the plant and three
-# robots (robot.yaml). The scenarios of graphs/paper/ include this file with their start poses.
+# The paper's three-robot team on the simulated 12 x 8 m field with walls: three robots
+# (robot.yaml) and the plant (plant.yaml). The scenarios of graphs/paper/ include this file with
+# their start poses.
 args:
   robots: null              # [[id, x, y, theta], ...]: the start poses
   ball_position: [0.0, 0.0]  # [m]
@@ -18,15 +19,5 @@ include:
     with: {id: 2, mate_a: 1, mate_b: 3, p_val: "${p_val_2}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
   - file: robot.yaml
     with: {id: 3, mate_a: 1, mate_b: 2, p_val: "${p_val_3}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
-components:
-  - name: plant
-    type: omni_plant
-    rate: 100                  # 10 ms steps of two 5 ms SemiExplicitEuler substeps
-    params:
-      robots: "${robots}"
-      ball_position: "${ball_position}"
-      ball_friction: 0.97      # B_FC per 0.1 s, as the NMPFC predicts it
-      ball_friction_period: 0.1
-      walls: true
-      kicks: "${kicks}"
-      pushes: "${pushes}"
+  - file: plant.yaml
+    with: {robots: "${robots}", ball_position: "${ball_position}", kicks: "${kicks}", pushes: "${pushes}"}
