@@ -5,7 +5,7 @@ cohort_library(cohort_msgs DEPS cohort_core)
 # Every component family folder that exists is built. A family that registers components defines
 # cohort_<name> with a function register_<name>(Registry&) and appends cohort_<name> to
 # COHORT_COMPONENT_LIBS (PARENT_SCOPE); a pure library (metrics) does not.
-set(COHORT_COMPONENT_FAMILIES basic metrics nmpfc omni_plant vision estimator leader_planner mode_switch)
+set(COHORT_COMPONENT_FAMILIES geometry basic metrics nmpfc omni_plant vision estimator leader_planner mode_switch)
 if(COHORT_MINIMAL)  # framework work: only the basic components
   set(COHORT_COMPONENT_FAMILIES basic)
 endif()

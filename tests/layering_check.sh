@@ -4,6 +4,7 @@
 #   framework/*           -> never components/ or tests/
 #   components/msgs       -> only framework/core/msg.h and other messages
 #   components/<family>/  -> its own family, components/msgs, framework/core; never another family
+#                            (components/geometry, the shared algorithm library, is open to all)
 #   algorithm files (each family lists them in ALGORITHM_FILES) -> never framework/ or msgs
 #   tools/                -> framework/ and components/ (the composition point), never tests/
 set -u
@@ -27,7 +28,7 @@ grep -HoE '^\s*#\s*include\s*"[^"]+"' $files | sed -E 's/:\s*#\s*include\s*"/:/;
       else if (f ~ /^components\//) {
         if (inc ~ /^tests\//) msg = "includes tests: " inc
         else if (inc ~ /^framework\// && inc !~ /^framework\/core\//) msg = "component includes " inc " (only framework/core is allowed)"
-        else if (inc ~ /^components\// && inc !~ ("^components/(" fam "|msgs)/") && inc != "components/all_components.h") msg = "family " fam " includes another family: " inc
+        else if (inc ~ /^components\// && inc !~ ("^components/(" fam "|msgs|geometry)/") && inc != "components/all_components.h") msg = "family " fam " includes another family: " inc
         if (msg == "" && (f in is_algo) && inc ~ /^(framework|components\/msgs)\//) msg = "algorithm file includes " inc
       }
       if (msg != "") { print "layering: " f ": " msg; bad = 1 }

@@ -1,4 +1,4 @@
-#include "components/omni_plant/shapes.h"
+#include "components/geometry/shapes.h"
 
 #include <ccd/ccd.h>
 

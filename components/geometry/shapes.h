@@ -1,9 +1,10 @@
 // Convex planar shapes and their contact queries, computed with libccd.
 //
 // The world is planar, but libccd works in 3D: every shape is extruded into a slab of the same
-// height, so that penetration is always found sideways. Used by the plant (contacts, collision
-// counting) and by the vision model (line-of-sight occlusion); it knows neither Simbody nor the
-// framework.
+// height, so that penetration is always found sideways. The one libccd geometry of the component
+// families: the plant's contacts and collision counting, the vision model's line of sight. An
+// algorithm library (cohort_geometry) that any family may include; it knows neither Simbody nor
+// the framework.
 #pragma once
 
 #include <optional>

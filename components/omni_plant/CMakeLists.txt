@@ -1,14 +1,14 @@
 # omni_plant: the simulated world. Simbody stays inside simbody_world.cpp (compiled with -UNDEBUG,
 # see ../../shared notes: Debian's SimTKcommon is built without NDEBUG).
 find_package(Simbody REQUIRED)
-find_package(ccd REQUIRED)
 
-# Convex planar shapes and contact queries through libccd; shared with the vision model.
-cohort_library(cohort_shapes SOURCES shapes.cpp PRIVATE_DEPS ccd)
+# Contact geometry is the shared algorithm library cohort_geometry (components/geometry/).
+# cohort_shapes is its old name, kept for tests/omni_plant/CMakeLists.txt.
+add_library(cohort_shapes ALIAS cohort_geometry)
 
 # The world: configuration and Simbody physics; knows nothing of the framework.
 cohort_library(cohort_omni_plant_algo SOURCES world_spec.cpp simbody_world.cpp
-               DEPS cohort_shapes PRIVATE_DEPS SimTKsimbody SimTKmath SimTKcommon)
+               DEPS cohort_geometry PRIVATE_DEPS SimTKsimbody SimTKmath SimTKcommon)
 set_source_files_properties(simbody_world.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 
 # The component wrapper.

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "components/omni_plant/shapes.h"
+#include "components/geometry/shapes.h"
 
 namespace cohort::plant {
 

@@ -1,6 +1,5 @@
-// Line-of-sight occlusion with libccd: is the segment from the camera to the target blocked by a
-// teammate or an obstacle? (The plant has its own contact geometry; a component family keeps
-// to itself, so this small support-function set is the vision's own.)
+// Line-of-sight occlusion: is the segment from the camera to the target blocked by a teammate or
+// an obstacle? The geometry (libccd) is the shared components/geometry/shapes.h, as the plant's.
 #pragma once
 
 #include <vector>
@@ -19,7 +18,7 @@ struct Blocker {
   }
 };
 
-/// Whether the segment (ax, ay) - (bx, by) passes through blocker k (GJK, after a bounding test).
+/// Whether the segment (ax, ay) - (bx, by) passes through blocker k (touching counts).
 bool crosses(double ax, double ay, double bx, double by, const Blocker& k);
 
 /// Whether any of the blockers crosses the segment.
