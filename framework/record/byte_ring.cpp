@@ -4,8 +4,24 @@
 
 #include <cstring>
 #include <new>
+#include <thread>
 
 namespace cohort::record {
+namespace {
+// Holds an atomic_flag as a lock for one scope.
+class SpinGuard {
+ public:
+  explicit SpinGuard(std::atomic_flag& f) : f_(f) {
+    while (f_.test_and_set(std::memory_order_acquire)) std::this_thread::yield();
+  }
+  ~SpinGuard() { f_.clear(std::memory_order_release); }
+  SpinGuard(const SpinGuard&) = delete;
+  SpinGuard& operator=(const SpinGuard&) = delete;
+
+ private:
+  std::atomic_flag& f_;
+};
+}  // namespace
 
 ByteRing::ByteRing(std::size_t capacity) {
   std::size_t c = 64 * 1024;
@@ -31,7 +47,7 @@ bool ByteRing::try_put(std::uint8_t kind, std::uint16_t channel, std::int64_t ti
                        std::size_t n) {
   if (n > max_payload()) return false;
   const std::size_t need = entry_bytes(n);
-  std::lock_guard<std::mutex> lock(producers_);
+  SpinGuard lock(producers_);
   if (closed_.load(std::memory_order_relaxed)) return false;
   const std::uint64_t head = head_.load(std::memory_order_relaxed);
   const std::size_t at = static_cast<std::size_t>(head & (capacity_ - 1));
@@ -55,7 +71,7 @@ bool ByteRing::try_put(std::uint8_t kind, std::uint16_t channel, std::int64_t ti
 }
 
 void ByteRing::close() {
-  std::lock_guard<std::mutex> lock(producers_);
+  SpinGuard lock(producers_);
   closed_.store(true, std::memory_order_release);
 }
 

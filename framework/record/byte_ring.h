@@ -1,6 +1,6 @@
 // ByteRing: a bounded queue of variable-size entries in one preallocated buffer.
 //
-// Producers (any threads) copy an entry in under a short producer-only lock; the one consumer
+// Producers (any threads) copy an entry in under a short producer-only spin lock; the one consumer
 // reads entries in place without taking any lock, and frees their space in batches. A full ring
 // refuses the entry at once: producers never wait for the consumer or for the disk.
 #pragma once
@@ -8,7 +8,6 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <mutex>
 
 namespace cohort::record {
 
@@ -76,7 +75,9 @@ class ByteRing {
   std::uint8_t* buffer_ = nullptr;  // capacity_ bytes inside the mapping
   void* mapping_ = nullptr;
   std::size_t mapping_size_ = 0;
-  std::mutex producers_;
+  // Producers' lock: a spin lock, because the critical section is one memcpy and releasing a
+  // std::mutex cost more than the copy (measured, record_bench).
+  std::atomic_flag producers_ = ATOMIC_FLAG_INIT;
   std::atomic<bool> closed_{false};
   alignas(64) std::atomic<std::uint64_t> head_{0};  // bytes ever appended (producers)
   std::uint64_t cached_tail_ = 0;                   // producers' last view of tail_

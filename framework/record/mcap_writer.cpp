@@ -300,15 +300,15 @@ void McapWriter::encode(Job& j, Compressor& compressor) const {
 
 void McapWriter::put(Job& j) {
   if (!j.prefix.empty()) out_.bytes(j.prefix.data(), j.prefix.size());
-  if (!j.records.empty()) {
-    const std::uint64_t base = file_pos_ + out_.size();
-    ChunkIndex ci = j.index;
-    ci.chunk_start_offset = base;
-    for (auto& [id, off] : ci.message_index_offsets) off += base;
-    out_.bytes(j.encoded.data(), j.encoded.size());
-    chunk_indexes_.push_back(std::move(ci));
-  }
   flush_out(true);
+  if (j.records.empty()) return;
+  ChunkIndex ci = j.index;
+  ci.chunk_start_offset = file_pos_;
+  for (auto& [id, off] : ci.message_index_offsets) off += file_pos_;
+  data_crc_.update(j.encoded.data(), j.encoded.size());
+  write_all(j.encoded.data(), j.encoded.size());  // straight from the job: no copy
+  file_pos_ += j.encoded.size();
+  chunk_indexes_.push_back(std::move(ci));
 }
 
 void McapWriter::flush() {

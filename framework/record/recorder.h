@@ -22,9 +22,13 @@
 namespace cohort::record {
 
 /// Where a message is turned into CDR bytes.
+/// Measured with record_bench (100-byte messages, lz4, 2 cores): Caller sustains ~2.0-2.3 M
+/// messages/s at ~450-510 ns CPU per message in all; Writer ~1.9 M/s at ~550 ns, because the writer
+/// thread then encodes as well as chunks and the queue fills sooner. A push costs the caller
+/// ~80-90 ns with Writer and ~110-140 ns with Caller (it includes the encoding).
 enum class EncodeIn {
-  Writer,  ///< push() copies the struct; the writer thread encodes (cheapest for the caller)
-  Caller,  ///< push() encodes and queues the bytes (less queue space for large, sparse structs)
+  Writer,  ///< push() copies the struct; the writer thread encodes (cheapest push)
+  Caller,  ///< push() encodes and queues the bytes (faster overall; less queue for sparse structs)
 };
 
 struct RecorderOptions {
@@ -35,7 +39,7 @@ struct RecorderOptions {
     return w;
   }();
   std::size_t queue_bytes = 16u << 20;  ///< queue capacity [bytes]; a full queue drops messages
-  EncodeIn encode_in = EncodeIn::Writer;
+  EncodeIn encode_in = EncodeIn::Caller;
   /// A chunk open longer than this wall time is written [s]; 0: never. Off by default because it
   /// makes chunk boundaries depend on timing (simulated runs are byte-identical without it);
   /// writer.chunk_duration_ns already bounds chunks by log time. Useful on a wall clock when
