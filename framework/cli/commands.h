@@ -31,5 +31,8 @@ void add_run_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_check_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_components_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_graph_command(CLI::App& app, const Registry& reg, int& exit_code);
+void add_info_command(CLI::App& app, int& exit_code);
+void add_replay_command(CLI::App& app, const Registry& reg, int& exit_code);
+void add_rerun_command(CLI::App& app, const Registry& reg, int& exit_code);
 
 }  // namespace cohort

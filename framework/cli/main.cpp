@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   cohort::add_check_command(app, reg, exit_code);
   cohort::add_components_command(app, reg, exit_code);
   cohort::add_graph_command(app, reg, exit_code);
+  cohort::add_info_command(app, exit_code);
+  cohort::add_replay_command(app, reg, exit_code);
+  cohort::add_rerun_command(app, reg, exit_code);
   cohort::add_report_commands(app, exit_code);
   try {
     app.parse(argc, argv);
