@@ -1,0 +1,87 @@
+#include "tests/replay/replay_fixture.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "framework/cli/commands.h"
+#include "framework/exec/executor.h"
+#include "framework/graph/loader.h"
+#include "framework/record/run_metadata.h"
+#include "framework/record/run_recording.h"
+
+namespace cohort::replay_testing {
+
+std::map<std::string, std::uint64_t> record_graph(const std::string& graph, const std::string& out,
+                                                  const std::vector<std::string>& sets, double duration_s) {
+  Registry reg;
+  register_all_components(reg);
+  LoadOptions opts;
+  opts.overrides = sets;
+  std::map<std::string, std::string> overrides;
+  for (const auto& s : sets) overrides[s.substr(0, s.find('='))] = s.substr(s.find('=') + 1);
+  if (duration_s > 0) {
+    opts.duration_s = duration_s;
+    overrides["clock.duration"] = std::to_string(duration_s);
+  }
+  const std::string path =
+      std::filesystem::path(graph).is_absolute() ? graph : std::string(COHORT_SOURCE_DIR) + "/" + graph;
+  Diagnostics diag;
+  auto spec = load_graph(path, reg, opts, diag);
+  if (!spec) {
+    std::ostringstream os;
+    diag.print(os);
+    throw std::runtime_error("cannot load " + path + ": " + os.str());
+  }
+  Executor ex(*spec, reg);
+  record::RunRecording rec(
+      out, record::run_metadata(spec->file, spec->source_text, spec->clock.seed, overrides), false);
+  std::map<std::string, std::uint64_t> counts;
+  for (std::size_t i = 0; i < ex.topics().size(); ++i) {
+    const Topic& t = ex.topics()[i];
+    const auto id = rec.add(t.name, t.type);
+    counts[t.name] = 0;
+    std::uint64_t* n = &counts[t.name];
+    ex.on_publish(static_cast<int>(i), [&rec, id, n](const Topic&, const Slot& s) {
+      rec.push(id, s);
+      ++*n;
+    });
+  }
+  ex.run(RunOptions{});
+  if (!rec.finish(stderr, true)) throw std::runtime_error("cannot write " + out);
+  return counts;
+}
+
+std::string scratch(const std::string& name) {
+  return ::testing::TempDir() + "replay_" + std::to_string(getpid()) + "_" + name;
+}
+
+CliResult run_cohort(const std::string& args) {
+  static int calls = 0;
+  const std::string err_file = scratch("stderr_" + std::to_string(++calls) + ".txt");
+  const std::string cmd = std::string("cd '") + COHORT_SOURCE_DIR + "' && '" + COHORT_BINARY_DIR +
+                          "/cohort' " + args + " 2>'" + err_file + "'";
+  CliResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream f(err_file);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  r.err = ss.str();
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+}  // namespace cohort::replay_testing
