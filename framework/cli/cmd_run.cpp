@@ -6,12 +6,15 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "framework/cli/commands.h"
 #include "framework/cli/load.h"
 #include "framework/cli/progress.h"
 #include "framework/exec/executor.h"
+#include "framework/record/run_metadata.h"
+#include "framework/record/run_recording.h"
 
 namespace cohort {
 namespace {
@@ -28,7 +31,39 @@ struct RunArgs {
   long long seed = -1;
   bool realtime = false, quiet = false, profile = false;
   std::string trace;
+  std::string record;  ///< MCAP file to write
+  std::string topics;  ///< comma-separated globs of topics to record
 };
+
+/// Everything that re-creates the run: --set lines, and --duration when given.
+std::map<std::string, std::string> overrides_of(const RunArgs& a) {
+  std::map<std::string, std::string> m;
+  for (const auto& s : a.sets) {
+    const auto eq = s.find('=');
+    if (eq != std::string::npos) m[s.substr(0, eq)] = s.substr(eq + 1);
+  }
+  if (a.duration > 0) m["clock.duration"] = std::to_string(a.duration);
+  return m;
+}
+
+/// Records the matching topics of a run to MCAP through the executor's publish taps.
+std::unique_ptr<record::RunRecording> start_recording(const RunArgs& a, const GraphSpec& spec, Executor& ex) {
+  auto rec = std::make_unique<record::RunRecording>(
+      a.record, record::run_metadata(spec.file, spec.source_text, spec.clock.seed, overrides_of(a)),
+      spec.clock.mode == ClockMode::Wall);
+  const record::TopicFilter filter(a.topics);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < ex.topics().size(); ++i) {
+    const Topic& t = ex.topics()[i];
+    if (!filter.matches(t.name)) continue;
+    const auto id = rec->add(t.name, t.type);
+    record::RunRecording* r = rec.get();
+    ex.on_publish(static_cast<int>(i), [r, id](const Topic&, const Slot& s) { r->push(id, s); });
+    ++n;
+  }
+  if (n == 0) throw std::invalid_argument("--topics '" + a.topics + "' matches no topic of the graph");
+  return rec;
+}
 
 /// Writes every published sample as one JSON line: {"t":..,"topic":..,"msg":{..}}.
 class Tracer {
@@ -67,6 +102,18 @@ int run(const RunArgs& a, const Registry& reg) {
   ex.set_profiling(a.profile);
   std::unique_ptr<Tracer> tracer;
   if (!a.trace.empty()) tracer = std::make_unique<Tracer>(ex, a.trace);
+  std::unique_ptr<record::RunRecording> recording;
+  if (!a.record.empty()) {
+    try {
+      recording = start_recording(a, *spec, ex);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "cohort: error: " << e.what() << "\n";
+      return kBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "cohort: error: cannot record to '" << a.record << "': " << e.what() << "\n";
+      return kFailure;
+    }
+  }
 
   g_stop = false;
   std::signal(SIGINT, on_signal);
@@ -84,12 +131,14 @@ int run(const RunArgs& a, const Registry& reg) {
     r = ex.run(ro);
   } catch (const std::exception& e) {
     std::cerr << "cohort: error: " << e.what() << "\n";
+    if (recording) recording->finish(stderr, a.quiet);  // keep what was recorded up to the failure
     return kFailure;
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (!a.quiet && simulated) progress.finish(r.sim_s, r.wall_s);
 
+  if (recording && !recording->finish(stderr, a.quiet)) return kFailure;
   if (tracer && !tracer->ok()) {
     std::cerr << "cohort: error: writing the trace failed\n";
     return kFailure;
@@ -139,6 +188,8 @@ void add_run_command(CLI::App& app, const Registry& reg, int& exit_code) {
   cmd->add_flag("--quiet,-q", a->quiet, "print nothing but errors and warnings");
   cmd->add_flag("--profile", a->profile, "measure and print the time spent in each component");
   cmd->add_option("--trace", a->trace, "write every published sample to FILE as JSON lines");
+  cmd->add_option("--record", a->record, "record the run to FILE.mcap (CDR messages, omgidl schemas, lz4 chunks)");
+  cmd->add_option("--topics", a->topics, "with --record: comma-separated globs of topics to record (default all)");
   cmd->callback([a, &reg, &exit_code] { exit_code = run(*a, reg); });
 }
 

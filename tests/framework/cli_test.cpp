@@ -134,3 +134,67 @@ TEST(Cli, HelpVersionAndUsageErrors) {
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("cannot read graph file '/nonexistent/graph.yaml'"), std::string::npos);
 }
+
+TEST(Cli, RecordsARunThatInfoDescribes) {
+  const std::string dir = ::testing::TempDir() + std::to_string(getpid());
+  const std::string a = dir + "_a.mcap", b = dir + "_b.mcap";
+  const std::string g = kSrc + "/graphs/examples/integrator.yaml --set rate.value=2 -q --record ";
+  const Result r = run("run " + g + a);
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(run("run " + g + b).code, 0);
+  EXPECT_EQ(read(a), read(b)) << "same graph and seed: the same recording, byte for byte";
+
+  const Result info = run("info " + a);
+  ASSERT_EQ(info.code, 0) << info.err;
+  EXPECT_NE(info.out.find("duration:    5.000 s"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("scaled.out           51   10.00 Hz  cohort::msgs::Scalar [omgidl] (cdr)"),
+            std::string::npos)
+      << info.out;
+  EXPECT_NE(info.out.find("position.out        501  100.00 Hz"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("override.rate.value 2"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("seed               7"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("compression: lz4"), std::string::npos) << info.out;
+}
+
+TEST(Cli, RecordsOnlyTheChosenTopics) {
+  const std::string f = ::testing::TempDir() + std::to_string(getpid()) + "_topics.mcap";
+  ASSERT_EQ(run("run " + kSrc + "/graphs/examples/integrator.yaml -q --record " + f + " --topics 'scaled.*,rate.out'").code,
+            0);
+  const Result info = run("info " + f);
+  EXPECT_NE(info.out.find("channels:    2"), std::string::npos) << info.out;
+  const Result none = run("run " + kSrc + "/graphs/examples/integrator.yaml -q --record " + f + " --topics 'nothing.*'");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("--topics 'nothing.*' matches no topic of the graph"), std::string::npos) << none.err;
+}
+
+TEST(Cli, InfoOnDamagedOrForeignFiles) {
+  const std::string f = ::testing::TempDir() + std::to_string(getpid()) + "_full.mcap";
+  ASSERT_EQ(run("run " + kSrc + "/graphs/examples/integrator.yaml -q --record " + f).code, 0);
+  const std::string bytes = read(f);
+  const std::string cut = f + ".cut";
+  std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 2 / 3));
+  const Result t = run("info " + cut);
+  EXPECT_EQ(t.code, 0) << "a truncated file still yields its complete chunks";
+  EXPECT_NE(t.err.find("warning: " + cut + ": truncated"), std::string::npos) << t.err;
+  EXPECT_NE(t.out.find("read by scanning"), std::string::npos);
+
+  const std::string text = f + ".txt";
+  std::ofstream(text) << "not a recording\n";
+  const Result n = run("info " + text);
+  EXPECT_EQ(n.code, 2);
+  EXPECT_NE(n.err.find("not an MCAP file"), std::string::npos) << n.err;
+  EXPECT_EQ(run("info /nonexistent.mcap").code, 2);
+}
+
+TEST(Cli, SigintFinishesTheRecordingProperly) {
+  const std::string f = ::testing::TempDir() + std::to_string(getpid()) + "_sigint.mcap";
+  // A paced 60 s run, interrupted after half a second.
+  const std::string cmd = "timeout --preserve-status -s INT 0.5 " + kCohort + " run " + kSrc +
+                          "/graphs/examples/integrator.yaml --duration 60 --realtime -q --record " + f + " 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "a stopped run is not a failure";
+  const Result info = run("info " + f);
+  ASSERT_EQ(info.code, 0) << info.err;
+  EXPECT_NE(info.out.find("indexed)"), std::string::npos) << "summary and footer written: " << info.out;
+  EXPECT_TRUE(info.err.empty()) << info.err;
+}
