@@ -1,5 +1,5 @@
 # cohort: the two set-up commands.
-#   make run    install what is missing, build, run graphs/demo.yaml
+#   make run    install what is missing, build, run graphs/demo.yaml, record it, print its metrics
 #   make test   install what is missing, build, run every test (release, then sanitizers)
 # Also: make build, make bench, make asan, make format, make clean.
 
@@ -9,6 +9,7 @@ JOBS       ?= $(shell nproc)
 # graphs/demo.yaml is the whole formation story; until it exists the first example runs.
 GRAPH      ?= $(if $(wildcard graphs/demo.yaml),graphs/demo.yaml,graphs/examples/integrator.yaml)
 ARGS       ?=
+RECORDING  ?= recordings/$(notdir $(GRAPH:.yaml=.mcap))
 
 # Debian packages cohort builds and tests with.
 DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config \
@@ -22,7 +23,9 @@ GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo -G Ninja)
 .PHONY: run test build bench asan deps format clean test-release test-asan
 
 run: build
-	./$(BUILD)/cohort run $(GRAPH) $(ARGS)
+	@mkdir -p recordings
+	./$(BUILD)/cohort run $(GRAPH) --record $(RECORDING) $(ARGS)
+	./$(BUILD)/cohort metrics $(RECORDING)
 
 test: test-release test-asan
 
