@@ -6,3 +6,5 @@ target_compile_definitions(cohort_replay_fixture PRIVATE COHORT_SOURCE_DIR="${PR
                                                          COHORT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 cohort_test(replay_test SOURCES replay_test.cpp DEPS cohort_replay_fixture LABELS e2e)
 add_dependencies(replay_test cohort)
+cohort_test(rerun_test SOURCES rerun_test.cpp DEPS cohort_replay_fixture LABELS e2e)
+add_dependencies(rerun_test cohort)

@@ -20,7 +20,8 @@
 namespace cohort::replay_testing {
 
 std::map<std::string, std::uint64_t> record_graph(const std::string& graph, const std::string& out,
-                                                  const std::vector<std::string>& sets, double duration_s) {
+                                                  const std::vector<std::string>& sets, double duration_s,
+                                                  const std::string& topics) {
   Registry reg;
   register_all_components(reg);
   LoadOptions opts;
@@ -44,8 +45,10 @@ std::map<std::string, std::uint64_t> record_graph(const std::string& graph, cons
   record::RunRecording rec(
       out, record::run_metadata(spec->file, spec->source_text, spec->clock.seed, overrides), false);
   std::map<std::string, std::uint64_t> counts;
+  const record::TopicFilter filter(topics);
   for (std::size_t i = 0; i < ex.topics().size(); ++i) {
     const Topic& t = ex.topics()[i];
+    if (!filter.matches(t.name)) continue;
     const auto id = rec.add(t.name, t.type);
     counts[t.name] = 0;
     std::uint64_t* n = &counts[t.name];

@@ -10,10 +10,11 @@
 namespace cohort::replay_testing {
 
 /// Runs `graph` (a path under the source tree, or absolute) in simulated time with the given
-/// --set lines and records every topic to `out`. Returns the number of messages per topic.
+/// --set lines and records the topics matching `topics` (globs; empty: all) to `out`. Returns the number of
+/// messages per topic.
 std::map<std::string, std::uint64_t> record_graph(const std::string& graph, const std::string& out,
                                                   const std::vector<std::string>& sets = {},
-                                                  double duration_s = 0);
+                                                  double duration_s = 0, const std::string& topics = "");
 
 struct CliResult {
   int code = -1;    ///< exit code, -1 if it did not exit normally
