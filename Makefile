@@ -12,7 +12,7 @@ ARGS       ?=
 RECORDING  ?= recordings/$(notdir $(GRAPH:.yaml=.mcap))
 
 # Debian packages cohort builds and tests with.
-DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config \
+DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config clang-format \
   libeigen3-dev libompl-dev libsimbody-dev libccd-dev cyclonedds-dev cyclonedds-tools \
   libyaml-cpp-dev nlohmann-json3-dev libzstd-dev liblz4-dev libcli11-dev libgtest-dev \
   libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 graphviz gnuplot-nox nodejs

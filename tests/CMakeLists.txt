@@ -9,6 +9,8 @@ add_dependencies(cli_test cohort)
 
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layering PROPERTIES LABELS "unit")
+add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format PROPERTIES LABELS "unit")
 
 file(GLOB family_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${family_dirs})

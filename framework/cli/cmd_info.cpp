@@ -15,9 +15,12 @@ namespace {
 
 std::string bytes(std::uint64_t n) {
   char b[32];
-  if (n < 10000) std::snprintf(b, sizeof b, "%llu B", static_cast<unsigned long long>(n));
-  else if (n < 10000000) std::snprintf(b, sizeof b, "%.1f kB", static_cast<double>(n) / 1e3);
-  else std::snprintf(b, sizeof b, "%.1f MB", static_cast<double>(n) / 1e6);
+  if (n < 10000)
+    std::snprintf(b, sizeof b, "%llu B", static_cast<unsigned long long>(n));
+  else if (n < 10000000)
+    std::snprintf(b, sizeof b, "%.1f kB", static_cast<double>(n) / 1e3);
+  else
+    std::snprintf(b, sizeof b, "%.1f MB", static_cast<double>(n) / 1e6);
   return b;
 }
 
@@ -53,7 +56,8 @@ int info(const std::string& path) {
   std::size_t w = 5;
   for (const auto& [id, ch] : reader.channels()) w = std::max(w, ch.topic.size());
   std::printf("channels:    %zu\n", reader.channels().size());
-  std::printf("  %4s  %-*s %10s %10s  %s\n", "id", static_cast<int>(w), "topic", "messages", "rate", "schema");
+  std::printf("  %4s  %-*s %10s %10s  %s\n", "id", static_cast<int>(w), "topic", "messages", "rate",
+              "schema");
   for (const auto& [id, ch] : reader.channels()) {
     auto it = st.channel_message_counts.find(id);
     const std::uint64_t n = it == st.channel_message_counts.end() ? 0 : it->second;
@@ -61,7 +65,8 @@ int info(const std::string& path) {
     const std::string schema =
         s == reader.schemas().end() ? "(none)" : s->second.name + " [" + s->second.encoding + "]";
     char rate[32] = "-";
-    if (duration > 0 && n > 1) std::snprintf(rate, sizeof rate, "%.2f Hz", static_cast<double>(n - 1) / duration);
+    if (duration > 0 && n > 1)
+      std::snprintf(rate, sizeof rate, "%.2f Hz", static_cast<double>(n - 1) / duration);
     std::printf("  %4u  %-*s %10llu %10s  %s (%s)\n", id, static_cast<int>(w), ch.topic.c_str(),
                 static_cast<unsigned long long>(n), rate, schema.c_str(), ch.message_encoding.c_str());
   }
@@ -84,7 +89,8 @@ int info(const std::string& path) {
 
 void add_info_command(CLI::App& app, int& exit_code) {
   auto path = std::make_shared<std::string>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a recording: duration, channels, rates, schemas, metadata");
+  CLI::App* cmd =
+      app.add_subcommand("info", "Describe a recording: duration, channels, rates, schemas, metadata");
   cmd->add_option("file", *path, "MCAP recording")->required();
   cmd->callback([path, &exit_code] { exit_code = info(*path); });
 }

@@ -91,6 +91,10 @@ class Tracer {
 };
 
 int run(const RunArgs& a, const Registry& reg) {
+  // From the start, so that a signal during set-up also ends the run cleanly.
+  g_stop = false;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   LoadOptions opts;
   opts.overrides = a.sets;
   if (a.duration > 0) opts.duration_s = a.duration;
@@ -114,10 +118,6 @@ int run(const RunArgs& a, const Registry& reg) {
       return kFailure;
     }
   }
-
-  g_stop = false;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
 
   const bool simulated = spec->clock.mode == ClockMode::Simulated;
   Progress progress(spec->clock.duration_s, isatty(STDERR_FILENO) != 0);
@@ -188,8 +188,10 @@ void add_run_command(CLI::App& app, const Registry& reg, int& exit_code) {
   cmd->add_flag("--quiet,-q", a->quiet, "print nothing but errors and warnings");
   cmd->add_flag("--profile", a->profile, "measure and print the time spent in each component");
   cmd->add_option("--trace", a->trace, "write every published sample to FILE as JSON lines");
-  cmd->add_option("--record", a->record, "record the run to FILE.mcap (CDR messages, omgidl schemas, lz4 chunks)");
-  cmd->add_option("--topics", a->topics, "with --record: comma-separated globs of topics to record (default all)");
+  cmd->add_option("--record", a->record,
+                  "record the run to FILE.mcap (CDR messages, omgidl schemas, lz4 chunks)");
+  cmd->add_option("--topics", a->topics,
+                  "with --record: comma-separated globs of topics to record (default all)");
   cmd->callback([a, &reg, &exit_code] { exit_code = run(*a, reg); });
 }
 

@@ -65,7 +65,8 @@ template <class T>
 const MsgType* msg_type() {
   static_assert(is_message_v<T>, "port types must be declared with COHORT_MESSAGE");
   // Messages are fixed-size values: slots, the recorder's queue and replays copy them as bytes.
-  static_assert(std::is_trivially_copyable_v<T>, "messages must be trivially copyable (no std::string/vector)");
+  static_assert(std::is_trivially_copyable_v<T>,
+                "messages must be trivially copyable (no std::string/vector)");
   static const MsgType t = [] {
     MsgType m;
     m.name = T::kTypeName;

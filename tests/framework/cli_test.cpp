@@ -158,13 +158,17 @@ TEST(Cli, RecordsARunThatInfoDescribes) {
 
 TEST(Cli, RecordsOnlyTheChosenTopics) {
   const std::string f = ::testing::TempDir() + std::to_string(getpid()) + "_topics.mcap";
-  ASSERT_EQ(run("run " + kSrc + "/graphs/examples/integrator.yaml -q --record " + f + " --topics 'scaled.*,rate.out'").code,
+  ASSERT_EQ(run("run " + kSrc + "/graphs/examples/integrator.yaml -q --record " + f +
+                " --topics 'scaled.*,rate.out'")
+                .code,
             0);
   const Result info = run("info " + f);
   EXPECT_NE(info.out.find("channels:    2"), std::string::npos) << info.out;
-  const Result none = run("run " + kSrc + "/graphs/examples/integrator.yaml -q --record " + f + " --topics 'nothing.*'");
+  const Result none =
+      run("run " + kSrc + "/graphs/examples/integrator.yaml -q --record " + f + " --topics 'nothing.*'");
   EXPECT_EQ(none.code, 2);
-  EXPECT_NE(none.err.find("--topics 'nothing.*' matches no topic of the graph"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("--topics 'nothing.*' matches no topic of the graph"), std::string::npos)
+      << none.err;
 }
 
 TEST(Cli, InfoOnDamagedOrForeignFiles) {
@@ -172,7 +176,8 @@ TEST(Cli, InfoOnDamagedOrForeignFiles) {
   ASSERT_EQ(run("run " + kSrc + "/graphs/examples/integrator.yaml -q --record " + f).code, 0);
   const std::string bytes = read(f);
   const std::string cut = f + ".cut";
-  std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 2 / 3));
+  std::ofstream(cut, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 2 / 3));
   const Result t = run("info " + cut);
   EXPECT_EQ(t.code, 0) << "a truncated file still yields its complete chunks";
   EXPECT_NE(t.err.find("warning: " + cut + ": truncated"), std::string::npos) << t.err;
@@ -188,9 +193,10 @@ TEST(Cli, InfoOnDamagedOrForeignFiles) {
 
 TEST(Cli, SigintFinishesTheRecordingProperly) {
   const std::string f = ::testing::TempDir() + std::to_string(getpid()) + "_sigint.mcap";
-  // A paced 60 s run, interrupted after half a second.
-  const std::string cmd = "timeout --preserve-status -s INT 0.5 " + kCohort + " run " + kSrc +
-                          "/graphs/examples/integrator.yaml --duration 60 --realtime -q --record " + f + " 2>/dev/null";
+  // A paced 60 s run, interrupted after two seconds (time enough to start even under sanitizers).
+  const std::string cmd = "timeout --preserve-status -s INT 2 " + kCohort + " run " + kSrc +
+                          "/graphs/examples/integrator.yaml --duration 60 --realtime -q --record " + f +
+                          " 2>/dev/null";
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 0) << "a stopped run is not a failure";
   const Result info = run("info " + f);
