@@ -37,7 +37,8 @@ function(cohort_test name)
   cohort_warnings(${name})
   # GCC 12 reports false stringop-overflow errors in std::vector initializer lists at -O2/-O3
   # (GCC bug 107138); test tables are full of those.
-  target_compile_options(${name} PRIVATE -Wno-stringop-overflow)
+  # and, at -O1 with sanitizers, false maybe-uninitialized errors inside std::regex's std::function.
+  target_compile_options(${name} PRIVATE -Wno-stringop-overflow -Wno-maybe-uninitialized)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
