@@ -17,8 +17,9 @@ DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config clang-format
   libyaml-cpp-dev nlohmann-json3-dev libzstd-dev liblz4-dev libcli11-dev libgtest-dev \
   libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 graphviz gnuplot-nox nodejs
 
-CMAKE_LAUNCHER := $(shell command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo -G Ninja)
+# Decided when CMake is configured, not when make starts: `deps` may have just installed them.
+CMAKE_LAUNCHER = $$(command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+GENERATOR = $$(command -v ninja >/dev/null 2>&1 && echo -G Ninja)
 
 .PHONY: run test build bench asan deps format clean test-release test-asan
 
@@ -45,10 +46,10 @@ asan: deps $(ASAN_BUILD)/CMakeCache.txt
 bench: build
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] || continue; echo "== $$b"; "$$b" --benchmark_min_time=0.2 || exit 1; done
 
-$(BUILD)/CMakeCache.txt:
+$(BUILD)/CMakeCache.txt: | deps
 	cmake --preset release $(GENERATOR) $(CMAKE_LAUNCHER)
 
-$(ASAN_BUILD)/CMakeCache.txt:
+$(ASAN_BUILD)/CMakeCache.txt: | deps
 	cmake --preset asan $(GENERATOR) $(CMAKE_LAUNCHER)
 
 # Installs the Debian packages that are missing; needs root (or sudo) only when something is.
