@@ -66,7 +66,7 @@ TEST_F(ReportCli, ExportWritesCsvPerChannel) {
   const std::string dir = scratch("csv");
   const Result r = run("export " + file_ + " --format csv --out " + dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.err.find("13 channels"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("15 channels"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("warning: channel 'custom.blob'"), std::string::npos) << r.err;
   const std::string ball = read(dir + "/plant.ball.csv");
   EXPECT_EQ(ball.substr(0, ball.find('\n')),
@@ -115,6 +115,12 @@ TEST_F(ReportCli, PlotWritesSvgAndPng) {
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << n;
   }
   EXPECT_NE(read(dir + "/robot_1.dat").find("\n4 1.2 0 "), std::string::npos);
+  // The XY figure fills the obstacles: the disc's outline starts at angle 0, (5.5, 5); the box
+  // turned by 90 degrees has its corner (+x, +y) of its own frame at (-4 - 0.5, 4 + 1).
+  const std::string obstacles = read(dir + "/obstacles.dat");
+  EXPECT_NE(obstacles.find("\n5.5 5\n"), std::string::npos) << obstacles;
+  EXPECT_NE(obstacles.find("\n-4.5 5\n"), std::string::npos) << obstacles;
+  EXPECT_NE(read(dir + "/plot.gp").find("for [i=0:1] 'obstacles.dat' index i"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "components/msgs/boxes.h"
 #include "components/msgs/merged.h"
 #include "components/msgs/mode.h"
 #include "components/msgs/robot.h"
@@ -45,6 +46,8 @@ void write_fixture(const std::string& path, bool follow) {
   const auto merged1 = w.add_channel("estimator_1.merged", msg_type<msgs::MergedCovariance>());
   const auto merged2 = w.add_channel("estimator_2.merged", msg_type<msgs::MergedCovariance>());
   const auto collisions = w.add_channel("plant.collisions", msg_type<msgs::CollisionLog>());
+  const auto obstacles = w.add_channel("plant.obstacles", msg_type<msgs::Obstacles>());
+  const auto boxes = w.add_channel("plant.boxes", msg_type<msgs::Boxes>());
   const auto blob_schema = w.add_schema("foo::Blob", "jsonschema", "{\"type\": \"object\"}");
   const auto blob = w.add_channel(blob_schema, "custom.blob", "json");
 
@@ -87,6 +90,13 @@ void write_fixture(const std::string& path, bool follow) {
   log.total = 1;
   log.recent.push_back({1, 2, 2.0, 0.5});
   put(w, collisions, 2.0, log);
+
+  msgs::Obstacles discs;
+  discs.discs.push_back({{5.0, 5.0}, 0.5});
+  put(w, obstacles, 0.0, discs);
+  msgs::Boxes box;
+  box.boxes.push_back({{-4.0, 4.0}, 2.0, 1.0, kPi / 2});
+  put(w, boxes, 0.0, box);
 
   const std::string text = "{\"a\": 1}";
   w.write(blob, 1'000'000'000, 1'000'000'000, text.data(), text.size());

@@ -14,6 +14,8 @@
 // "estimator_1.merged": observers 0 at t = 0 (no merge), det 6e-6 at 1, 5.5e-7 at 4;
 // "estimator_2.merged": det 1.0 at 1 (another robot's estimator: not the one reported).
 // "plant.collisions": one CollisionLog at t = 2 (total 1, robots 1 and 2).
+// "plant.obstacles": a disc at (5, 5) of radius 0.5; "plant.boxes": a 2 x 1 m box at (-4, 4)
+// turned by 90 degrees (so 1 m along x and 2 m along y), both at t = 0.
 // "custom.blob": a channel of a schema cohort does not know (JSON), two messages.
 // With `follow` = true: "mode_switch_<i>.mode" say Track at t = 0..2 and Follow with leader 2 at
 // t = 3 and 4; "mode_switch_<i>.switches" report the switch at t = 2.5 ("target lost").

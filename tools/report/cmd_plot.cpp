@@ -31,7 +31,7 @@ int plot(const std::string& file, const std::string& dir, double d_val) {
 
   PlotData data;
   std::string error;
-  if (!write_plot_data(series, dir, data, error)) {
+  if (!write_plot_data(series, dir, data, error) || !write_obstacle_data(run, dir, data, error)) {
     std::fprintf(stderr, "cohort plot: error: %s\n", error.c_str());
     return kFailure;
   }

@@ -73,8 +73,13 @@ std::string gnuplot_script(const PlotData& d, double d_val, const std::string& t
   if (has("xy_paths")) {
     std::string body = t +
                        "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
-                       "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot " +
-                       robot_plots(d, "2:3", "lines");
+                       "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot ";
+    // Obstacles first, so the paths are drawn over them.
+    if (d.obstacles > 0)
+      body += "for [i=0:" + std::to_string(d.obstacles - 1) +
+              "] 'obstacles.dat' index i using 1:2 with filledcurves closed fc rgb '#b0b0b0' fs solid 0.5 "
+              "border lc rgb '#606060' title (i == 0 ? 'obstacles' : ''), ";
+    body += robot_plots(d, "2:3", "lines");
     // Start (open circle) and end (filled circle) of each robot's path.
     for (std::size_t i = 0; i < d.robots.size(); ++i) {
       const std::string f = quoted("robot_" + std::to_string(d.robots[i]) + ".dat");

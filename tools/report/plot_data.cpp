@@ -36,6 +36,36 @@ bool open(std::ofstream& f, const std::string& path, std::string& error) {
 
 }  // namespace
 
+bool write_obstacle_data(const RunData& run, const std::string& dir, PlotData& out, std::string& error) {
+  if (run.obstacles.discs.empty() && run.boxes.boxes.empty()) return true;
+  std::ofstream f;
+  if (!open(f, dir + "/obstacles.dat", error)) return false;
+  f << "# obstacle outlines: x_m y_m, one closed polygon per data set\n";
+  auto point = [&f](double x, double y) { f << number_text(x) << ' ' << number_text(y) << '\n'; };
+  constexpr int kSides = 48;
+  constexpr double kTwoPi = 6.28318530717958647692;
+  for (const msgs::Disc& d : run.obstacles.discs) {
+    for (int k = 0; k <= kSides; ++k) {
+      const double a = kTwoPi * (k % kSides) / kSides;
+      point(d.center.x + d.radius * std::cos(a), d.center.y + d.radius * std::sin(a));
+    }
+    f << "\n\n";
+    ++out.obstacles;
+  }
+  for (const msgs::Box& b : run.boxes.boxes) {
+    const double c = std::cos(b.theta), s = std::sin(b.theta);
+    const double corner[5][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}, {1, 1}};
+    for (const auto& k : corner) {
+      const double u = 0.5 * b.size_x * k[0], v = 0.5 * b.size_y * k[1];
+      point(b.center.x + c * u - s * v, b.center.y + s * u + c * v);
+    }
+    f << "\n\n";
+    ++out.obstacles;
+  }
+  if (!f) error = dir + "/obstacles.dat: write failed";
+  return static_cast<bool>(f);
+}
+
 bool write_plot_data(const FormationSeries& s, const std::string& dir, PlotData& out, std::string& error) {
   for (const RobotTrack& r : s.robots) {
     std::ofstream f;

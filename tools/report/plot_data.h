@@ -19,6 +19,7 @@ struct PlotData {
   bool merged = false;            ///< merged_det.dat written (t det)
   bool distance = false;          ///< some robot has a distance sample
   bool inner_product = false;     ///< some robot has an inner product sample
+  std::size_t obstacles = 0;      ///< outlines in obstacles.dat, one gnuplot index (data set) each
 };
 
 /// Column layout of robot_<id>.dat: t x y theta distance facing_deg inner_product.
@@ -27,5 +28,10 @@ inline constexpr const char* kRobotColumns =
 
 /// Writes the files into dir; false with `error` when a file cannot be written.
 bool write_plot_data(const FormationSeries& s, const std::string& dir, PlotData& out, std::string& error);
+
+/// Writes obstacles.dat: the closed outline (x y per line) of every disc (a 48-gon) and box of
+/// `run`, separated by two blank lines so gnuplot can fill each as its own data set; writes nothing
+/// when the run has no obstacles.
+bool write_obstacle_data(const RunData& run, const std::string& dir, PlotData& out, std::string& error);
 
 }  // namespace cohort::report

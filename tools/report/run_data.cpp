@@ -52,12 +52,14 @@ RunData load_run(record::McapReader& reader, bool tty_progress, std::FILE* err) 
   const std::string plant = ball_id ? publisher(reader.channels().at(ball_id).topic) : std::string("plant");
   const std::uint16_t states_id = choose(all(msgs::TeamStates::kTypeName), plant, "plant.states");
   const std::uint16_t collisions_id = choose(all(msgs::CollisionLog::kTypeName), plant, "plant.collisions");
+  const std::uint16_t obstacles_id = choose(all(msgs::Obstacles::kTypeName), plant, "plant.obstacles");
+  const std::uint16_t boxes_id = choose(all(msgs::Boxes::kTypeName), plant, "plant.boxes");
   if (ball_id) d.ball_topic = reader.channels().at(ball_id).topic;
   if (states_id) d.states_topic = reader.channels().at(states_id).topic;
   if (collisions_id) d.collisions_topic = reader.channels().at(collisions_id).topic;
   if (balls.size() > 1) d.warnings.push_back("several BallTruth channels: using '" + d.ball_topic + "'");
 
-  enum class Kind { Skip, States, Ball, Estimate, Merged, Mode, Switch, Collisions };
+  enum class Kind { Skip, States, Ball, Estimate, Merged, Mode, Switch, Collisions, Obstacles, Boxes };
   std::map<std::uint16_t, Kind> kind;
   for (const auto& [id, c] : reader.channels()) {
     const std::string s = schema_of(reader, c);
@@ -68,6 +70,10 @@ RunData load_run(record::McapReader& reader, bool tty_progress, std::FILE* err) 
       k = Kind::Ball;
     else if (id == collisions_id)
       k = Kind::Collisions;
+    else if (id == obstacles_id)
+      k = Kind::Obstacles;
+    else if (id == boxes_id)
+      k = Kind::Boxes;
     else if (s == msgs::TargetEstimate::kTypeName)
       k = Kind::Estimate;
     else if (s == msgs::MergedCovariance::kTypeName)
@@ -108,6 +114,8 @@ RunData load_run(record::McapReader& reader, bool tty_progress, std::FILE* err) 
         break;
       }
       case Kind::Collisions: ok = decode(*m, d.collisions); break;
+      case Kind::Obstacles: ok = decode(*m, d.obstacles); break;
+      case Kind::Boxes: ok = decode(*m, d.boxes); break;
       case Kind::Estimate: {
         Timed<msgs::TargetEstimate> e{t, {}};
         if ((ok = decode(*m, e.msg))) d.estimates[e.msg.robot_id].push_back(e);

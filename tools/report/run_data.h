@@ -1,6 +1,6 @@
 // The formation data of a recording, found by message type rather than by topic name: the
-// plant's TeamStates and BallTruth, the estimators' TargetEstimate and MergedCovariance, the
-// mode switchers' Mode and ModeSwitch, and the plant's CollisionLog.
+// plant's TeamStates, BallTruth, Obstacles and Boxes, the estimators' TargetEstimate and MergedCovariance,
+// the mode switchers' Mode and ModeSwitch, and the plant's CollisionLog.
 //
 // Several channels may carry the same type. TeamStates: the one published by the component that
 // also publishes BallTruth (the plant; a link-dropout filter republishes states under another
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "components/msgs/boxes.h"
 #include "components/msgs/merged.h"
 #include "components/msgs/mode.h"
 #include "components/msgs/robot.h"
@@ -41,6 +42,8 @@ struct RunData {
   std::vector<msgs::ModeSwitch> switches;                             ///< every event, by time
   std::string collisions_topic;                                       ///< "" when nothing records collisions
   msgs::CollisionLog collisions;  ///< the last log published (total 0 if none was)
+  msgs::Obstacles obstacles;      ///< the plant's last published disc obstacles (none if not recorded)
+  msgs::Boxes boxes;              ///< the plant's last published box obstacles (none if not recorded)
   std::vector<std::string> warnings;
 };
 
