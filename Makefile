@@ -17,6 +17,9 @@ DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config clang-format
   libyaml-cpp-dev nlohmann-json3-dev libzstd-dev liblz4-dev libcli11-dev libgtest-dev \
   libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 graphviz gnuplot-nox nodejs
 
+# ccache: paths under the checkout count as relative, so clones elsewhere share the cache.
+export CCACHE_BASEDIR ?= $(CURDIR)
+
 # Decided when CMake is configured, not when make starts: `deps` may have just installed them.
 CMAKE_LAUNCHER = $$(command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 GENERATOR = $$(command -v ninja >/dev/null 2>&1 && echo -G Ninja)
