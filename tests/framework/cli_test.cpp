@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -193,11 +194,24 @@ TEST(Cli, InfoOnDamagedOrForeignFiles) {
 
 TEST(Cli, SigintFinishesTheRecordingProperly) {
   const std::string f = ::testing::TempDir() + std::to_string(getpid()) + "_sigint.mcap";
-  // A paced 60 s run, interrupted after two seconds (time enough to start even under sanitizers).
-  const std::string cmd = "timeout --preserve-status -s INT 2 " + kCohort + " run " + kSrc +
-                          "/graphs/examples/integrator.yaml --duration 60 --realtime -q --record " + f +
-                          " 2>/dev/null";
-  const int status = std::system(cmd.c_str());
+  std::remove(f.c_str());
+  // A paced 60 s run, interrupted once it is recording: the file appears after the signal
+  // handlers are installed, so a loaded machine that is slow to start cannot make this flaky.
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string graph = kSrc + "/graphs/examples/integrator.yaml";
+    std::freopen("/dev/null", "w", stderr);
+    execl(kCohort.c_str(), "cohort", "run", graph.c_str(), "--duration", "60", "--realtime", "-q", "--record",
+          f.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 600 && access(f.c_str(), F_OK) != 0; ++i) usleep(50'000);
+  usleep(300'000);  // some messages on the way
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by a signal instead of finishing the file";
   EXPECT_EQ(WEXITSTATUS(status), 0) << "a stopped run is not a failure";
   const Result info = run("info " + f);
   ASSERT_EQ(info.code, 0) << info.err;
