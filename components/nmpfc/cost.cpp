@@ -126,7 +126,7 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
         }
       }
     }
-    // (18e)/(19d): mates; (18f)/(19e): obstacles, by the distance to the disc's edge.
+    // (18e)/(19d): mates; (18f)/(19e): obstacles, by the distance to the disc's (box's, wall's) edge.
     // Each is lambda max(1 - d/D, 0) (or the printed |1 - d/D|) plus the close zone.
     auto proximity = [&](const Vec2& e, double dist, double lambda, double inv_d, double inv_close,
                          double& term) {
@@ -158,13 +158,27 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
       const Vec2 e = p - s.obstacle[l].center;  // eq. 14
       proximity(e, e.norm() - s.obstacle[l].radius, w.l4, inv_do, inv_close_o, t.obstacles);
     }
+    // Boxes and walls the same way, by the distance to their edge (boundary.h).
+    for (int l = 0; l < s.n_boxes; ++l) {
+      const EdgeDistance e = box_distance(s.box[l], p);
+      proximity(e.gradient, e.distance, w.l4, inv_do, inv_close_o, t.obstacles);
+    }
+    for (int l = 0; l < s.n_walls; ++l) {
+      const EdgeDistance e = wall_distance(s.wall[l], p);
+      proximity(e.gradient, e.distance, w.l4, inv_do, inv_close_o, t.obstacles);
+    }
     // Rest: velocity relative to the centre, 1-norm along and across the line of sight at k.
-    if (w.rest > 0) {
+    // Following a moving leader, (19c) places the robot around it and the rest term fades with
+    // the leader's speed: its exact penalty would otherwise hold a follower anywhere within ~12
+    // degrees of the (19c) maximum (behind the leader for P_val < 1), where the sideways pull of
+    // (19c) is weaker than it (components/nmpfc/README.md, decision 9).
+    const double rest = track ? w.rest : w.rest * (1.0 - s.moving[i]);
+    if (rest > 0) {
       const Vec2 rel = vel[i] - s.rest_vel[i];
       const AbsValue ar = abs_of(s.radial.dot(rel), eps);
       const AbsValue at = abs_of(s.tangential.dot(rel), eps);
-      t.rest += w.rest * (ar.value + at.value);
-      if constexpr (kGrad) gv[i] = w.rest * (ar.slope * s.radial + at.slope * s.tangential);
+      t.rest += rest * (ar.value + at.value);
+      if constexpr (kGrad) gv[i] = rest * (ar.slope * s.radial + at.slope * s.tangential);
     }
     if constexpr (kGrad) gp[i] = g;
   }
