@@ -30,6 +30,20 @@ double search_bound() {
   return kTFound + 1.25 * (reach + 2 * pass) / kLeaderSpeed;
 }
 
+double round_the_leader_time(double from, double to, double v_leader, double v_follower, double d_val) {
+  // phi: the angle from straight behind (u.V~ = -cos phi); gaining moves phi up, t . V^ = +-sin phi.
+  const double a = std::acos(std::clamp(-from, -1.0, 1.0)), b = std::acos(std::clamp(-to, -1.0, 1.0));
+  const double sign = b > a ? 1.0 : -1.0, w2 = v_follower * v_follower - v_leader * v_leader;
+  const int n = 2000;
+  double t = 0;
+  for (int k = 0; k < n; ++k) {
+    const double phi = a + (b - a) * (k + 0.5) / n, along = v_leader * std::sin(phi);
+    const double s = -sign * along + std::sqrt(along * along + w2);  // the relative speed
+    t += d_val * std::fabs(b - a) / n / s;
+  }
+  return t;
+}
+
 void expect_no_collision(const ScenarioRun& run) {
   EXPECT_EQ(run.collisions_total, 0u);
   for (const auto& c : run.contacts) ADD_FAILURE() << "contact " << c.a << " / " << c.b << " at t = " << c.t;

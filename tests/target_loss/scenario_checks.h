@@ -24,6 +24,12 @@ inline double p_val_follow(std::int32_t id) {
   return id == 3 ? 0.0 : 1.0;
 }
 
+/// The least time a follower needs to move round the leader on the D_val circle from inner
+/// product `from` to `to` (eq. 13's u.V~, -1 behind .. 1 ahead), the leader going straight at
+/// v_leader and the follower at most v_follower: along the circle its speed relative to the
+/// leader is the largest s with |V_L + s t| <= v_follower, t the circle's tangent [s].
+double round_the_leader_time(double from, double to, double v_leader, double v_follower, double d_val);
+
 /// How long a search may take, from the area and the leader's speed [s] (see the definition).
 double search_bound();
 

@@ -11,6 +11,7 @@
 //   - a silent leader is replaced within t_leader plus one period.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -134,6 +135,72 @@ TEST(PaperScenario, Sim3LeaderFollowing) {
   }
   expect_no_collision(run);
   std::printf("[sim3] %.0f s in %.2f s wall, %zu straight samples\n", run.sim_s, run.wall_s, straight.size());
+}
+
+// Real 3 (section 3.2.3): leader 1 at 0.5 m/s, followers at up to 0.7 m/s, robot 2 ahead of the
+// leader (P_val = -1), robot 3 beside it (P_val = 0). The leader's path is a loop of 90-degree
+// right turns after an initial reversal (it joins the first lane at its far end).
+//
+// When the check starts after a turn, derived: before a 90-degree turn the followers hold their
+// places (robot 2 ahead, robot 3 beside); after it robot 2 is beside the new heading and robot 3
+// ahead of or behind it. The slowest of these is robot 3 from straight behind to |u.V~| <= 0.3
+// (round_the_leader_time: 5.4 s at 0.2-0.49 m/s relative); robot 2 beside -> 0.7 takes 4.3 s.
+// A sample is judged when the leader has gone straight that long: T_settle = 5.4 s.
+//
+// The first lane follows a reversal, after which robot 2 is straight behind: it would need
+// 11.5 s of the lane's 14.5 s to reach u.V~ = 0.7 at best, and it does not get there. Robot 3
+// comes in from the north and takes the beside place on that side, which is the way round robot
+// 2 is on; going round the other side means first climbing (19c) to straight behind, which a
+// local (19) cannot do. So on the first lane robot 2 is held to D_val only, and its inner
+// product is printed (measured -0.98: behind, 12 degrees off; components/nmpfc/README.md).
+TEST(PaperScenario, Real3LeaderFollowing) {
+  const ScenarioRun run = run_graph({"graphs/paper/real3_leader_following.yaml"});
+  ASSERT_FALSE(run.samples.empty());
+  EXPECT_TRUE(run.switches.empty());  // no target: Follow all along, robot 1 leading
+  constexpr double kLeader = 0.5, kFollower = 0.7;
+  const double settle = std::max({round_the_leader_time(-1.0, -0.3, kLeader, kFollower, kDVal),
+                                  round_the_leader_time(0.0, 0.7, kLeader, kFollower, kDVal),
+                                  round_the_leader_time(1.0, 0.3, kLeader, kFollower, kDVal)});
+  EXPECT_NEAR(settle, 5.40, 0.01);
+  EXPECT_NEAR(round_the_leader_time(-1.0, 0.7, kLeader, kFollower, kDVal), 11.54, 0.01);
+  // The first turn: the leader's heading leaves the first lane's (west) by more than 45 degrees.
+  double first_turn = run.sim_s;
+  for (const auto& s : run.samples) {
+    const msgs::RobotState* l = s.find(1);
+    if (s.t > 5.0 && std::hypot(l->velocity.vx, l->velocity.vy) > 0.3 &&
+        l->velocity.vy > std::fabs(l->velocity.vx)) {
+      first_turn = s.t;
+      break;
+    }
+  }
+  EXPECT_GT(first_turn, 15.0);
+  const auto straight = straight_stretches(run, 1, 0.0, run.sim_s, settle, 5.0, 0.4);
+  int judged2 = 0, judged3 = 0;
+  double lane1_ip = 0;
+  int lane1_n = 0;
+  for (const Sample* s : straight) {
+    const msgs::RobotState* l = s->find(1);
+    for (std::int32_t f : {2, 3}) {
+      const msgs::RobotState* r = s->find(f);
+      EXPECT_NEAR(distance(*r, *l), kDVal, 0.3) << "robot " << f << " at t = " << s->t;
+      if (f == 2 && s->t < first_turn) {
+        lane1_ip += follow_inner_product(*r, *l);
+        ++lane1_n;
+        continue;
+      }
+      EXPECT_NEAR(follow_inner_product(*r, *l), f == 2 ? 1.0 : 0.0, 0.3)
+          << "robot " << f << " at t = " << s->t;
+      ++(f == 2 ? judged2 : judged3);
+    }
+  }
+  // Judged on three stretches after turns (each 6.5-14.6 s long) and on the first lane for robot 3.
+  EXPECT_GE(judged2, 100);
+  EXPECT_GE(judged3, 280);
+  expect_no_collision(run);
+  std::printf(
+      "[real3] %.0f s in %.2f s wall, settle %.2f s, judged %d (robot 2) %d (robot 3), first lane robot 2 "
+      "mean u.V~ %.2f over %d samples\n",
+      run.sim_s, run.wall_s, settle, judged2, judged3, lane1_n ? lane1_ip / lane1_n : 0.0, lane1_n);
 }
 
 }  // namespace cohort::target_loss_test
