@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "components/nmpfc/limits.h"
 
@@ -42,6 +43,7 @@ NmpfcComponent::NmpfcComponent(Builder& b)
       mode_(
           b.input<msgs::Mode>("mode", "track the target or follow a leader; absent = track", Need::Optional)),
       obstacles_(b.input<msgs::Obstacles>("obstacles", "static disc obstacles", Need::Optional)),
+      boxes_(b.input<msgs::Boxes>("boxes", "static box obstacles, avoided as the discs are", Need::Optional)),
       cmd_(b.output<msgs::BodyVelocity>("cmd", "body-frame velocity command U(k), id set")),
       plan_(b.output<msgs::NmpfcPlan>("plan", "predicted trajectory, cost terms, iterations, warnings")),
       memory_(b.state<Memory>("memory", Memory{}, "last solution and last command")) {
@@ -121,6 +123,16 @@ NmpfcComponent::NmpfcComponent(Builder& b)
   config_.symmetry_break =
       b.flag("symmetry_break", true,
              "a robot blocked by a nearer mate passes it on the left when exactly symmetric");
+  const std::vector<double> walls =
+      b.reals("walls", std::vector<double>{}, "m", -1e3, 1e3,
+              "walls around the field to keep off, as the discs: [x_min, y_min, x_max, y_max]; [] = none");
+  if (!walls.empty()) {
+    if (walls.size() != 4 || !(walls[0] < walls[2]) || !(walls[1] < walls[3]))
+      b.problem("walls",
+                "walls must be [] or [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
+    else
+      walls_ = field_walls(walls[0], walls[1], walls[2], walls[3]), n_walls_ = 4;
+  }
   if (c.n1 > c.np) b.problem("n1", "n1 must not exceed np");
   if (c.nc > c.np) b.problem("nc", "nc must not exceed np");
   const std::string err = validate(config_);
@@ -221,6 +233,18 @@ void NmpfcComponent::step(Context& ctx) const {
         p.obstacles[p.n_obstacles++] = DiscObstacle{Vec2(d.center.x, d.center.y), d.radius};
     }
   }
+  if (const msgs::Boxes* boxes = ctx.get(boxes_)) {
+    for (const msgs::Box& bx : boxes->boxes) {
+      if (!finite(bx.center) || !std::isfinite(bx.theta) || !std::isfinite(bx.size_x) ||
+          !std::isfinite(bx.size_y) || bx.size_x < 0 || bx.size_y < 0)
+        return stop(ctx, mem, previous, msgs::kNmpfcObstacleNotFinite,
+                    "nmpfc: box not finite or negative size");
+      if (p.n_boxes < kMaxObstacles)
+        p.boxes[p.n_boxes++] = make_box(Vec2(bx.center.x, bx.center.y), bx.size_x, bx.size_y, bx.theta);
+    }
+  }
+  p.n_walls = n_walls_;
+  p.walls = walls_;
 
   Config c = config_;
   c.cost.p_val = follow ? p_val_follow_ : p_val_;

@@ -1,12 +1,14 @@
 // The `nmpfc` component: one robot's NMPFC around the algorithm library (controller.h).
 //
-// Inputs: team (own state found by `id`), target, mode, obstacles. Outputs: cmd (body-frame
+// Inputs: team (own state found by `id`), target, mode, obstacles, boxes (param `walls`: the
+// field's). Outputs: cmd (body-frame
 // velocity with id), plan (trajectory, cost terms, iterations, warnings). In Follow mode the
 // leader (mode.leader_id == id) publishes no cmd: its path follower drives it. A bad or missing
 // input (NaN/inf anywhere, own state or leader missing, no target, target at zero distance)
 // gives a braking command within the limits and a counted warning, never NaN.
 #pragma once
 
+#include "components/msgs/boxes.h"
 #include "components/msgs/mode.h"
 #include "components/msgs/nmpfc.h"
 #include "components/msgs/robot.h"
@@ -39,12 +41,15 @@ class NmpfcComponent : public Component {
   InputPort<msgs::TargetEstimate> target_;
   InputPort<msgs::Mode> mode_;
   InputPort<msgs::Obstacles> obstacles_;
+  InputPort<msgs::Boxes> boxes_;
   OutputPort<msgs::BodyVelocity> cmd_;
   OutputPort<msgs::NmpfcPlan> plan_;
   StateHandle<Memory> memory_;
   std::int32_t id_ = 0;
   double p_val_ = 0, p_val_follow_ = 1;
   Config config_;
+  int n_walls_ = 0;  ///< 4 when the `walls` parameter names a field, else 0
+  std::array<Wall, 4> walls_;
 };
 
 }  // namespace cohort::nmpfc

@@ -73,6 +73,17 @@ void prepare(const Config& c, const Problem& p, Scene& s) {
     const bool keep = !(c.cull && one_sided) || edge - (c.limits.v_max * T * np + kCullMargin) < reach_o;
     if (keep) s.obstacle[s.n_obstacles++] = o;
   }
+  const double reach_edge = c.limits.v_max * T * np + kCullMargin;
+  s.n_boxes = 0;
+  for (int l = 0; l < p.n_boxes && l < kMaxObstacles; ++l) {
+    const bool keep = !(c.cull && one_sided) || box_distance(p.boxes[l], p0).distance - reach_edge < reach_o;
+    if (keep) s.box[s.n_boxes++] = p.boxes[l];
+  }
+  s.n_walls = 0;
+  for (int l = 0; l < p.n_walls && l < 4; ++l) {
+    const bool keep = !(c.cull && one_sided) || wall_distance(p.walls[l], p0).distance - reach_edge < reach_o;
+    if (keep) s.wall[s.n_walls++] = p.walls[l];
+  }
 
   // (18a): the mates' part of the merged information, which the robot's controls do not change.
   s.covariance = p.mode == CostMode::Track && cs.w.a > 0;

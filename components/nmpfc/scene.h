@@ -5,6 +5,7 @@
 
 #include <array>
 
+#include "components/nmpfc/boundary.h"
 #include "components/nmpfc/geometry.h"
 #include "components/nmpfc/models.h"
 #include "components/nmpfc/settings.h"
@@ -44,6 +45,10 @@ struct Problem {
   std::array<Mate, kMaxMates> mates;
   int n_obstacles = 0;
   std::array<DiscObstacle, kMaxObstacles> obstacles;
+  int n_boxes = 0;  ///< static boxes (boundary.h)
+  std::array<BoxObstacle, kMaxObstacles> boxes;
+  int n_walls = 0;  ///< walls around the field (boundary.h)
+  std::array<Wall, 4> walls;
 };
 
 /// The Problem predicted over the horizon; index i is step k+i (index 0 is now).
@@ -70,10 +75,14 @@ struct Scene {
   std::array<std::array<Vec2, kMaxMates>, kMaxHorizon + 1> mate;  ///< [step][mate] position [m]
   int n_obstacles = 0;                                            ///< obstacles kept after culling
   std::array<DiscObstacle, kMaxObstacles> obstacle;
+  int n_boxes = 0;  ///< boxes kept after culling
+  std::array<BoxObstacle, kMaxObstacles> box;
+  int n_walls = 0;  ///< walls kept after culling
+  std::array<Wall, 4> wall;
 };
 
-/// Predicts the problem over the horizon. Mates and obstacles that cannot come within D_M (D_O)
-/// of the robot at its speed limit are dropped when c.cull is set; their one-sided terms are zero
+/// Predicts the problem over the horizon. Mates and obstacles (discs, boxes, walls) that cannot come within
+/// D_M (D_O) of the robot at its speed limit are dropped when c.cull is set; their one-sided terms are zero
 /// anyway, so this changes no cost. Requires validate(c) == "" and finite inputs.
 void prepare(const Config& c, const Problem& p, Scene& s);
 
