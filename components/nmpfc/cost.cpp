@@ -30,7 +30,7 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
   const bool track = s.mode == CostMode::Track;
   const bool one_sided = c.proximity == Proximity::OneSided;
   const double inv_dm = 1.0 / c.d_m, inv_do = 1.0 / c.d_o;
-  const double inv_close = 1.0 / c.d_close, inv_close_o = 1.0 / c.d_close_o;
+  const double inv_close = 1.0 / c.d_close, inv_close_o = 1.0 / c.d_close_o, inv_dw = 1.0 / c.d_wall;
 
   // Per-step quantities kept for the reverse pass.
   std::array<Vec2, kMaxHorizon + 1> vel, gp, gv;
@@ -165,7 +165,7 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
     }
     for (int l = 0; l < s.n_walls; ++l) {
       const EdgeDistance e = wall_distance(s.wall[l], p);
-      proximity(e.gradient, e.distance, w.l4, inv_do, inv_close_o, t.obstacles);
+      proximity(e.gradient, e.distance, w.l4, inv_dw, inv_close_o, t.obstacles);
     }
     // Rest: velocity relative to the centre, 1-norm along and across the line of sight at k.
     // Following a moving leader, (19c) places the robot around it and the rest term fades with

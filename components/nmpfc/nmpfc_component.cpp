@@ -68,6 +68,7 @@ NmpfcComponent::NmpfcComponent(Builder& b)
       b.real("d_close", 0.8, "m", 1e-3, 100, "mates' centres closer than this cost lambda_close more");
   c.d_close_o =
       b.real("d_close_o", 0.55, "m", 1e-3, 100, "obstacle edges closer than this cost lambda_close more");
+  c.d_wall = b.real("d_wall", 0.7, "m", 1e-3, 100, "walls closer than this cost (18f)/(19e) (README)");
   w.a = b.real("lambda_a", 100, "", 0, 1e12, "(18a) weight, per determinant of the ideal formation (README)");
   w.l0 = b.real("lambda_0", 505, "1/m", 0, 1e12, "(18b)/(19a) distance, Table 1");
   w.l1 = b.real("lambda_1", 918, "1/rad", 0, 1e12, "(18c)/(19b) facing, Table 1");

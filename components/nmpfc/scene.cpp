@@ -81,7 +81,8 @@ void prepare(const Config& c, const Problem& p, Scene& s) {
   }
   s.n_walls = 0;
   for (int l = 0; l < p.n_walls && l < 4; ++l) {
-    const bool keep = !(c.cull && one_sided) || wall_distance(p.walls[l], p0).distance - reach_edge < reach_o;
+    const bool keep = !(c.cull && one_sided) ||
+                      wall_distance(p.walls[l], p0).distance - reach_edge < std::max(cs.d_wall, cs.d_close_o);
     if (keep) s.wall[s.n_walls++] = p.walls[l];
   }
 

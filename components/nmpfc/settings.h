@@ -66,14 +66,19 @@ struct CostSettings {
   double d_o = 1.5;         ///< D_O: obstacle edges closer than this cost [m]
   double d_close = 0.8;     ///< mates' centres closer than this cost Weights::close more [m]
   double d_close_o = 0.55;  ///< obstacle edges closer than this cost Weights::close more [m]
-  double p_val = 0;         ///< P_val in [-1, 1]: place relative to the target's (leader's) velocity
-  int n1 = 1;               ///< N1: first predicted step that costs (> 0)
-  int np = 7;               ///< Np: last predicted step (<= 7)
-  int nc = 2;               ///< Nc: control moves; the last one is held to Np
-  double T = 0.1;           ///< prediction step [s]
-  double k1 = 0.01;         ///< K1 of eq. 17 (= Ka) [1]
-  double k2 = 0.0012;       ///< K2 of eq. 17 (= Kb + Ka Kb) [m]
-  double b_fc = 1.0;        ///< ball friction per step, eq. 7 (1 = constant velocity)
+  /// Walls closer than this cost lambda_4 (1 - d / d_wall), plus the close zone [m]. Shorter than
+  /// D_O: the field's edge runs along every lane, and a follower 1.2 m ahead of or beside a leader
+  /// 1.8 m from the wall sits 0.6-0.8 m from it (Real 3); at D_O = 1.5 m the wall pushes it out of
+  /// its place and it stalls at the corners, at 0.8 m robot 3 needs 10.7 s to come round.
+  double d_wall = 0.7;
+  double p_val = 0;    ///< P_val in [-1, 1]: place relative to the target's (leader's) velocity
+  int n1 = 1;          ///< N1: first predicted step that costs (> 0)
+  int np = 7;          ///< Np: last predicted step (<= 7)
+  int nc = 2;          ///< Nc: control moves; the last one is held to Np
+  double T = 0.1;      ///< prediction step [s]
+  double k1 = 0.01;    ///< K1 of eq. 17 (= Ka) [1]
+  double k2 = 0.0012;  ///< K2 of eq. 17 (= Kb + Ka Kb) [m]
+  double b_fc = 1.0;   ///< ball friction per step, eq. 7 (1 = constant velocity)
   /// (18d)/(19c) and the rest term's reference velocity ramp from 0 at still_speed to full at
   /// moving_speed: a static ball whose estimate jitters (noisy vision: ~0.1 m/s) stays static.
   double still_speed = 0.1;        ///< [m/s]

@@ -22,6 +22,8 @@ args:
   accel_noise: 0.05         # [m^2/s^3] the estimator's process noise: smooth enough for noisy
                             # vision, quick enough for a kicked ball (its gate lets the kick through)
   cmd_sink: plant           # who takes the NMPFC's `commands` (a cmd_dropout for a dying robot)
+  walls: []                 # [m] walls the NMPFC keeps off, [x_min, y_min, x_max, y_max] (the plant's
+                            # field when it has walls); [] = none
 components:
   - name: "vision_${id}"
     type: vision
@@ -35,7 +37,7 @@ components:
     type: nmpfc
     rate: 10
     params: {id: "${id}", p_val: "${p_val}", p_val_follow: "${p_val_follow}", v_max: "${v_max}", k1: "${k1}",
-             k2: "${k2}", b_fc: "${b_fc}", lambda_a: "${lambda_a}"}
+             k2: "${k2}", b_fc: "${b_fc}", lambda_a: "${lambda_a}", walls: "${walls}"}
 connections:
   - {from: plant.states, to: "vision_${id}.states"}
   - {from: plant.ball, to: "vision_${id}.ball"}
@@ -48,4 +50,5 @@ connections:
   - {from: plant.states, to: "nmpfc_${id}.team"}
   - {from: "estimator_${id}.target", to: "nmpfc_${id}.target"}
   - {from: plant.obstacles, to: "nmpfc_${id}.obstacles"}
+  - {from: plant.boxes, to: "nmpfc_${id}.boxes"}
   - {from: "nmpfc_${id}.cmd", to: "${cmd_sink}.commands"}

@@ -115,10 +115,10 @@ TEST(NmpfcBoundary, ObstacleTermWithABoxAndAWall) {
   p.n_boxes = 1;
   p.boxes[0] = make_box(Vec2(1.5, 0), 1.0, 4.0, 0);
   EXPECT_NEAR(eval(c, p), 500 * (1 - 1.0 / 1.5), 1e-9);
-  // A wall 0.5 m away as well: its term plus the close zone (0.5 < d_close_o = 0.55).
+  // A wall 0.5 m away as well: its term (within d_wall = 0.7 m) plus the close zone (0.5 < 0.55).
   p.n_walls = 4;
   p.walls = field_walls(-0.5, -10, 10, 10);
-  EXPECT_NEAR(eval(c, p), 500 * (1 - 1.0 / 1.5) + 500 * (1 - 0.5 / 1.5) + 2000 * (1 - 0.5 / 0.55), 1e-9);
+  EXPECT_NEAR(eval(c, p), 500 * (1 - 1.0 / 1.5) + 500 * (1 - 0.5 / 0.7) + 2000 * (1 - 0.5 / 0.55), 1e-9);
   // Culled when out of reach, and the cost is the same without culling.
   Problem far = p;
   far.boxes[0] = make_box(Vec2(8, 0), 1.0, 1.0, 0);
