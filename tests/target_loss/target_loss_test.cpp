@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "tests/target_loss/scenario_checks.h"
 
@@ -201,6 +202,37 @@ TEST(PaperScenario, Real3LeaderFollowing) {
       "[real3] %.0f s in %.2f s wall, settle %.2f s, judged %d (robot 2) %d (robot 3), first lane robot 2 "
       "mean u.V~ %.2f over %d samples\n",
       run.sim_s, run.wall_s, settle, judged2, judged3, lane1_n ? lane1_ip / lane1_n : 0.0, lane1_n);
+}
+
+// Boxes and walls in the NMPFC's obstacle term (graphs/target_loss/box_and_wall.yaml): Track mode,
+// robot 2's way to its place crosses a box, the ball lies 0.7 m from the east wall. With the box
+// (plant.boxes) and the field (nmpfc `walls`) in the cost, no contact and the team converges at
+// D_val, every robot clear of the wall; without them (lambda_4 = 0 and no obstacle close zone:
+// what the NMPFC did before it knew boxes and walls) robot 2 hits the box and robot 3 the wall.
+TEST(Obstacles, TrackModeKeepsOffABoxAndAWall) {
+  const ScenarioRun run = run_graph({"graphs/target_loss/box_and_wall.yaml"});
+  ASSERT_FALSE(run.samples.empty());
+  expect_no_collision(run);
+  const Sample& last = run.samples.back();
+  for (const auto& r : last.robots) {
+    EXPECT_NEAR(std::hypot(r.pose.x - last.ball.position.x, r.pose.y - last.ball.position.y), kDVal, 0.1)
+        << "robot " << r.id;
+    EXPECT_LE(r.pose.x, 6.0 - 0.55 + 0.05) << "robot " << r.id << " within the wall's close zone";
+  }
+  RunSpec blind{"graphs/target_loss/box_and_wall.yaml"};
+  for (const char* id : {"1", "2", "3"})
+    for (const char* set : {".lambda_4=0", ".d_close_o=0.001"})
+      blind.overrides.push_back(std::string("nmpfc_") + id + set);
+  const ScenarioRun hit = run_graph(blind);
+  int box = 0, wall = 0;
+  for (const auto& c : hit.contacts) {
+    box += c.b == -1;  // static shapes are -(index + 1): the box, then walls north, south, east, west
+    wall += c.b <= -2;
+  }
+  EXPECT_GE(box, 1) << "the box was not in the way";
+  EXPECT_GE(wall, 1) << "the wall was not in the way";
+  std::printf("[box_and_wall] avoiding: %u contacts; blind: %d with the box, %d with a wall\n",
+              run.collisions_total, box, wall);
 }
 
 }  // namespace cohort::target_loss_test
