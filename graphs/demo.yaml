@@ -9,7 +9,7 @@
 #   ~21 s    found: the fused estimate has been visible for t_found = 0.5 s, back to Track;
 #   then     reconverge around the ball where it came to rest, near (2.2, 0).
 # `cohort run graphs/demo.yaml --trace demo.jsonl` writes every message; --realtime paces it.
-# No walls: the NMPFC avoids discs, not walls, and the way around the barrier runs near the edge.
+# The field has walls; the NMPFCs keep off them (and the barrier's discs) in their obstacle term.
 description: "Demo: converge, ball kicked behind a barrier, lost, search, found, reconverge"
 clock: {mode: simulated, step: 0.001, duration: 40.0, seed: 1}
 include:
@@ -17,7 +17,7 @@ include:
     with:
       robots: [[1, -3.0, -1.3, 0.0], [2, -5.2, -0.8, 0.0], [3, -4.0, 1.6, 0.0]]
       ball_position: [-4.0, 0.0]
-      walls: false
+      walls: true
       obstacles: [[-2.0, -2.5, 0.3], [-2.0, -2.0, 0.3], [-2.0, -1.5, 0.3], [-2.0, -1.0, 0.3], [-2.0, -0.5, 0.3],
                   [-2.0, 0.5, 0.3], [-2.0, 1.0, 0.3], [-2.0, 1.5, 0.3], [-2.0, 2.0, 0.3], [-2.0, 2.5, 0.3]]
       kicks: [[6.0, 1.9, 0.0]]

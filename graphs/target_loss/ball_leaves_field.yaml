@@ -11,5 +11,6 @@ include:
       robots: [[1, 1.8, 0.0, 0.0], [2, -1.8, 0.0, 0.0], [3, 0.0, -1.0, 0.0]]
       ball_position: [0.0, 1.0]
       walls: false
+      nmpfc_walls: []
       kicks: [[6.0, 0.0, 2.0]]
       ball_removals: [[10.0, 20.0, -3.0, -2.4]]

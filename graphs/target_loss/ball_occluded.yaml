@@ -4,8 +4,10 @@
 # rolls on to rest near (2.2, 0), 4 m behind the barrier: the robots, held off the barrier by
 # their obstacle term, lose sight of it (the barrier hides it, and it is soon beyond the cameras'
 # 3 m). The team follows robot 1 around the barrier on the search (OMPL plans the detours), finds
-# the ball in the open and converges around it. No walls: the NMPFC avoids discs, not walls, and
-# the way around the barrier's ends runs near the field's edge.
+# the ball in the open and converges around it. No walls: with them (and the NMPFCs keeping off
+# them, as in graphs/demo.yaml) seeds 1 and 2 pass, but with seed 3 robot 1 pushes the ball in
+# Track mode at 14.8-16 s and robot 3 ends behind the barrier's gap (Track mode has no way round
+# a barrier); the other seeds' runs are the same test as this one, so it stays without walls.
 description: "Target loss: ball kicked through a gap in a barrier, out of sight behind it"
 clock: {mode: simulated, step: 0.001, duration: 45.0, seed: 1}
 include:
@@ -14,6 +16,7 @@ include:
       robots: [[1, -3.0, -1.3, 0.0], [2, -5.2, -0.8, 0.0], [3, -4.0, 1.6, 0.0]]
       ball_position: [-4.0, 0.0]
       walls: false
+      nmpfc_walls: []
       obstacles: [[-2.0, -2.5, 0.3], [-2.0, -2.0, 0.3], [-2.0, -1.5, 0.3], [-2.0, -1.0, 0.3], [-2.0, -0.5, 0.3],
                   [-2.0, 0.5, 0.3], [-2.0, 1.0, 0.3], [-2.0, 1.5, 0.3], [-2.0, 2.0, 0.3], [-2.0, 2.5, 0.3]]
       kicks: [[6.0, 1.9, 0.0]]

@@ -13,6 +13,7 @@ args:
   teleports: []             # [[t, body, x, y, theta]]
   obstacles: []             # static discs [[x, y, radius]]
   walls: true
+  nmpfc_walls: [-6.0, -4.0, 6.0, 4.0]  # [m] the walls the NMPFCs keep off: the field's ([] with walls: false)
   vision_range: 3.0         # [m]
   leader: 1
   p_val_1: 0.0              # P_val of (18d), per robot
@@ -30,15 +31,15 @@ include:
   - file: search_robot.yaml
     with: {id: 1, mate_a: 2, mate_b: 3, leader: "${leader}", p_val: "${p_val_1}", p_val_follow: "${p_val_follow_1}",
            vision_range: "${vision_range}", initial: "${initial}", team_source: "${team_source}",
-           cmd_sink: "${cmd_sink_1}"}
+           cmd_sink: "${cmd_sink_1}", walls: "${nmpfc_walls}"}
   - file: search_robot.yaml
     with: {id: 2, mate_a: 1, mate_b: 3, leader: "${leader}", p_val: "${p_val_2}", p_val_follow: "${p_val_follow_2}",
            vision_range: "${vision_range}", initial: "${initial}", team_source: "${team_source}",
-           cmd_sink: "${cmd_sink_2}"}
+           cmd_sink: "${cmd_sink_2}", walls: "${nmpfc_walls}"}
   - file: search_robot.yaml
     with: {id: 3, mate_a: 1, mate_b: 2, leader: "${leader}", p_val: "${p_val_3}", p_val_follow: "${p_val_follow_3}",
            vision_range: "${vision_range}", initial: "${initial}", team_source: "${team_source}",
-           cmd_sink: "${cmd_sink_3}"}
+           cmd_sink: "${cmd_sink_3}", walls: "${nmpfc_walls}"}
   - file: ../team/plant.yaml
     with: {robots: "${robots}", ball_present: "${ball_present}", ball_position: "${ball_position}",
            walls: "${walls}", obstacles: "${obstacles}", kicks: "${kicks}", ball_removals: "${ball_removals}",
