@@ -31,7 +31,8 @@ LeaderPlanner::LeaderPlanner(Builder& b)
          "search pattern (lawnmower: lanes along the longer side, see search_pattern.h)");
   config_.spacing = b.real("spacing", 3.0, "m", 0.1, 100.0, "largest distance between lawnmower lanes");
   // The default inset keeps followers beside or ahead of the leader inside the area: D_val
-  // (1.2 m) plus a robot's radius and some room (the NMPFC knows discs, not walls).
+  // (1.2 m) plus a robot's radius and some room (the NMPFC keeps off walls, but a follower
+  // pressed against one leaves its place: components/nmpfc/README.md, decision 10).
   const std::vector<double> margin = b.reals("margin", std::vector<double>{1.8, 1.8}, "m", 0.0, 100.0,
                                              "inset of the lanes from the area's edges: [x, y]");
   if (margin.size() != 2)
