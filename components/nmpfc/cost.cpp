@@ -106,7 +106,13 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
     }
     // (18a): lambda_a det(Sigma_merged) = lambda_a / det(I_own + I_mates).
     if (s.covariance) {
-      const Mat2 own = world_information(r, c.k1, c.k2, c.cov_min_distance);
+      // Bearings: eq. 17 at D_val along the line of sight, rv = (D_val / d) r. Outside: at d, held
+      // at D_val inside it.
+      const bool bearings = c.uncertainty == Uncertainty::Bearings && has_dir;
+      const double to_dval = bearings ? c.d_val / d : 1.0;
+      const Vec2 rv = to_dval * r;
+      const double d_min = uncertainty_min_distance(c);
+      const Mat2 own = world_information(rv, c.k1, c.k2, d_min);
       double omega = 1.0;
       Mat2 M;
       if (c.merge == Merge::Information) {
@@ -121,10 +127,20 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
         t.covariance += wa / q;
         // d(1/q)/dp = -q^-2 dq/dp = +q^-2 dq/dr; at the optimal omega its own derivative drops out.
         if constexpr (kGrad) {
-          g += (wa * omega / (q * q)) *
-               information_trace_gradient(r, adjugate(M), c.k1, c.k2, c.cov_min_distance);
+          Vec2 gq = information_trace_gradient(rv, adjugate(M), c.k1, c.k2, d_min);
+          // d rv / dr = (D_val / d)(I - r r^T / d^2): only the part across the line of sight.
+          if (bearings) gq = to_dval * (gq - (gq.dot(r) / d2) * r);
+          g += (wa * omega / (q * q)) * gq;
         }
       }
+    }
+    // Spread: |mean unit bearing from the target|^2; d/dp = 2 (I - b b^T) sum / d, b = -r / d.
+    if (s.spread && has_dir) {
+      const Vec2 b = -r / d;
+      const Vec2 sum = b + s.mates_bearings[i];
+      const double k = w.spread * s.spread_scale;
+      t.spread += k * sum.squaredNorm();
+      if constexpr (kGrad) g += (2.0 * k / d) * (sum - b.dot(sum) * b);
     }
     // (18e)/(19d): mates; (18f)/(19e): obstacles, by the distance to the disc's edge.
     // Each is lambda max(1 - d/D, 0) (or the printed |1 - d/D|) plus the close zone.
@@ -199,7 +215,7 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
     }
   }
 
-  t.total = t.covariance + t.distance + t.facing + t.position + t.mates + t.obstacles + t.effort + t.rest;
+  t.total = t.covariance + t.spread + t.distance + t.facing + t.position + t.mates + t.obstacles + t.effort + t.rest;
   if (terms) *terms = t;
   return t.total;
 }

@@ -37,6 +37,7 @@ struct Terms {
   double obstacles = 0;   ///< (18f) / (19e)
   double effort = 0;      ///< (18g) / (19f)
   double rest = 0;        ///< cohort's rest term
+  double spread = 0;      ///< cohort's spread term (Weights::spread)
   double total = 0;
 };
 

@@ -66,7 +66,7 @@ NmpfcComponent::NmpfcComponent(Builder& b)
       b.real("d_close", 0.8, "m", 1e-3, 100, "mates' centres closer than this cost lambda_close more");
   c.d_close_o =
       b.real("d_close_o", 0.55, "m", 1e-3, 100, "obstacle edges closer than this cost lambda_close more");
-  w.a = b.real("lambda_a", 100, "", 0, 1e12, "(18a) weight, per determinant of the ideal formation (README)");
+  w.a = b.real("lambda_a", 300, "", 0, 1e12, "(18a) weight, per determinant of the ideal formation (README)");
   w.l0 = b.real("lambda_0", 505, "1/m", 0, 1e12, "(18b)/(19a) distance, Table 1");
   w.l1 = b.real("lambda_1", 918, "1/rad", 0, 1e12, "(18c)/(19b) facing, Table 1");
   w.l2 = b.real("lambda_2", 297, "", 0, 1e12, "(18d)/(19c) position relative to the velocity, Table 1");
@@ -75,6 +75,7 @@ NmpfcComponent::NmpfcComponent(Builder& b)
   w.l5 = b.real("lambda_5", 5.0, "s/m", 0, 1e12, "(18g)/(19f) change of control, Table 1");
   w.rest = b.real("lambda_rest", 20, "s/m", 0, 1e12, "rest term: velocity relative to the target (README)");
   w.close = b.real("lambda_close", 2000, "", 0, 1e12, "close zone inside d_close / d_close_o (README)");
+  w.spread = b.real("lambda_spread", 300, "", 0, 1e12, "spread term: the team's mean unit bearing (README)");
   c.n1 = static_cast<int>(b.integer("n1", 1, 1, kMaxHorizon, "N1: first predicted step that costs"));
   c.np = static_cast<int>(b.integer("np", 7, 1, kMaxHorizon, "Np: prediction horizon [steps]"));
   c.nc = static_cast<int>(b.integer("nc", 2, 1, kMaxControls, "Nc: control horizon [moves]"));
@@ -98,6 +99,12 @@ NmpfcComponent::NmpfcComponent(Builder& b)
   c.merge = choose(b.text("merge", "information", {"information", "intersection"},
                           "(18a) merge: information sum (paper) or covariance intersection"),
                    "intersection", Merge::Intersection, Merge::Information);
+  {
+    const std::string u = b.text("uncertainty", "outside", {"outside", "ranges", "bearings"},
+                                 "(18a): eq. 17 at the distance but not inside D_val, at the distance "
+                                 "(printed), or at D_val on each line of sight");
+    c.uncertainty = u == "ranges" ? Uncertainty::Ranges : u == "bearings" ? Uncertainty::Bearings : Uncertainty::Outside;
+  }
   Limits& l = config_.limits;
   l.v_max = b.real("v_max", 1.5, "m/s", 1e-3, 100, "speed limit |(v, vn)| (paper: 1.5 simulation, 0.7 real)");
   l.w_max = b.real("w_max", 3.0, "rad/s", 1e-3, 100, "turn-rate limit");
@@ -250,7 +257,8 @@ void NmpfcComponent::step(Context& ctx) const {
   }
   for (int m = 0; m < c.cost.nc; ++m) plan.controls.push_back(to_msg(move(sol.u, m), id_));
   const Terms& t = sol.terms;
-  plan.terms = msgs::NmpfcTerms{t.covariance, t.distance, t.facing, t.position, t.mates,
+  // The spread term is reported with (18a): both judge the arrangement of the team's bearings.
+  plan.terms = msgs::NmpfcTerms{t.covariance + t.spread, t.distance, t.facing, t.position, t.mates,
                                 t.obstacles,  t.effort,   t.rest,   t.total};
   plan.cost_start = sol.stats.start;
   plan.iterations = sol.stats.iterations;

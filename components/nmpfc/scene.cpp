@@ -86,7 +86,10 @@ void prepare(const Config& c, const Problem& p, Scene& s) {
       for (int j = 0; j < p.n_mates && j < kMaxMates; ++j) {
         const Mate& m = p.mates[j];
         const Vec2 mi = m.position + (T * i) * m.velocity;
-        const Mat2 mj = world_information(s.center[i] - mi, cs.k1, cs.k2, cs.cov_min_distance);
+        Vec2 rj = s.center[i] - mi;
+        const double dj = rj.norm();
+        if (cs.uncertainty == Uncertainty::Bearings && dj > 1e-12) rj *= cs.d_val / dj;
+        const Mat2 mj = world_information(rj, cs.k1, cs.k2, uncertainty_min_distance(cs));
         if (cs.merge == Merge::Information || first) {
           info += mj;
         } else {
@@ -96,6 +99,22 @@ void prepare(const Config& c, const Problem& p, Scene& s) {
         first = false;
       }
       s.mates_info[i] = info;
+    }
+  }
+
+  // The spread term: the mates' unit bearings from the target, summed.
+  s.spread = p.mode == CostMode::Track && cs.w.spread > 0 && p.n_mates > 0;
+  if (s.spread) {
+    const int team = 1 + std::min(p.n_mates, kMaxMates);
+    s.spread_scale = 1.0 / (team * team);
+    for (int i = 0; i <= np; ++i) {
+      Vec2 sum = Vec2::Zero();
+      for (int j = 0; j < p.n_mates && j < kMaxMates; ++j) {
+        const Vec2 e = p.mates[j].position + (T * i) * p.mates[j].velocity - s.center[i];
+        const double n = e.norm();
+        if (n > 1e-12) sum += e / n;
+      }
+      s.mates_bearings[i] = sum;
     }
   }
 }

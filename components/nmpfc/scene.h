@@ -3,6 +3,7 @@
 // obstacles, and the mates' merged information for (18a). Fixed capacity: no heap.
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 #include "components/nmpfc/geometry.h"
@@ -31,6 +32,11 @@ struct DiscObstacle {
 /// det of the merged covariance of n robots spread evenly at distance d (n >= 2: the lines of
 /// sight balanced, sum u u^T = n/2 I; n = 1: a lone robot) [m^4].
 double ideal_merged_determinant(int n, double d, double k1, double k2);
+
+/// The distance below which (18a) holds eq. 17 constant [m]: D_val for Uncertainty::Outside.
+inline double uncertainty_min_distance(const CostSettings& c) {
+  return c.uncertainty == Uncertainty::Outside ? std::max(c.cov_min_distance, c.d_val) : c.cov_min_distance;
+}
 
 /// What one robot knows at the start of a solve.
 struct Problem {
@@ -63,6 +69,9 @@ struct Scene {
   /// costs per step, whatever K1 K2 and the team size [1/m^4].
   double cov_scale = 1;
   std::array<Mat2, kMaxHorizon + 1> mates_info;                   ///< the mates' merged information [1/m^2]
+  bool spread = false;                                            ///< the spread term is evaluated
+  double spread_scale = 1;                                        ///< 1 / team size^2
+  std::array<Vec2, kMaxHorizon + 1> mates_bearings;               ///< sum of the mates' unit bearings
   Vec2 radial = Vec2(1, 0);                                       ///< line of sight at k, world frame
   Vec2 tangential = Vec2(0, 1);                                   ///< rot90(radial)
   double center_distance = 0;                                     ///< distance to the centre at k [m]

@@ -16,7 +16,7 @@ bool non_negative(double x) {
 std::string validate(const Config& c) {
   const CostSettings& s = c.cost;
   const Weights& w = s.w;
-  for (double x : {w.a, w.l0, w.l1, w.l2, w.l3, w.l4, w.l5, w.rest, w.close})
+  for (double x : {w.a, w.l0, w.l1, w.l2, w.l3, w.l4, w.l5, w.rest, w.close, w.spread})
     if (!non_negative(x)) return "cost weights must be finite and >= 0";
   if (s.np < 1 || s.np > kMaxHorizon) return "np must be in [1, 7]";
   if (s.n1 < 1 || s.n1 > s.np) return "n1 must be in [1, np]";

@@ -36,9 +36,23 @@ enum class Merge {
   Intersection,  ///< covariance intersection with det-minimising weights (unknown correlation)
 };
 
+/// Where eq. 17 is evaluated in (18a).
+enum class Uncertainty {
+  /// At the predicted distance, but not nearer than D_val (cohort's default): beyond D_val the
+  /// printed model; inside it a robot does not see better, so (18a) pulls no robot inside the
+  /// circle that (18b) keeps it on.
+  Outside,
+  /// At the predicted distances, as printed: a nearer robot sees better, so (18a) also pulls each
+  /// robot towards the target (3 lambda_a / D_val at D_val for a lone robot, normalised).
+  Ranges,
+  /// At D_val along each line of sight, whatever the distance: (18a) judges only how the lines of
+  /// sight are arranged.
+  Bearings,
+};
+
 /// Weights of the cost terms. lambda_0..lambda_5 are Table 1 of the paper.
 struct Weights {
-  double a = 100;    ///< (18a) merged covariance, per ideal determinant (scene.h); not in the paper
+  double a = 300;    ///< (18a) merged covariance, per ideal determinant (scene.h); not in the paper
   double l0 = 505;   ///< (18b)/(19a) distance to target or leader [1/m]
   double l1 = 918;   ///< (18c)/(19b) facing [1/rad]
   double l2 = 297;   ///< (18d)/(19c) position relative to the velocity
@@ -56,6 +70,11 @@ struct Weights {
   /// straight between robot and target would be pushed through. With this its slope is
   /// lambda_3 / D_M + close / d_close.
   double close = 2000;
+  /// cohort's spread term: |mean of the team's unit bearings from the target|^2 per step, zero
+  /// when the robots are evenly spread around it. Eq. 17 is symmetric under a half turn, so
+  /// (18a) cannot tell a mate from one opposite it (0/60/120 deg is as good as 0/120/240 deg);
+  /// this tells them apart. Acts across the line of sight only. Not in the paper.
+  double spread = 300;
 };
 
 /// The cost function and the prediction.
@@ -83,6 +102,7 @@ struct CostSettings {
   Facing facing = Facing::Predicted;
   Proximity proximity = Proximity::OneSided;
   Merge merge = Merge::Information;
+  Uncertainty uncertainty = Uncertainty::Outside;
 };
 
 /// Command limits; every command the library returns respects them.

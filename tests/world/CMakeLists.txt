@@ -3,3 +3,9 @@ cohort_library(cohort_world_test_run SOURCES scenario_run.cpp
                DEPS cohort_metrics cohort_graph cohort_exec cohort_components cohort_msgs GTest::gtest)
 target_compile_definitions(cohort_world_test_run PRIVATE COHORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cohort_test(paper_scenarios_test SOURCES paper_scenarios_test.cpp DEPS cohort_world_test_run LABELS integration)
+
+# The per-scenario, per-seed figures of components/nmpfc/README.md (not a test).
+add_executable(world_scenario_report scenario_report.cpp)
+target_link_libraries(world_scenario_report PRIVATE cohort_world_test_run)
+cohort_warnings(world_scenario_report)
+target_compile_options(world_scenario_report PRIVATE -Wno-stringop-overflow)
