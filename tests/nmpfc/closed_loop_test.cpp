@@ -2,6 +2,7 @@
 // default settings, and the runs that back each decision documented in components/nmpfc/README.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests/nmpfc/closed_loop.h"
@@ -36,6 +37,17 @@ void expect_converged(const LoopSetup& s, const LoopResult& r, const std::string
     EXPECT_LE(std::fabs(r.final_facing[i]), 5 * kPi / 180) << what << " robot " << i + 1;
     EXPECT_LT(r.final_speed[i], 0.05) << what << " robot " << i + 1;
   }
+}
+
+/// The smallest angular gap between the robots around the target at the origin [deg].
+double smallest_gap_degrees(const LoopResult& r) {
+  std::vector<double> a;
+  for (const Pose& p : r.final_pose) a.push_back(std::atan2(p.y, p.x));
+  std::sort(a.begin(), a.end());
+  double g = 360;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    g = std::min(g, ((i + 1 < a.size() ? a[i + 1] : a[0] + 2 * kPi) - a[i]) * 180 / kPi);
+  return g;
 }
 
 double gap_degrees(const LoopResult& r, int a, int b) {
@@ -76,6 +88,8 @@ TEST(NmpfcClosedLoop, LineStartsNeverCollide) {
       EXPECT_EQ(r.collisions, 0) << what << ", closest " << r.min_separation;
       EXPECT_GE(r.converged_at, 0) << what;
       EXPECT_LE(r.converged_at, 20.0) << what;
+      // Spread around the ball (the spread term; without it two robots stop at D_M, ~77 deg).
+      EXPECT_GE(smallest_gap_degrees(r), 90) << what;
       worst_time = std::max(worst_time, r.converged_at);
       closest = std::min(closest, r.min_separation);
     }
@@ -85,22 +99,30 @@ TEST(NmpfcClosedLoop, LineStartsNeverCollide) {
 }
 
 TEST(NmpfcClosedLoop, LambdaAKeepsALoneRobotOnDvalAndSpreadsAPair) {
-  // A lone robot: the pull of (18a) at D_val is 3 lambda_a / D_val (normalised), below lambda_0.
+  // A lone robot stays exactly on D_val whatever lambda_a: eq. 17 is held at D_val inside it, so
+  // (18a) pulls no robot inside the circle. As printed (at the range) (18a) pulls it with
+  // 3 lambda_a / D_val at D_val (normalised): 750 > lambda_0 = 505 with lambda_a = 300.
   LoopSetup lone = scenario({{-4, 0, 0}}, 1.5);
   EXPECT_NEAR(run_loop(lone).final_distance[0], 1.2, 0.005);
-  lone.config.cost.w.a = 300;  // 3 * 300 / 1.2 = 750 > 505: pulled inside D_val
+  lone.config.cost.w.a = 3000;
+  EXPECT_NEAR(run_loop(lone).final_distance[0], 1.2, 0.005);
+  lone.config.cost.w.a = 300;
+  lone.config.cost.uncertainty = Uncertainty::Ranges;
   EXPECT_LT(run_loop(lone).final_distance[0], 1.1);
 
   // Two robots arriving side by side: mates alone leave them about D_M apart (~77 degrees on the
-  // 1.2 m circle); (18a) is best at 90 degrees (crossed lines of sight).
+  // 1.2 m circle); (18a) is best at 90 degrees (crossed lines of sight), the spread term at 180;
+  // with equal weights they settle in between.
   LoopSetup pair = scenario({{-4, 0.4, 0}, {-4, -0.4, 0}}, 1.5);
   const double with = gap_degrees(run_loop(pair), 0, 1);
   pair.config.cost.w.a = 0;
+  pair.config.cost.w.spread = 0;
   const double without = gap_degrees(run_loop(pair), 0, 1);
-  EXPECT_NEAR(with, 90, 10);
-  EXPECT_LT(std::fabs(with - 90), std::fabs(without - 90));
+  EXPECT_GT(with, 95);
+  EXPECT_LT(with, 130);
+  EXPECT_NEAR(without, 77, 5);
   RecordProperty("pair_gap_deg", std::to_string(with));
-  RecordProperty("pair_gap_deg_without_18a", std::to_string(without));
+  RecordProperty("pair_gap_deg_without_18a_and_spread", std::to_string(without));
 }
 
 TEST(NmpfcClosedLoop, PrintedVariantsFail) {
@@ -133,7 +155,7 @@ TEST(NmpfcClosedLoop, WithoutTheRestTermRobotsKeepCirclingTheBall) {
     for (double d : r.final_distance) EXPECT_NEAR(d, 1.2, 0.1);
   }
   EXPECT_LT(converged, runs / 2.0);
-  EXPECT_GT(speed, 0.1);
+  EXPECT_GT(speed, 0.05);  // the speed below which a robot counts as at rest
   RecordProperty("late_speed_without_rest", std::to_string(speed));
 }
 
@@ -177,20 +199,32 @@ TEST(NmpfcClosedLoop, KeepsTheFormationAroundAMovingBall) {
 
 TEST(NmpfcClosedLoop, ANoisyEstimateOfAStillBallKeepsTheCircle) {
   // Real 1 with the estimate jittering by 3 cm and 0.08 m/s (as the noisy-vision replicas give):
-  // below still_speed the ball counts as still, so (18d) stays off and rest means rest.
+  // below still_speed the ball counts as still, so (18d) stays off and rest means rest. Speeds
+  // are means over three noise seeds (one seed's late speed varies by ~20 %).
   LoopSetup s = scenario(real1_start(), 0.7);
   s.target_position_noise = 0.03;
   s.target_velocity_noise = 0.08;
   s.duration = 30;
-  const LoopResult r = run_loop(s);
-  EXPECT_EQ(r.collisions, 0);
-  for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_NEAR(r.final_distance[i], 1.2, 0.1) << i;
-    EXPECT_LE(std::fabs(r.final_facing[i]), 10 * kPi / 180) << i;
+  double late = 0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    s.noise_seed = seed;
+    const LoopResult r = run_loop(s);
+    EXPECT_EQ(r.collisions, 0);
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_NEAR(r.final_distance[i], 1.2, 0.1) << i;
+      EXPECT_LE(std::fabs(r.final_facing[i]), 10 * kPi / 180) << i;
+    }
+    late += r.late_speed / 3;
   }
-  EXPECT_LT(r.late_speed, 0.2);
+  EXPECT_LT(late, 0.2);
   s.config.cost.still_speed = 0;  // the ramp from zero: the noise drives (18d) and the rest term
   s.config.cost.moving_speed = 0.2;
-  EXPECT_GT(run_loop(s).late_speed, r.late_speed * 1.3);
-  RecordProperty("late_speed", std::to_string(r.late_speed));
+  double ramp = 0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    s.noise_seed = seed;
+    ramp += run_loop(s).late_speed / 3;
+  }
+  EXPECT_GT(ramp, late * 1.3);
+  RecordProperty("late_speed", std::to_string(late));
+  RecordProperty("late_speed_ramp_from_zero", std::to_string(ramp));
 }

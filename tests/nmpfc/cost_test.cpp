@@ -24,7 +24,7 @@ Config one_step() {
 
 Weights only(double Weights::*w, double value) {
   Weights z;
-  z.a = z.l0 = z.l1 = z.l2 = z.l3 = z.l4 = z.l5 = z.rest = z.close = 0;
+  z.a = z.l0 = z.l1 = z.l2 = z.l3 = z.l4 = z.l5 = z.rest = z.close = z.spread = 0;
   z.*w = value;
   return z;
 }
@@ -45,20 +45,85 @@ double eval(const Config& c, const Problem& p, const Controls& u, Terms* t = nul
 }  // namespace
 
 TEST(NmpfcCost, EachTermOfEighteenAgainstHandValues) {
-  Config c = one_step();  // Table 1 weights, lambda_a = 100, rest 20, close 2000
+  Config c = one_step();  // Table 1 weights, lambda_a = 300, spread 300, rest 20, close 2000
   Problem p = at_origin(0.5, Vec2(2, 0));
   Terms t;
   const double total = eval(c, p, Controls::Zero(), &t);
   EXPECT_NEAR(t.distance, 505 * 0.8, 1e-9);  // (18b): |1.2 - 2|
   EXPECT_NEAR(t.facing, 918 * 0.5, 1e-9);    // (18c): |0.5 - atan2(0, 2)|
   // (18a): a lone robot, normalised by a lone robot at D_val: det ratio (2 / 1.2)^3.
-  EXPECT_NEAR(t.covariance, 100 * std::pow(2 / 1.2, 3), 1e-9);
+  EXPECT_NEAR(t.covariance, 300 * std::pow(2 / 1.2, 3), 1e-9);
+  EXPECT_EQ(t.spread, 0);    // no mates
   EXPECT_EQ(t.position, 0);  // static target
   EXPECT_EQ(t.mates, 0);
   EXPECT_EQ(t.obstacles, 0);
   EXPECT_EQ(t.effort, 0);
   EXPECT_EQ(t.rest, 0);
   EXPECT_NEAR(total, t.covariance + t.distance + t.facing, 1e-9);
+}
+
+TEST(NmpfcCost, EighteenAHoldsEquationSeventeenAtDvalInsideTheCircle) {
+  // A lone robot, normalised by a lone robot at D_val = 1.2 m: the det ratio is (d / 1.2)^3 where
+  // eq. 17 is taken at d.
+  Config c = one_step();
+  c.cost.w = only(&Weights::a, 300);
+  struct Case {
+    Uncertainty u;
+    double target_at, ratio;
+  };
+  const Case cases[] = {
+      {Uncertainty::Outside, 2.0, std::pow(2 / 1.2, 3)},  // beyond D_val: as printed
+      {Uncertainty::Outside, 1.0, 1.0},                   // inside: held at D_val
+      {Uncertainty::Ranges, 2.0, std::pow(2 / 1.2, 3)},
+      {Uncertainty::Ranges, 1.0, std::pow(1 / 1.2, 3)},  // nearer sees better: pulls inwards
+      {Uncertainty::Bearings, 2.0, 1.0},
+      {Uncertainty::Bearings, 1.0, 1.0},
+  };
+  for (const Case& k : cases) {
+    c.cost.uncertainty = k.u;
+    Terms t;
+    eval(c, at_origin(0, Vec2(k.target_at, 0)), Controls::Zero(), &t);
+    EXPECT_NEAR(t.covariance, 300 * k.ratio, 1e-9) << static_cast<int>(k.u) << " at " << k.target_at;
+  }
+  // Inside D_val the Outside form does not change with the distance: no radial gradient.
+  c.cost.uncertainty = Uncertainty::Outside;
+  Scene s;
+  prepare(c, at_origin(0, Vec2(1.0, 0)), s);
+  Controls g;
+  cost_and_gradient(c.cost, s, Controls::Zero(), g);
+  EXPECT_NEAR(g[0], 0, 1e-12);  // v: along the line of sight
+}
+
+TEST(NmpfcCost, SpreadTermIsTheTeamsMeanBearingSquared) {
+  // Target at (2, 0): the robot's bearing from it is (-1, 0); mates at bearings (0, 1) and
+  // (1, 0): the sum is (0, 1), |sum|^2 / 3^2 = 1/9.
+  Config c = one_step();
+  c.cost.w = only(&Weights::spread, 900);
+  Problem p = at_origin(0, Vec2(2, 0));
+  p.n_mates = 2;
+  p.mates[0] = Mate{Vec2(2, 2), Vec2::Zero()};
+  p.mates[1] = Mate{Vec2(5, 0), Vec2::Zero()};
+  Terms t;
+  EXPECT_NEAR(eval(c, p, Controls::Zero(), &t), 100, 1e-9);
+  EXPECT_NEAR(t.spread, 100, 1e-9);
+  // Evenly spread (120 degrees), at any distance: zero.
+  const double k = std::sqrt(3.0) / 2;
+  p.mates[0].position = Vec2(2 + 0.5 * 1.5, 1.5 * k);
+  p.mates[1].position = Vec2(2 + 0.5 * 3.0, -3.0 * k);
+  EXPECT_NEAR(eval(c, p, Controls::Zero()), 0, 1e-9);
+  // Two robots on one side: the gradient is across the line of sight only, towards the free
+  // side. Mates at bearings (0, 1) twice: the robot should move to -y (vn < 0 at heading 0).
+  p.mates[0].position = Vec2(2, 1.2);
+  p.mates[1].position = Vec2(2, 3);
+  Scene s;
+  prepare(c, p, s);
+  Controls g;
+  cost_and_gradient(c.cost, s, Controls::Zero(), g);
+  EXPECT_NEAR(g[0], 0, 1e-12);  // radial
+  EXPECT_GT(g[1], 0);           // d cost / d vn > 0: moving to +y costs more
+  // Follow mode has no spread term.
+  p.mode = CostMode::Follow;
+  EXPECT_EQ(eval(c, p, Controls::Zero()), 0);
 }
 
 TEST(NmpfcCost, PositionTermEighteenD) {
@@ -243,6 +308,7 @@ struct GradientCase {
   Proximity proximity;
   Facing facing;
   double smoothing;
+  Uncertainty uncertainty = Uncertainty::Outside;
 };
 
 }  // namespace
@@ -254,6 +320,12 @@ TEST(NmpfcCost, ExactGradientMatchesCentralDifferences) {
       {"intersection", CostMode::Track, Merge::Intersection, Proximity::OneSided, Facing::Predicted, 0},
       {"literal", CostMode::Track, Merge::Information, Proximity::Literal, Facing::Current, 0},
       {"smooth", CostMode::Track, Merge::Information, Proximity::OneSided, Facing::Predicted, 1e-2},
+      {"ranges", CostMode::Track, Merge::Information, Proximity::OneSided, Facing::Predicted, 0,
+       Uncertainty::Ranges},
+      {"bearings", CostMode::Track, Merge::Information, Proximity::OneSided, Facing::Predicted, 0,
+       Uncertainty::Bearings},
+      {"bearings, intersection", CostMode::Track, Merge::Intersection, Proximity::OneSided, Facing::Predicted, 0,
+       Uncertainty::Bearings},
   };
   std::mt19937 gen(11);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -266,6 +338,7 @@ TEST(NmpfcCost, ExactGradientMatchesCentralDifferences) {
       c.cost.proximity = gc.proximity;
       c.cost.facing = gc.facing;
       c.cost.smoothing = gc.smoothing;
+      c.cost.uncertainty = gc.uncertainty;
       c.cost.p_val = u(gen);
       c.cost.nc = 1 + trial % 3;
       c.cull = false;

@@ -88,6 +88,10 @@ TEST(NmpfcRprop, ExactGradientSolvesAsWellAsTheFiniteDifferenceBaseline) {
   for (int trial = 0; trial < 50; ++trial) {
     Config c;
     c.rprop.iterations = 20;
+    // The 10 % below is of the whole cost, part of which no 0.7 s move changes: (18a) of robots
+    // up to 6 m away ((d / D_val)^3 lambda_a per step). Held at lambda_a = 100 so that part is
+    // what it was when the bound was set (with 300 the same solves reach 0.915).
+    c.cost.w.a = 100;
     const Problem p = random_problem(gen, CostMode::Track);
     const Controls start = hold(p.previous, c.cost.nc);
     const Solution e = solve(c, p, start);

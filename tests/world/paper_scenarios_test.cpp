@@ -23,23 +23,24 @@ struct Scenario {
   const char* graph;
   bool noisy = false;       ///< vision noise: judged over the last seconds, 10 degrees
   double moving_from = -1;  ///< time the ball is set moving (kick or push) [s], -1: never
-  double min_gap = 90;      ///< smallest angular gap at the end [deg]
 };
 
-// Gap bounds. Without noise the team spreads to more than 90 degrees. Sim 4 may end as the moving
-// ball left it: P_val = 0, 0, 1 asks for a T (two robots beside the ball, one in front), 90, 90
-// and 180 degrees, so its bound allows 10 degrees less. With vision noise some runs (Real 2, from
-// a line start, most often) end with two robots just outside D_M = 1.5 m of each other, which at
-// D_val = 1.2 m is a gap of 77 degrees: (18e) stops pushing there and (18a) cannot tell a robot
-// from one opposite it (eq. 17 is symmetric under a half turn), so it barely pulls them further
-// apart through the noise. Their bound is 75 degrees on the mean of the last two seconds, and 15
-// less at any instant.
+const double kMinGap = 90;  ///< smallest angular gap at the end [deg]
+
+// Gap bounds: 90 degrees for every scenario, noisy or not, on the last frame (without noise) or
+// the mean of the last two seconds (with noise), and 15 less at any instant of those seconds.
+// What makes them hold: (18e) alone stops pushing two robots apart at D_M = 1.5 m, 77 degrees at
+// D_val = 1.2 m, and (18a) cannot tell a robot from one opposite it (eq. 17 is symmetric under a
+// half turn, so 0/60/120 degrees is as good as 0/120/240); cohort's spread term (the team's mean
+// unit bearing, components/nmpfc/README.md) spreads them around the full circle. Before it, Real 2
+// ended at 77-86 degrees on every seed. Sim 4 ends as the moving ball left it: P_val = 0, 0, 1 asks
+// for a T (two robots beside the ball, one in front), 90, 90 and 180 degrees.
 const Scenario kSim1{"sim1", "graphs/paper/sim1_convergence.yaml"};
 const Scenario kSim2{"sim2", "graphs/paper/sim2_line_start.yaml"};
-const Scenario kSim4{"sim4", "graphs/paper/sim4_keep_formation.yaml", false, 6.0, 80};
-const Scenario kReal1{"real1", "graphs/paper/real1_convergence.yaml", true, -1, 75};
-const Scenario kReal2{"real2", "graphs/paper/real2_line_start.yaml", true, -1, 75};
-const Scenario kReal4{"real4", "graphs/paper/real4_keep_formation.yaml", true, 8.0, 75};
+const Scenario kSim4{"sim4", "graphs/paper/sim4_keep_formation.yaml", false, 6.0};
+const Scenario kReal1{"real1", "graphs/paper/real1_convergence.yaml", true, -1};
+const Scenario kReal2{"real2", "graphs/paper/real2_line_start.yaml", true, -1};
+const Scenario kReal4{"real4", "graphs/paper/real4_keep_formation.yaml", true, 8.0};
 
 double mean_over(const metrics::Series& s, double from, double to) {
   double sum = 0;
@@ -92,9 +93,9 @@ void judge(const Scenario& sc, const Run& run, const std::string& label) {
   const auto gap = metrics::range(ts.smallest_gap, last.t - window, last.t);
   ASSERT_TRUE(gap);
   const double gap_mean = mean_over(ts.smallest_gap, last.t - window, last.t);
-  EXPECT_GE(gap_mean, sc.min_gap * kDeg) << "smallest angular gap " << gap_mean / kDeg << " deg";
+  EXPECT_GE(gap_mean, kMinGap * kDeg) << "smallest angular gap " << gap_mean / kDeg << " deg";
   if (sc.noisy) {
-    EXPECT_GE(gap->min, sc.min_gap * kDeg - 15 * kDeg)
+    EXPECT_GE(gap->min, kMinGap * kDeg - 15 * kDeg)
         << "smallest angular gap " << gap->min / kDeg << " deg";
   }
 
