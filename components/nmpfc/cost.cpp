@@ -104,6 +104,14 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
         g += (track ? -k * a.slope : k * a.slope) * ddot;
       }
     }
+    // Spread: |mean unit bearing from the target|^2; d/dp = 2 (I - b b^T) sum / d, b = -r / d.
+    if (s.spread && has_dir) {
+      const Vec2 b = -r / d;
+      const Vec2 sum = b + s.mates_bearings[i];
+      const double k = w.spread * s.spread_scale;
+      t.spread += k * sum.squaredNorm();
+      if constexpr (kGrad) g += (2.0 * k / d) * (sum - b.dot(sum) * b);
+    }
     // (18a): lambda_a det(Sigma_merged) = lambda_a / det(I_own + I_mates).
     if (s.covariance) {
       // Bearings: eq. 17 at D_val along the line of sight, rv = (D_val / d) r. Outside: at d, held
@@ -133,14 +141,6 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
           g += (wa * omega / (q * q)) * gq;
         }
       }
-    }
-    // Spread: |mean unit bearing from the target|^2; d/dp = 2 (I - b b^T) sum / d, b = -r / d.
-    if (s.spread && has_dir) {
-      const Vec2 b = -r / d;
-      const Vec2 sum = b + s.mates_bearings[i];
-      const double k = w.spread * s.spread_scale;
-      t.spread += k * sum.squaredNorm();
-      if constexpr (kGrad) g += (2.0 * k / d) * (sum - b.dot(sum) * b);
     }
     // (18e)/(19d): mates; (18f)/(19e): obstacles, by the distance to the disc's edge.
     // Each is lambda max(1 - d/D, 0) (or the printed |1 - d/D|) plus the close zone.

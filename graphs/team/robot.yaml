@@ -17,6 +17,9 @@ args:
   k2: 0.0012                # K2 of eq. 17 [m]
   b_fc: 0.97                # B_FC of eq. 7 per NMPFC step T = 0.1 s (the plant uses the same)
   velocity_decay: 0.304592  # -ln(B_FC) / T [1/s]: the estimator's model of the rolling ball
+  lambda_a: 300             # NMPFC weight of (18a), which the paper does not give (Table 1 has
+                            # lambda_0..5): the nmpfc's default (its README, decision 3); with
+                            # eq. 17 held at D_val inside D_val a lone robot still ends on D_val
   accel_noise: 0.05         # [m^2/s^3] the estimator's process noise: smooth enough for noisy
                             # vision, quick enough for a kicked ball (its gate lets the kick through)
   cmd_sink: plant           # who takes the NMPFC's `commands` (a cmd_dropout for a dying robot)
@@ -29,14 +32,11 @@ components:
     type: estimator
     rate: 25
     params: {id: "${id}", mode: "${estimator}", velocity_decay: "${velocity_decay}", accel_noise: "${accel_noise}"}
-  # The NMPFC's weights are the component's defaults, in one place (components/nmpfc/README.md):
-  # Table 1 for lambda_0..5, and cohort's lambda_a = 300 (18a) and lambda_spread = 300 (the spread
-  # term), which the paper does not give.
   - name: "nmpfc_${id}"
     type: nmpfc
     rate: 10
     params: {id: "${id}", p_val: "${p_val}", p_val_follow: "${p_val_follow}", v_max: "${v_max}", k1: "${k1}",
-             k2: "${k2}", b_fc: "${b_fc}"}
+             k2: "${k2}", b_fc: "${b_fc}", lambda_a: "${lambda_a}"}
 connections:
   - {from: plant.states, to: "vision_${id}.states"}
   - {from: plant.ball, to: "vision_${id}.ball"}

@@ -82,11 +82,17 @@ void row(const Scenario& sc, const char* label, const Run& run) {
     f_hi = std::max(f_hi, mean_over(fa, t_end - window, t_end));
   }
   const auto gap = metrics::range(ts.smallest_gap, t_end - window, t_end);
-  std::printf("%-6s %-8s | %6.1f %6.1f | %5.3f %5.3f | %5.1f | %5.3f | %6s | %3u %4.2f\n", sc.name, label,
+  // While the ball rolls (>= 0.05 m/s): the largest |distance - D_val| of any robot [m].
+  double roll = -1;
+  for (const auto& f : run.frames) {
+    if (std::hypot(f.target_velocity.x, f.target_velocity.y) < 0.05) continue;
+    for (const auto& r : f.robots) roll = std::max(roll, std::abs(metrics::distance(r.pose, f.target) - 1.2));
+  }
+  std::printf("%-6s %-8s | %6.1f %6.1f | %5.3f %5.3f | %5.1f | %5.3f | %6s | %3u %4.2f | %5.2f\n", sc.name, label,
               mean_over(ts.smallest_gap, t_end - window, t_end) / kDeg, gap ? gap->min / kDeg : -1, d_lo, d_hi,
               f_hi / kDeg, mean_speed(run.frames, t_end - window, t_end),
               sum.team_convergence_time ? std::to_string(*sum.team_convergence_time).substr(0, 5).c_str() : "never",
-              run.collisions_total, sum.min_pair_distance);
+              run.collisions_total, sum.min_pair_distance, roll);
   for (const auto& c : run.contacts) std::printf("    contact at %.2f s: %d - %d\n", c.t, c.a, c.b);
   std::fflush(stdout);
 }
@@ -103,9 +109,24 @@ int main(int argc, char** argv) {
     for (int id = 1; id <= 3; ++id) overrides.push_back(family + "_" + std::to_string(id) + "." + arg);
   }
   std::printf("last 2 s: smallest gap mean/min [deg], robots' mean distance lo/hi [m], worst mean facing [deg],\n");
-  std::printf("mean speed [m/s]; team convergence time [s]; collisions; closest pair over the run [m]\n");
-  std::printf("%-6s %-8s | %6s %6s | %5s %5s | %5s | %5s | %6s | %3s %4s\n", "scen", "start", "gap", "min", "d_lo",
-              "d_hi", "face", "speed", "conv", "col", "pair");
+  std::printf("mean speed [m/s]; team convergence time [s]; collisions; closest pair over the run [m];\n");
+  std::printf("while the ball rolls (>= 0.05 m/s) the largest |distance - 1.2| [m] (-1: it never rolls)\n");
+  std::printf("%-6s %-8s | %6s %6s | %5s %5s | %5s | %5s | %6s | %3s %4s | %5s\n", "scen", "start", "gap", "min",
+              "d_lo", "d_hi", "face", "speed", "conv", "col", "pair", "roll");
+  // WORLD_GRAPH=<graph>: trace that graph alone (every second: t, then x y d per robot).
+  if (const char* g = std::getenv("WORLD_GRAPH")) {
+    RunSpec spec;
+    spec.graph = g;
+    spec.overrides = overrides;
+    spec.frame_period = 0.5;
+    for (const auto& f : run_scenario(spec).frames) {
+      std::printf("  t %5.1f ball %6.2f %6.2f%s", f.t, f.target.x, f.target.y, f.target_present ? "" : " (absent)");
+      for (const auto& r : f.robots)
+        std::printf(" | %6.2f %6.2f %5.2f", r.pose.x, r.pose.y, metrics::distance(r.pose, f.target));
+      std::printf("\n");
+    }
+    return 0;
+  }
   for (int which = 0; which < 6; ++which) {
     const Scenario& sc = kScenarios[which];
     RunSpec spec;
