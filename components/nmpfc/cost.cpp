@@ -105,10 +105,11 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
       }
     }
     // Spread: |mean unit bearing from the target|^2; d/dp = 2 (I - b b^T) sum / d, b = -r / d.
-    if (s.spread && has_dir) {
+    // It fades in as (18d) fades out: around a moving ball P_val places the robots.
+    if (s.spread && has_dir && s.moving[i] < 1) {
       const Vec2 b = -r / d;
       const Vec2 sum = b + s.mates_bearings[i];
-      const double k = w.spread * s.spread_scale;
+      const double k = w.spread * s.spread_scale * (1.0 - s.moving[i]);
       t.spread += k * sum.squaredNorm();
       if constexpr (kGrad) g += (2.0 * k / d) * (sum - b.dot(sum) * b);
     }

@@ -73,7 +73,9 @@ struct Weights {
   /// cohort's spread term: |mean of the team's unit bearings from the target|^2 per step, zero
   /// when the robots are evenly spread around it. Eq. 17 is symmetric under a half turn, so
   /// (18a) cannot tell a mate from one opposite it (0/60/120 deg is as good as 0/120/240 deg);
-  /// this tells them apart. Acts across the line of sight only. Not in the paper.
+  /// this tells them apart. Acts across the line of sight only, and only around a still target:
+  /// it is weighted by 1 minus the still_speed ramp of (18d), which places the robots around a
+  /// moving one (Sim 4's P_val = 0, 0, 1 asks for 90/90/180 degrees). Not in the paper.
   double spread = 300;
 };
 

@@ -121,6 +121,15 @@ TEST(NmpfcCost, SpreadTermIsTheTeamsMeanBearingSquared) {
   cost_and_gradient(c.cost, s, Controls::Zero(), g);
   EXPECT_NEAR(g[0], 0, 1e-12);  // radial
   EXPECT_GT(g[1], 0);           // d cost / d vn > 0: moving to +y costs more
+  // Around a moving target (18d) places the robots: the spread fades with the still_speed ramp,
+  // 0 at moving_speed (0.3 m/s) and beyond, half at 0.2 m/s.
+  p.mates[0].position = Vec2(2, 2);
+  p.mates[1].position = Vec2(5, 0);
+  p.center.velocity = Vec2(0, 0.3);
+  EXPECT_EQ(eval(c, p, Controls::Zero()), 0);
+  p.center.velocity = Vec2(0, 0.2);  // the target moves 2 cm in the step: |sum|^2 = 0.967
+  EXPECT_NEAR(eval(c, p, Controls::Zero()), 0.5 * 100 * 0.967, 0.1);
+  p.center.velocity = Vec2::Zero();
   // Follow mode has no spread term.
   p.mode = CostMode::Follow;
   EXPECT_EQ(eval(c, p, Controls::Zero()), 0);
