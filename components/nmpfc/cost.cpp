@@ -216,7 +216,8 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
     }
   }
 
-  t.total = t.covariance + t.spread + t.distance + t.facing + t.position + t.mates + t.obstacles + t.effort + t.rest;
+  t.total = t.covariance + t.spread + t.distance + t.facing + t.position + t.mates + t.obstacles + t.effort +
+            t.rest;
   if (terms) *terms = t;
   return t.total;
 }

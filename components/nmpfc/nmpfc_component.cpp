@@ -103,7 +103,9 @@ NmpfcComponent::NmpfcComponent(Builder& b)
     const std::string u = b.text("uncertainty", "outside", {"outside", "ranges", "bearings"},
                                  "(18a): eq. 17 at the distance but not inside D_val, at the distance "
                                  "(printed), or at D_val on each line of sight");
-    c.uncertainty = u == "ranges" ? Uncertainty::Ranges : u == "bearings" ? Uncertainty::Bearings : Uncertainty::Outside;
+    c.uncertainty = u == "ranges"     ? Uncertainty::Ranges
+                    : u == "bearings" ? Uncertainty::Bearings
+                                      : Uncertainty::Outside;
   }
   Limits& l = config_.limits;
   l.v_max = b.real("v_max", 1.5, "m/s", 1e-3, 100, "speed limit |(v, vn)| (paper: 1.5 simulation, 0.7 real)");
@@ -258,8 +260,9 @@ void NmpfcComponent::step(Context& ctx) const {
   for (int m = 0; m < c.cost.nc; ++m) plan.controls.push_back(to_msg(move(sol.u, m), id_));
   const Terms& t = sol.terms;
   // The spread term is reported with (18a): both judge the arrangement of the team's bearings.
-  plan.terms = msgs::NmpfcTerms{t.covariance + t.spread, t.distance, t.facing, t.position, t.mates,
-                                t.obstacles,  t.effort,   t.rest,   t.total};
+  const double covariance = t.covariance + t.spread;
+  plan.terms = msgs::NmpfcTerms{covariance,  t.distance, t.facing, t.position, t.mates,
+                                t.obstacles, t.effort,   t.rest,   t.total};
   plan.cost_start = sol.stats.start;
   plan.iterations = sol.stats.iterations;
   plan.accepted = sol.stats.accepted;

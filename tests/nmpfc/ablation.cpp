@@ -141,8 +141,8 @@ int main(int argc, char** argv) {
                        180 / kPi;
     std::printf("%-26s %6.1f %6.1f | %4d %4d %6.1f %6.2f %5.1f | %4d %4d %6.1f %6.2f %5.1f | %6.3f %6.1f\n",
                 v.name, converged(c, sim1_start(), 1.5), converged(c, real1_start(), 0.7), s2.collided,
-                s2.converged, s2.slowest, s2.closest, s2.gap, r2.collided, r2.converged, r2.slowest, r2.closest,
-                r2.gap, lone_d, gap);
+                s2.converged, s2.slowest, s2.closest, s2.gap, r2.collided, r2.converged, r2.slowest,
+                r2.closest, r2.gap, lone_d, gap);
   }
   return 0;
 }

@@ -333,8 +333,8 @@ TEST(NmpfcCost, ExactGradientMatchesCentralDifferences) {
        Uncertainty::Ranges},
       {"bearings", CostMode::Track, Merge::Information, Proximity::OneSided, Facing::Predicted, 0,
        Uncertainty::Bearings},
-      {"bearings, intersection", CostMode::Track, Merge::Intersection, Proximity::OneSided, Facing::Predicted, 0,
-       Uncertainty::Bearings},
+      {"bearings, intersection", CostMode::Track, Merge::Intersection, Proximity::OneSided, Facing::Predicted,
+       0, Uncertainty::Bearings},
   };
   std::mt19937 gen(11);
   std::uniform_real_distribution<double> u(-1, 1);

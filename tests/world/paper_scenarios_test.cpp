@@ -95,8 +95,7 @@ void judge(const Scenario& sc, const Run& run, const std::string& label) {
   const double gap_mean = mean_over(ts.smallest_gap, last.t - window, last.t);
   EXPECT_GE(gap_mean, kMinGap * kDeg) << "smallest angular gap " << gap_mean / kDeg << " deg";
   if (sc.noisy) {
-    EXPECT_GE(gap->min, kMinGap * kDeg - 15 * kDeg)
-        << "smallest angular gap " << gap->min / kDeg << " deg";
+    EXPECT_GE(gap->min, kMinGap * kDeg - 15 * kDeg) << "smallest angular gap " << gap->min / kDeg << " deg";
   }
 
   // The merged covariance of the team's view went down (the truth model, eq. 17 at the true

@@ -32,15 +32,27 @@ struct Scenario {
 };
 
 const Scenario kScenarios[] = {
-    {"sim1", "graphs/paper/sim1_convergence.yaml", false, {{1, {3.5, -1.8, 0}}, {2, {-3.5, -1.8, 0}}, {3, {0.0, 3.5, 0}}}},
-    {"sim2", "graphs/paper/sim2_line_start.yaml", false, {{1, {-5.5, 0, 0}}, {2, {-4.5, 0, 0}}, {3, {-3.5, 0, 0}}}},
-    {"sim4", "graphs/paper/sim4_keep_formation.yaml", false, {{1, {0, -1.5, 0}}, {2, {0, 1.5, 0}}, {3, {1.5, 0, 0}}}},
+    {"sim1",
+     "graphs/paper/sim1_convergence.yaml",
+     false,
+     {{1, {3.5, -1.8, 0}}, {2, {-3.5, -1.8, 0}}, {3, {0.0, 3.5, 0}}}},
+    {"sim2",
+     "graphs/paper/sim2_line_start.yaml",
+     false,
+     {{1, {-5.5, 0, 0}}, {2, {-4.5, 0, 0}}, {3, {-3.5, 0, 0}}}},
+    {"sim4",
+     "graphs/paper/sim4_keep_formation.yaml",
+     false,
+     {{1, {0, -1.5, 0}}, {2, {0, 1.5, 0}}, {3, {1.5, 0, 0}}}},
     {"real1",
      "graphs/paper/real1_convergence.yaml",
      true,
      {{1, {-3, 1.7, 270 * kDeg}}, {2, {0, -2, 270 * kDeg}}, {3, {3, 1.7, 270 * kDeg}}}},
     {"real2", "graphs/paper/real2_line_start.yaml", true, {{1, {2, 0, 0}}, {2, {3, 0, 0}}, {3, {4, 0, 0}}}},
-    {"real4", "graphs/paper/real4_keep_formation.yaml", true, {{1, {0, 1.5, 0}}, {2, {0, -1.5, 0}}, {3, {-1.5, 0, 0}}}},
+    {"real4",
+     "graphs/paper/real4_keep_formation.yaml",
+     true,
+     {{1, {0, 1.5, 0}}, {2, {0, -1.5, 0}}, {3, {-1.5, 0, 0}}}},
 };
 
 double mean_over(const metrics::Series& s, double from, double to) {
@@ -88,11 +100,12 @@ void row(const Scenario& sc, const char* label, const Run& run) {
     if (std::hypot(f.target_velocity.x, f.target_velocity.y) < 0.05) continue;
     for (const auto& r : f.robots) roll = std::max(roll, std::abs(metrics::distance(r.pose, f.target) - 1.2));
   }
-  std::printf("%-6s %-8s | %6.1f %6.1f | %5.3f %5.3f | %5.1f | %5.3f | %6s | %3u %4.2f | %5.2f\n", sc.name, label,
-              mean_over(ts.smallest_gap, t_end - window, t_end) / kDeg, gap ? gap->min / kDeg : -1, d_lo, d_hi,
-              f_hi / kDeg, mean_speed(run.frames, t_end - window, t_end),
-              sum.team_convergence_time ? std::to_string(*sum.team_convergence_time).substr(0, 5).c_str() : "never",
-              run.collisions_total, sum.min_pair_distance, roll);
+  std::printf(
+      "%-6s %-8s | %6.1f %6.1f | %5.3f %5.3f | %5.1f | %5.3f | %6s | %3u %4.2f | %5.2f\n", sc.name, label,
+      mean_over(ts.smallest_gap, t_end - window, t_end) / kDeg, gap ? gap->min / kDeg : -1, d_lo, d_hi,
+      f_hi / kDeg, mean_speed(run.frames, t_end - window, t_end),
+      sum.team_convergence_time ? std::to_string(*sum.team_convergence_time).substr(0, 5).c_str() : "never",
+      run.collisions_total, sum.min_pair_distance, roll);
   for (const auto& c : run.contacts) std::printf("    contact at %.2f s: %d - %d\n", c.t, c.a, c.b);
   std::fflush(stdout);
 }
@@ -108,11 +121,12 @@ int main(int argc, char** argv) {
     if (arg.rfind("estimator.", 0) == 0) family = "estimator", arg = arg.substr(10);
     for (int id = 1; id <= 3; ++id) overrides.push_back(family + "_" + std::to_string(id) + "." + arg);
   }
-  std::printf("last 2 s: smallest gap mean/min [deg], robots' mean distance lo/hi [m], worst mean facing [deg],\n");
+  std::printf(
+      "last 2 s: smallest gap mean/min [deg], robots' mean distance lo/hi [m], worst mean facing [deg],\n");
   std::printf("mean speed [m/s]; team convergence time [s]; collisions; closest pair over the run [m];\n");
   std::printf("while the ball rolls (>= 0.05 m/s) the largest |distance - 1.2| [m] (-1: it never rolls)\n");
-  std::printf("%-6s %-8s | %6s %6s | %5s %5s | %5s | %5s | %6s | %3s %4s | %5s\n", "scen", "start", "gap", "min",
-              "d_lo", "d_hi", "face", "speed", "conv", "col", "pair", "roll");
+  std::printf("%-6s %-8s | %6s %6s | %5s %5s | %5s | %5s | %6s | %3s %4s | %5s\n", "scen", "start", "gap",
+              "min", "d_lo", "d_hi", "face", "speed", "conv", "col", "pair", "roll");
   // WORLD_GRAPH=<graph>: trace that graph alone (every second: t, then x y d per robot).
   if (const char* g = std::getenv("WORLD_GRAPH")) {
     RunSpec spec;
@@ -120,7 +134,8 @@ int main(int argc, char** argv) {
     spec.overrides = overrides;
     spec.frame_period = 0.5;
     for (const auto& f : run_scenario(spec).frames) {
-      std::printf("  t %5.1f ball %6.2f %6.2f%s", f.t, f.target.x, f.target.y, f.target_present ? "" : " (absent)");
+      std::printf("  t %5.1f ball %6.2f %6.2f%s", f.t, f.target.x, f.target.y,
+                  f.target_present ? "" : " (absent)");
       for (const auto& r : f.robots)
         std::printf(" | %6.2f %6.2f %5.2f", r.pose.x, r.pose.y, metrics::distance(r.pose, f.target));
       std::printf("\n");
