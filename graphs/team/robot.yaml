@@ -18,7 +18,8 @@ args:
   b_fc: 0.97                # B_FC of eq. 7 per NMPFC step T = 0.1 s (the plant uses the same)
   velocity_decay: 0.304592  # -ln(B_FC) / T [1/s]: the estimator's model of the rolling ball
   lambda_a: 300             # NMPFC weight of (18a), which the paper does not give (Table 1 has
-                            # lambda_0..5): 300 spreads the team around the ball in every scenario
+                            # lambda_0..5): the nmpfc's default (its README, decision 3); with
+                            # eq. 17 held at D_val inside D_val a lone robot still ends on D_val
   accel_noise: 0.05         # [m^2/s^3] the estimator's process noise: smooth enough for noisy
                             # vision, quick enough for a kicked ball (its gate lets the kick through)
   cmd_sink: plant           # who takes the NMPFC's `commands` (a cmd_dropout for a dying robot)
