@@ -71,25 +71,42 @@ std::string dot_escape(const std::string& s) {
 void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
   struct Args {
     std::vector<std::string> graphs, sets;
+    std::string recording;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("check", "Validate graph files without running them");
   cmd->add_option("graphs", a->graphs, "graph files")->required();
   cmd->add_option("--set", a->sets, "override a parameter: component.param=value; repeatable")
       ->allow_extra_args(false);
+  cmd->add_option("--recording", a->recording,
+                  "MCAP recording whose channels feed the graphs' `recorded:` inputs (as cohort replay --graph)");
   cmd->callback([a, &reg, &exit_code] {
     int bad = 0;
+    std::optional<RecordingChannels> channels;
+    if (!a->recording.empty()) {
+      record::McapReader reader;
+      if (!reader.open(a->recording)) {
+        std::cerr << "cohort check: error: " << reader.error() << "\n";
+        exit_code = kBadInput;
+        return;
+      }
+      channels = channels_of(reader, a->recording);
+    }
     for (const auto& g : a->graphs) {
       LoadOptions o;
       o.overrides = a->sets;
+      o.recording = channels;
       auto spec = load_or_report(g, reg, o);
       if (!spec) {
         ++bad;
         continue;
       }
       std::cout << g << ": ok (" << spec->components.size() << " components, " << spec->connections.size()
-                << " connections, " << spec->files.size() << (spec->files.size() == 1 ? " file" : " files")
-                << ")\n";
+                << " connections, " << spec->files.size() << (spec->files.size() == 1 ? " file" : " files");
+      if (!spec->recorded.empty())
+        std::cout << ", " << spec->recorded.size() << " recorded channels, "
+                  << spec->recorded_connections.size() << " recorded connections";
+      std::cout << ")\n";
     }
     exit_code = bad ? kBadInput : kOk;
   });

@@ -12,9 +12,9 @@
 #include "framework/cli/commands.h"
 #include "framework/cli/load.h"
 #include "framework/cli/progress.h"
+#include "framework/cli/run_support.h"
 #include "framework/exec/executor.h"
 #include "framework/record/run_metadata.h"
-#include "framework/record/run_recording.h"
 
 namespace cohort {
 namespace {
@@ -34,36 +34,6 @@ struct RunArgs {
   std::string record;  ///< MCAP file to write
   std::string topics;  ///< comma-separated globs of topics to record
 };
-
-/// Everything that re-creates the run: --set lines, and --duration when given.
-std::map<std::string, std::string> overrides_of(const RunArgs& a) {
-  std::map<std::string, std::string> m;
-  for (const auto& s : a.sets) {
-    const auto eq = s.find('=');
-    if (eq != std::string::npos) m[s.substr(0, eq)] = s.substr(eq + 1);
-  }
-  if (a.duration > 0) m["clock.duration"] = std::to_string(a.duration);
-  return m;
-}
-
-/// Records the matching topics of a run to MCAP through the executor's publish taps.
-std::unique_ptr<record::RunRecording> start_recording(const RunArgs& a, const GraphSpec& spec, Executor& ex) {
-  auto rec = std::make_unique<record::RunRecording>(
-      a.record, record::run_metadata(spec.file, spec.source_text, spec.clock.seed, overrides_of(a)),
-      spec.clock.mode == ClockMode::Wall);
-  const record::TopicFilter filter(a.topics);
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < ex.topics().size(); ++i) {
-    const Topic& t = ex.topics()[i];
-    if (!filter.matches(t.name)) continue;
-    const auto id = rec->add(t.name, t.type);
-    record::RunRecording* r = rec.get();
-    ex.on_publish(static_cast<int>(i), [r, id](const Topic&, const Slot& s) { r->push(id, s); });
-    ++n;
-  }
-  if (n == 0) throw std::invalid_argument("--topics '" + a.topics + "' matches no topic of the graph");
-  return rec;
-}
 
 /// Writes every published sample as one JSON line: {"t":..,"topic":..,"msg":{..}}.
 class Tracer {
@@ -109,7 +79,10 @@ int run(const RunArgs& a, const Registry& reg) {
   std::unique_ptr<record::RunRecording> recording;
   if (!a.record.empty()) {
     try {
-      recording = start_recording(a, *spec, ex);
+      recording = record_topics(
+          a.record, a.topics,
+          record::run_metadata(spec->file, spec->source_text, spec->clock.seed, overrides_of(a.sets, a.duration)),
+          ex);
     } catch (const std::invalid_argument& e) {
       std::cerr << "cohort: error: " << e.what() << "\n";
       return kBadInput;
@@ -153,10 +126,7 @@ int run(const RunArgs& a, const Registry& reg) {
                    static_cast<unsigned long long>(r.late_ticks));
   }
   // Warnings counted by components, even with --quiet: they mean something went wrong.
-  for (std::size_t i = 0; i < ex.size(); ++i)
-    for (const auto& w : ex.context(i).warnings())
-      std::fprintf(stderr, "warning: %s: %s (x%llu, first at %.3f s)\n", ex.name(i).c_str(), w.what,
-                   static_cast<unsigned long long>(w.count), static_cast<double>(w.first_ns) * 1e-9);
+  print_warnings(ex);
   if (a.profile) {
     std::fprintf(stderr, "%-28s %-16s %10s %12s %10s\n", "component", "type", "steps", "mean step", "share");
     double total = 0;

@@ -8,11 +8,15 @@
 #include "framework/core/graph_spec.h"
 #include "framework/core/registry.h"
 #include "framework/graph/loader.h"
+#include "framework/record/mcap_reader.h"
 
 namespace cohort {
 
 /// Loads a graph; on errors prints them all to stderr (file:line:column: error: ...) and returns nullopt.
 std::optional<GraphSpec> load_or_report(const std::string& path, const Registry& reg,
                                         const LoadOptions& opts);
+
+/// The channels of an open recording with their schema names, for LoadOptions::recording.
+RecordingChannels channels_of(const record::McapReader& reader, const std::string& file);
 
 }  // namespace cohort

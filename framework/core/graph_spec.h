@@ -11,6 +11,8 @@
 
 namespace cohort {
 
+struct MsgType;
+
 /// A place in a graph file, for messages users read.
 struct SourceLoc {
   std::string file;
@@ -46,6 +48,14 @@ struct ConnectionSpec {
   SourceLoc loc;
 };
 
+/// A channel of a recording that the graph reads (its top-level `recorded:` list); only
+/// `cohort replay FILE --graph G` feeds it (framework/record/replay_source.h).
+struct RecordedSpec {
+  std::string topic;              ///< "component.port" as the recording names it
+  const MsgType* type = nullptr;  ///< from the channel's schema; null when loaded without a recording
+  SourceLoc loc;                  ///< its entry in `recorded:`
+};
+
 struct GraphSpec {
   std::string file;                    ///< the top-level graph file
   std::vector<std::string> files;      ///< every file read, top-level first
@@ -54,6 +64,10 @@ struct GraphSpec {
   ClockSpec clock;
   std::vector<ComponentSpec> components;
   std::vector<ConnectionSpec> connections;
+  std::vector<RecordedSpec> recorded;  ///< channels read from a recording
+  /// Connections out of a recorded channel (from_component.from_port is its topic); the
+  /// executor leaves these inputs alone, the replay source feeds them.
+  std::vector<ConnectionSpec> recorded_connections;
 
   const ComponentSpec* component(const std::string& name) const;
 };

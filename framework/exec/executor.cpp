@@ -139,6 +139,13 @@ void Executor::step_node(Node& n) {
   }
 }
 
+void Executor::start_at(std::int64_t t_ns) {
+  if (tick_ != 0) throw std::logic_error("Executor::start_at after the clock has started");
+  if (t_ns <= 0) return;
+  tick_ = static_cast<std::uint64_t>((t_ns + step_ns_ - 1) / step_ns_);
+  for (auto& n : nodes_) n->next_tick = (tick_ + n->period_ticks - 1) / n->period_ticks * n->period_ticks;
+}
+
 void Executor::tick() {
   for (int i : order_) {
     Node& n = *nodes_[i];

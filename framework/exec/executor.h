@@ -87,6 +87,10 @@ class Executor {
   /// Time of the next tick [ns].
   std::int64_t now_ns() const { return static_cast<std::int64_t>(tick_) * step_ns_; }
   std::int64_t step_ns() const { return step_ns_; }
+  /// Before the first tick: starts the clock at the first tick at or after t_ns [ns] instead of
+  /// at 0 (a replay from --start). Each component keeps the phase it has in a run from 0: it
+  /// first steps on the first tick at or after that start that its period falls on.
+  void start_at(std::int64_t t_ns);
   /// Runs one tick at now_ns() and advances the clock by one step.
   void tick();
   /// Runs ticks until the duration is reached or stop is set.

@@ -118,13 +118,13 @@ class Reader {
       return;
     }
     stack_.insert(key);
-    static const std::set<std::string> known = {"clock",      "args",        "include",
-                                                "components", "connections", "description"};
+    static const std::set<std::string> known = {"clock",       "args",        "include",  "components",
+                                                "connections", "description", "recorded"};
     for (const auto& [k, v] : root.entries)
       if (!known.count(k.text))
-        diag_.error(k.loc,
-                    "unknown key '" + k.text +
-                        "'; expected one of: clock, args, include, components, connections, description");
+        diag_.error(k.loc, "unknown key '" + k.text +
+                               "'; expected one of: clock, args, include, components, connections, recorded, "
+                               "description");
 
     const std::size_t errors_before = diag_.size();
     const Env env = bind_args(root, with, from, top, path);
@@ -138,6 +138,15 @@ class Reader {
       else
         diag_.error(clock->loc, "'clock' may only be set in the top-level graph file");
     }
+    for (const auto& [k, v] : root.entries)
+      if (k.text == "recorded") {
+        if (top) {
+          out_.recorded = v;
+          out_.recorded_key = k.loc;
+        } else {
+          diag_.error(k.loc, "'recorded' may only be set in the top-level graph file");
+        }
+      }
     if (const YamlNode* inc = root.get("include")) read_includes(*inc, env, path);
     if (const YamlNode* comps = root.get("components")) read_components(substitute(*comps, env, diag_));
     if (const YamlNode* conns = root.get("connections")) read_connections(substitute(*conns, env, diag_));

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "framework/core/graph_spec.h"
@@ -13,10 +14,21 @@
 
 namespace cohort {
 
+/// The channels of a recording, for a graph that reads some (`recorded:`): what the validator
+/// checks that graph's recorded channels and their types against.
+struct RecordingChannels {
+  std::string file;  ///< the recording, named in messages
+  /// topic -> schema name (the message type's IDL name, e.g. "cohort::msgs::TeamStates")
+  std::vector<std::pair<std::string, std::string>> channels;
+};
+
 struct LoadOptions {
   std::vector<std::string> overrides;  ///< "component.param=value" or "clock.key=value"
   std::optional<double> duration_s;    ///< replaces clock.duration
   std::optional<std::uint64_t> seed;   ///< replaces clock.seed
+  /// The recording a graph with `recorded:` channels runs on; without it such a graph is an
+  /// error ("it runs only on a recording").
+  std::optional<RecordingChannels> recording;
 };
 
 /// Loads and validates a graph file. On any error returns nullopt with every error found in

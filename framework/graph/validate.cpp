@@ -139,12 +139,15 @@ struct Endpoint {
   int component = -1;
   const PortSpec* port = nullptr;
   int port_index = -1;
+  int recorded = -1;              ///< index in GraphSpec::recorded when the source is a recorded channel
+  const MsgType* type = nullptr;  ///< what it carries (null: unknown, not checked)
 };
 
 class Validator {
  public:
-  Validator(const RawGraph& raw, const Registry& reg, GraphSpec& out, Diagnostics& diag)
-      : raw_(raw), reg_(reg), out_(out), diag_(diag) {}
+  Validator(const RawGraph& raw, const Registry& reg, const RecordingChannels* recording, GraphSpec& out,
+            Diagnostics& diag)
+      : raw_(raw), reg_(reg), recording_(recording), out_(out), diag_(diag) {}
 
   void run(const std::vector<std::string>& overrides) {
     out_.file = raw_.file;
@@ -156,6 +159,7 @@ class Validator {
     apply_overrides(overrides);
     read_clock();
     read_components();
+    read_recorded();
     read_connections();
     check_required_inputs();
     check_loops();
@@ -373,6 +377,89 @@ class Validator {
     }
   }
 
+  // --- recorded channels -------------------------------------------------------------------
+  /// Message types by IDL name: every type some registered component reads or writes.
+  std::map<std::string, const MsgType*> message_types() const {
+    std::map<std::string, const MsgType*> m;
+    for (const auto& t : reg_.types()) {
+      const ComponentSchema& s = reg_.schema(t);
+      for (const auto* ports : {&s.inputs, &s.outputs})
+        for (const auto& p : *ports) m[p.type->name] = p.type;
+    }
+    return m;
+  }
+
+  void read_recorded() {
+    const YamlNode& list = raw_.recorded;
+    if (list.kind == YamlNode::Null) return;
+    if (!list.is_seq()) {
+      diag_.error(list.loc, "'recorded' must be a list of recorded channels like [plant.states], got " +
+                                shown(list));
+      return;
+    }
+    std::map<std::string, const MsgType*> types;
+    std::vector<std::string> channel_names;
+    if (recording_) {
+      types = message_types();
+      for (const auto& ch : recording_->channels) channel_names.push_back(ch.first);
+    }
+    std::string listed;
+    for (const auto& item : list.items) {
+      if (item.poisoned) continue;
+      const std::size_t dot = item.is_scalar() ? item.text.find('.') : std::string::npos;
+      if (dot == std::string::npos || dot == 0 || dot + 1 == item.text.size()) {
+        diag_.error(item.loc, "expected a recorded channel component.port, got " + shown(item));
+        continue;
+      }
+      const std::string producer = item.text.substr(0, dot);
+      if (auto it = recorded_index_.find(item.text); it != recorded_index_.end()) {
+        diag_.error(item.loc, "'" + item.text + "' is listed twice in 'recorded' (first at " +
+                                  out_.recorded[it->second].loc.str() + ")");
+        continue;
+      }
+      bool inside = false;
+      for (const auto& c : out_.components) inside = inside || c.name == producer;
+      if (inside) {
+        rejected_.insert(item.text);
+        diag_.error(item.loc, "'" + producer + "' is a component of this graph; a recorded channel comes from a "
+                                  "producer the graph does not declare (connect " + item.text + " directly)");
+        continue;
+      }
+      RecordedSpec r;
+      r.topic = item.text;
+      r.loc = item.loc;
+      if (recording_) {
+        const std::string* schema = nullptr;
+        for (const auto& ch : recording_->channels)
+          if (ch.first == item.text) schema = &ch.second;
+        if (!schema) {
+          rejected_.insert(item.text);
+          const std::string near = closest(item.text, channel_names);
+          diag_.error(item.loc, "the recording " + recording_->file + " has no channel '" + item.text + "'" +
+                                    (near.empty() ? "; `cohort info " + recording_->file + "` lists its channels"
+                                                  : " (did you mean '" + near + "'?)"));
+          continue;
+        }
+        auto t = types.find(*schema);
+        if (t == types.end()) {
+          rejected_.insert(item.text);
+          diag_.error(item.loc, "channel '" + item.text + "' of " + recording_->file + " carries '" + *schema +
+                                    "', which no registered component reads or writes");
+          continue;
+        }
+        r.type = t->second;
+      }
+      recorded_index_[r.topic] = static_cast<int>(out_.recorded.size());
+      out_.recorded.push_back(std::move(r));
+      listed += (listed.empty() ? "" : ", ") + item.text;
+    }
+    if (!recording_ && !listed.empty())
+      diag_.error(raw_.recorded_key, "this graph reads recorded channels (" + listed +
+                                         ") and runs only on a recording: cohort replay FILE --graph " +
+                                         raw_.file + " (check it with cohort check " + raw_.file +
+                                         " --recording FILE)");
+  }
+
   // --- connections -------------------------------------------------------------------------
   bool endpoint(const YamlNode& n, bool output, Endpoint& e) {
     if (!n.is_scalar()) {
@@ -392,7 +479,28 @@ class Validator {
       names.push_back(out_.components[i].name);
       if (out_.components[i].name == comp) e.component = static_cast<int>(i);
     }
+    if (e.component < 0 && output && rejected_.count(n.text)) return false;  // reported at its entry
+    if (e.component < 0 && output) {
+      if (auto it = recorded_index_.find(n.text); it != recorded_index_.end()) {
+        e.recorded = it->second;
+        e.type = out_.recorded[it->second].type;
+        return true;
+      }
+    }
     if (e.component < 0) {
+      if (raw_.recorded.kind != YamlNode::Null || recording_) {
+        // The graph reads a recording: the name may also be a misspelt or unlisted channel.
+        std::vector<std::string> topics;
+        for (const auto& r : out_.recorded) topics.push_back(r.topic);
+        std::string near = output ? closest(n.text, topics) : "";
+        if (near.empty()) near = closest(comp, names);
+        diag_.error(n.loc, "no component named '" + comp + "'" +
+                               (output ? " and no recorded channel '" + n.text + "'" : std::string()) +
+                               (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                               (output ? "; a channel read from a recording must be listed under 'recorded'"
+                                       : ""));
+        return false;
+      }
       const std::string near = closest(comp, names);
       diag_.error(n.loc, "no component named '" + comp + "'" +
                              (near.empty() ? "" : " (did you mean '" + near + "'?)"));
@@ -412,6 +520,7 @@ class Validator {
                              "; its " + (output ? "outputs" : "inputs") + ": " + all);
       return false;
     }
+    e.type = e.port->type;
     return true;
   }
 
@@ -423,9 +532,10 @@ class Validator {
       const bool a = rc.from.kind != YamlNode::Null && endpoint(rc.from, true, from);
       const bool b = rc.to.kind != YamlNode::Null && endpoint(rc.to, false, to);
       if (!a || !b) continue;
-      if (from.port->type != to.port->type) {
-        diag_.error(rc.to.loc, "type mismatch: " + rc.from.text + " carries " + from.port->type->name +
-                                   " but " + rc.to.text + " takes " + to.port->type->name);
+      if (from.type && from.type != to.type) {
+        diag_.error(rc.to.loc, "type mismatch: " + rc.from.text + (from.recorded >= 0 ? " (recorded)" : "") +
+                                   " carries " + from.type->name + " but " + rc.to.text + " takes " +
+                                   to.type->name);
         continue;
       }
       const auto key = std::make_pair(to.component, to.port_index);
@@ -436,11 +546,18 @@ class Validator {
       }
       fed.emplace(key, rc.to.loc);
       ConnectionSpec cs;
-      cs.from_component = out_.components[from.component].name;
-      cs.from_port = from.port->name;
       cs.to_component = out_.components[to.component].name;
       cs.to_port = to.port->name;
       cs.loc = rc.loc;
+      if (from.recorded >= 0) {  // fed by the replay source, not an edge of the schedule
+        const std::string& topic = out_.recorded[from.recorded].topic;
+        cs.from_component = topic.substr(0, topic.find('.'));
+        cs.from_port = topic.substr(topic.find('.') + 1);
+        out_.recorded_connections.push_back(cs);
+        continue;
+      }
+      cs.from_component = out_.components[from.component].name;
+      cs.from_port = from.port->name;
       out_.connections.push_back(cs);
       edges_.emplace_back(from.component, to.component);
       edge_locs_.push_back(rc.loc);
@@ -478,6 +595,7 @@ class Validator {
 
   const RawGraph& raw_;
   const Registry& reg_;
+  const RecordingChannels* recording_;
   GraphSpec& out_;
   Diagnostics& diag_;
   std::vector<RawComponent> comps_;
@@ -487,15 +605,17 @@ class Validator {
   std::vector<SourceLoc> edge_locs_;
   std::map<std::pair<int, int>, SourceLoc> fed_;
   std::set<std::string> given_;      // parameters of the current component that the graph set
-  std::set<std::string> attempted_;  // "component.input" targets of connections, valid or not
+  std::set<std::string> attempted_;
+  std::map<std::string, int> recorded_index_;  // topic -> index in out_.recorded
+  std::set<std::string> rejected_;             // recorded entries already reported as errors  // "component.input" targets of connections, valid or not
 };
 
 }  // namespace
 
 bool validate_graph(const RawGraph& raw, const Registry& registry, const std::vector<std::string>& overrides,
-                    GraphSpec& out, Diagnostics& diag) {
+                    const RecordingChannels* recording, GraphSpec& out, Diagnostics& diag) {
   const std::size_t before = diag.size();
-  Validator(raw, registry, out, diag).run(overrides);
+  Validator(raw, registry, recording, out, diag).run(overrides);
   return diag.size() == before;
 }
 

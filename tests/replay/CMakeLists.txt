@@ -8,3 +8,5 @@ cohort_test(replay_test SOURCES replay_test.cpp DEPS cohort_replay_fixture LABEL
 add_dependencies(replay_test cohort)
 cohort_test(rerun_test SOURCES rerun_test.cpp DEPS cohort_replay_fixture LABELS e2e)
 add_dependencies(rerun_test cohort)
+cohort_test(replay_graph_test SOURCES replay_graph_test.cpp DEPS cohort_replay_fixture cohort_record LABELS e2e)
+add_dependencies(replay_graph_test cohort)

@@ -1,0 +1,84 @@
+#include "framework/record/replay_source.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "framework/record/run_metadata.h"
+
+namespace cohort::record {
+
+std::uint64_t time_origin(const McapReader& reader) {
+  if (reader.find_metadata(kRunMetadataName)) return 0;
+  return reader.statistics().message_start_time;
+}
+
+ReplaySource::ReplaySource(McapReader& reader, std::uint64_t origin_ns) : reader_(reader), origin_ns_(origin_ns) {}
+
+const Slot* ReplaySource::feed(const std::string& topic, const MsgType* type, bool before_tick) {
+  for (const Fed& f : fed_)
+    if (f.topic == topic) return before_tick ? f.before.get() : f.at.get();
+  const Channel* ch = reader_.find_channel(topic);
+  if (!ch || !type) return nullptr;
+  Fed f;
+  f.topic = topic;
+  f.channel = ch->id;
+  f.at = type->make_slot(type);
+  f.before = type->make_slot(type);
+  if (by_channel_.size() <= ch->id) by_channel_.resize(ch->id + 1u, -1);
+  by_channel_[ch->id] = static_cast<int>(fed_.size());
+  fed_.push_back(std::move(f));
+  return before_tick ? fed_.back().before.get() : fed_.back().at.get();
+}
+
+void ReplaySource::start(std::int64_t start_ns, std::int64_t end_ns) {
+  ReadOptions ro;
+  for (const Fed& f : fed_) ro.channels.push_back(f.channel);
+  ro.start = origin_ns_ + static_cast<std::uint64_t>(std::max<std::int64_t>(0, start_ns));
+  ro.end = end_ns < 0 ? ro.start - 1 : origin_ns_ + static_cast<std::uint64_t>(end_ns);
+  pending_ = nullptr;
+  cursor_.reset();
+  if (fed_.empty() || ro.end < ro.start) return;
+  cursor_.emplace(reader_.messages(ro));
+  pull();
+}
+
+void ReplaySource::pull() {
+  pending_ = cursor_ ? cursor_->next() : nullptr;
+}
+
+std::optional<std::int64_t> ReplaySource::next_ns() const {
+  if (!pending_) return std::nullopt;
+  return static_cast<std::int64_t>(pending_->log_time - origin_ns_);
+}
+
+namespace {
+void copy_sample(const Slot& from, Slot& to) {
+  from.type->copy(from.data, to.data);
+  to.stamp_ns = from.stamp_ns;
+  to.seq = from.seq;
+}
+}  // namespace
+
+void ReplaySource::advance_to(std::int64_t now_ns) {
+  // What was stamped at the previous tick is now before this one.
+  for (Fed& f : fed_)
+    if (f.at->seq != f.before->seq && f.at->stamp_ns < now_ns) copy_sample(*f.at, *f.before);
+  while (pending_ && static_cast<std::int64_t>(pending_->log_time - origin_ns_) <= now_ns) {
+    const Message& m = *pending_;
+    Fed& f = fed_[by_channel_[m.channel_id]];
+    const auto stamp = static_cast<std::int64_t>(m.log_time - origin_ns_);
+    if (!f.at->type->decode_cdr(m.data, m.size, f.at->data)) {
+      char when[32];
+      std::snprintf(when, sizeof when, "%.6f", static_cast<double>(stamp) * 1e-9);
+      throw std::runtime_error("cannot decode the recorded message of " + f.topic + " at t = " + when +
+                               " s as " + f.at->type->name);
+    }
+    f.at->stamp_ns = stamp;
+    ++f.at->seq;
+    ++f.injected;
+    if (stamp < now_ns) copy_sample(*f.at, *f.before);
+    pull();
+  }
+}
+
+}  // namespace cohort::record
