@@ -93,6 +93,28 @@ connections:
   }
 }
 
+TEST(Schedule, StartAtKeepsEachComponentsPhase) {
+  const GraphSpec g = load(R"(
+clock: {step: 0.001}
+components:
+  - {name: slow, type: constant, rate: 100}
+  - {name: tenth, type: stamp_probe, rate: 250}
+connections:
+  - {from: slow.out, to: tenth.in}
+)");
+  Executor ex(g, registry());
+  std::vector<std::int64_t> slow, tenth;
+  ex.on_publish(ex.find_topic("slow.out"), [&](const Topic&, const Slot& s) { slow.push_back(s.stamp_ns); });
+  ex.on_publish(ex.find_topic("tenth.stamp"), [&](const Topic&, const Slot& s) { tenth.push_back(s.stamp_ns); });
+  ex.start_at(10'500'000);  // 10.5 ms: the clock starts at the next tick, 11 ms
+  EXPECT_EQ(ex.now_ns(), 11'000'000);
+  while (ex.now_ns() <= 30'000'000) ex.tick();
+  // Each steps on the ticks its period falls on, as in a run from 0: 20, 30 ms and 12, 16, .. 28 ms.
+  EXPECT_EQ(slow, (std::vector<std::int64_t>{20'000'000, 30'000'000}));
+  EXPECT_EQ(tenth, (std::vector<std::int64_t>{12'000'000, 16'000'000, 20'000'000, 24'000'000, 28'000'000}));
+  EXPECT_THROW(ex.start_at(0), std::logic_error);
+}
+
 TEST(Schedule, NonFeedthroughReadsThePreviousTick) {
   // A feedthrough consumer sees this tick's sample; an integrator (no feedthrough) steps first
   // and so sees what was published in the previous tick.

@@ -5,6 +5,7 @@
 // (missing channel, type mismatch, unknown producer, no recording) with its file:line:column.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -306,11 +307,15 @@ TEST_F(ReplayGraphIntegrator, TopicsLeaveAChannelOutAndItsInputsReadNothing) {
 TEST_F(ReplayGraphIntegrator, RateOnePacesTheRecordedTime) {
   // One second of the recording at the recorded pace takes about one second of wall time; the
   // same at --rate 0 takes a small fraction of it, and at rate 4 about a quarter.
+  const auto t0 = std::chrono::steady_clock::now();
   const auto paced = run_cohort("replay " + *file_ + " --graph " + *graph_ + " --rate 1 -q --end 1");
+  const double process_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(paced.code, 0) << paced.err;
   const double w1 = wall_seconds(paced.out);
   EXPECT_GE(w1, 0.99) << paced.out;
   EXPECT_LT(w1, 1.3) << paced.out;
+  EXPECT_GE(process_s, 1.0);  // the whole command, measured from outside
+  EXPECT_LT(process_s, 2.0);
   const auto fast = run_cohort("replay " + *file_ + " --graph " + *graph_ + " --rate 4 -q --end 1");
   const double w4 = wall_seconds(fast.out);
   EXPECT_GE(w4, 0.245) << fast.out;

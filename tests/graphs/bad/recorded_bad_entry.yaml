@@ -1,0 +1,5 @@
+recorded: [src.out, noport]
+components:
+  - {name: g, type: gain}
+connections:
+  - {from: src.out, to: g.in}

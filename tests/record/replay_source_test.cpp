@@ -1,0 +1,92 @@
+// ReplaySource: recorded samples reach the slots at their stamps, the latest at or before the
+// tick for consumers with direct feedthrough and the latest before it for consumers without,
+// within the chosen window.
+#include <gtest/gtest.h>
+
+#include "framework/record/replay_source.h"
+#include "framework/record/run_metadata.h"
+#include "framework/record/run_recording.h"
+#include "tests/record/record_fixture.h"
+
+using namespace cohort;
+using namespace cohort::record;
+using namespace cohort::record::testing;
+
+namespace {
+
+// 10 samples of a robot state at 0, 10, .. 90 ms, the k-th with pose.x = k / 2.
+std::string make_recording(const ScratchDir& dir, bool with_run_metadata) {
+  const std::string path = dir.file("states.mcap");
+  Metadata meta = run_metadata("g.yaml", "", 1);
+  if (!with_run_metadata) meta.name = "other";
+  RunRecording rec(path, meta, false);
+  const auto id = rec.add("plant.state", msg_type<msgs::RobotState>());
+  TypedSlot<msgs::RobotState> slot(msg_type<msgs::RobotState>());
+  for (int k = 0; k < 10; ++k) {
+    slot.value = robot_state(k);
+    slot.stamp_ns = 10'000'000ll * k + (with_run_metadata ? 0 : 5'000'000'000ll);
+    rec.push(id, slot);
+  }
+  EXPECT_TRUE(rec.finish(stderr, true));
+  return path;
+}
+
+// Which sample a slot holds.
+int id_in(const Slot* s) {
+  return static_cast<int>(2 * static_cast<const msgs::RobotState*>(s->data)->pose.x);
+}
+
+}  // namespace
+
+TEST(ReplaySource, InjectsAtTheStampsAtAndBeforeTheTick) {
+  ScratchDir dir;
+  McapReader reader;
+  ASSERT_TRUE(reader.open(make_recording(dir, true)));
+  EXPECT_EQ(time_origin(reader), 0u);  // a cohort run: its own clock
+  ReplaySource src(reader, 0);
+  const MsgType* t = msg_type<msgs::RobotState>();
+  const Slot* at = src.feed("plant.state", t);
+  const Slot* before = src.feed("plant.state", t, true);
+  ASSERT_TRUE(at && before);
+  EXPECT_EQ(src.feed("plant.state", nullptr), at);  // the same slots for every consumer
+  EXPECT_EQ(src.feed("plant.nothing", t), nullptr);
+  src.start(0, 1'000'000'000);
+  ASSERT_TRUE(src.next_ns());
+  EXPECT_EQ(*src.next_ns(), 0);
+  src.advance_to(0);
+  EXPECT_EQ(at->seq, 1u);
+  EXPECT_EQ(id_in(at), 0);
+  EXPECT_EQ(before->seq, 0u);  // nothing was published before t = 0
+  src.advance_to(5'000'000);   // between samples: both hold the one of 0 ms
+  EXPECT_EQ(before->seq, 1u);
+  EXPECT_EQ(before->stamp_ns, 0);
+  src.advance_to(10'000'000);
+  EXPECT_EQ(id_in(at), 1);
+  EXPECT_EQ(at->stamp_ns, 10'000'000);
+  EXPECT_EQ(id_in(before), 0);
+  src.advance_to(45'000'000);  // several samples in one step: the latest wins in both
+  EXPECT_EQ(id_in(at), 4);
+  EXPECT_EQ(id_in(before), 4);
+  EXPECT_EQ(at->seq, 5u);
+  src.advance_to(2'000'000'000);
+  EXPECT_EQ(id_in(at), 9);
+  EXPECT_EQ(src.fed().at(0).injected, 10u);
+  EXPECT_FALSE(src.next_ns());
+}
+
+TEST(ReplaySource, WindowAndOriginOfAForeignRecording) {
+  ScratchDir dir;
+  McapReader reader;
+  ASSERT_TRUE(reader.open(make_recording(dir, false)));
+  // Not a cohort run: graph time 0 is the first message (logged at 5 s).
+  EXPECT_EQ(time_origin(reader), 5'000'000'000u);
+  ReplaySource src(reader, time_origin(reader));
+  const Slot* at = src.feed("plant.state", msg_type<msgs::RobotState>());
+  src.start(25'000'000, 60'000'000);  // samples 3 .. 6 (30 .. 60 ms)
+  ASSERT_TRUE(src.next_ns());
+  EXPECT_EQ(*src.next_ns(), 30'000'000);
+  src.advance_to(1'000'000'000);
+  EXPECT_EQ(id_in(at), 6);
+  EXPECT_EQ(at->stamp_ns, 60'000'000);
+  EXPECT_EQ(src.fed().at(0).injected, 4u);
+}
