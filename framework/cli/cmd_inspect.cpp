@@ -78,8 +78,9 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
   cmd->add_option("graphs", a->graphs, "graph files")->required();
   cmd->add_option("--set", a->sets, "override a parameter: component.param=value; repeatable")
       ->allow_extra_args(false);
-  cmd->add_option("--recording", a->recording,
-                  "MCAP recording whose channels feed the graphs' `recorded:` inputs (as cohort replay --graph)");
+  cmd->add_option(
+      "--recording", a->recording,
+      "MCAP recording whose channels feed the graphs' `recorded:` inputs (as cohort replay --graph)");
   cmd->callback([a, &reg, &exit_code] {
     int bad = 0;
     std::optional<RecordingChannels> channels;

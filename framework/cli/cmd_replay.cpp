@@ -16,8 +16,11 @@
 // recording, or --end, or --duration seconds after the start. Before each tick a ReplaySource
 // (framework/record/replay_source.h) decodes every message logged up to the tick into the slot
 // of its channel, which the channel's consumers are connected to: an input reads the latest
-// recorded sample at or before the tick, as live. --rate R paces simulated time to wall time
-// at R (1 = the recorded pace, 0 = as fast as possible); the outputs do not depend on it.
+// recorded sample at or before the tick, as live; a recorded producer steps like a component
+// with direct feedthrough, so a consumer without feedthrough reads the sample before the tick
+// (what it read in the recorded run when the producer had feedthrough or came after it). --rate R paces
+// simulated time to wall time at R (1 = the recorded pace, 0 = as fast as possible); the outputs do not
+// depend on it.
 // --topics restricts the channels fed: a listed channel left out feeds nothing, and its inputs
 // read "nothing published", as if its producer had fallen silent. --loop is refused with a
 // graph: a graph's state does not rewind with the recording. --record OUT records the graph's
@@ -32,8 +35,8 @@
 #include <cstdio>
 #include <map>
 #include <string>
-#include <vector>
 #include <thread>
+#include <vector>
 
 #include "framework/cli/commands.h"
 #include "framework/cli/load.h"
@@ -84,9 +87,10 @@ std::string seconds(std::int64_t ns) {
 /// cohort replay FILE --graph G.
 int replay_graph(const ReplayArgs& a, const Registry& reg) {
   if (a.loop) {
-    std::fprintf(stderr,
-                 "cohort replay: error: --loop cannot feed a graph: its state does not rewind with the recording; "
-                 "replay again instead\n");
+    std::fprintf(
+        stderr,
+        "cohort replay: error: --loop cannot feed a graph: its state does not rewind with the recording; "
+        "replay again instead\n");
     return kBadInput;
   }
   record::McapReader reader;
@@ -102,17 +106,19 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
   auto spec = load_or_report(a.graph, reg, opts);
   if (!spec) return kBadInput;
   if (spec->recorded.empty()) {
-    std::fprintf(stderr,
-                 "cohort replay: error: %s lists no channels under 'recorded:', so the recording feeds nothing; "
-                 "run it with cohort run\n",
-                 a.graph.c_str());
+    std::fprintf(
+        stderr,
+        "cohort replay: error: %s lists no channels under 'recorded:', so the recording feeds nothing; "
+        "run it with cohort run\n",
+        a.graph.c_str());
     return kBadInput;
   }
   if (spec->clock.mode != ClockMode::Simulated) {
-    std::fprintf(stderr,
-                 "cohort replay: error: %s: a replay runs the graph on its simulated clock (clock.mode: simulated); "
-                 "pace it with --rate 1\n",
-                 a.graph.c_str());
+    std::fprintf(
+        stderr,
+        "cohort replay: error: %s: a replay runs the graph on its simulated clock (clock.mode: simulated); "
+        "pace it with --rate 1\n",
+        a.graph.c_str());
     return kBadInput;
   }
 
@@ -148,7 +154,8 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
     if (!slot) continue;
     const auto& ins = schema.inputs;
     for (std::size_t i = 0; i < ins.size(); ++i)
-      if (ins[i].name == c.to_port) ex.context(static_cast<std::size_t>(to)).connect_input(static_cast<int>(i), slot);
+      if (ins[i].name == c.to_port)
+        ex.context(static_cast<std::size_t>(to)).connect_input(static_cast<int>(i), slot);
   }
   if (!left_out.empty() && !a.quiet) {
     std::string s;
@@ -186,7 +193,9 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
   auto next_progress = wall0;
   std::uint64_t ticks = 0;
   bool stopped = false;
-  auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  auto wall_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
   try {
     while (ex.now_ns() <= end_ns) {
       if (g_replay_stop.load()) {
@@ -195,8 +204,8 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
       }
       const std::int64_t now = ex.now_ns();
       if (a.rate > 0)
-        std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(static_cast<double>(now - first_ns) *
-                                                                             1e-9 / a.rate));
+        std::this_thread::sleep_until(
+            wall0 + std::chrono::duration<double>(static_cast<double>(now - first_ns) * 1e-9 / a.rate));
       source.advance_to(now);
       ex.tick();
       ++ticks;
@@ -225,11 +234,12 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
     total += f.injected;
     std::printf("%-32s %10llu messages\n", f.topic.c_str(), static_cast<unsigned long long>(f.injected));
   }
-  std::printf("fed %llu messages on %zu channels into %s: %s .. %s s simulated, %llu ticks in %.3f s wall "
-              "(rate %g)%s\n",
-              static_cast<unsigned long long>(total), source.fed().size(), a.graph.c_str(),
-              seconds(first_ns).c_str(), seconds(reached).c_str(), static_cast<unsigned long long>(ticks), wall,
-              a.rate, stopped ? " (stopped)" : "");
+  std::printf(
+      "fed %llu messages on %zu channels into %s: %s .. %s s simulated, %llu ticks in %.3f s wall "
+      "(rate %g)%s\n",
+      static_cast<unsigned long long>(total), source.fed().size(), a.graph.c_str(), seconds(first_ns).c_str(),
+      seconds(reached).c_str(), static_cast<unsigned long long>(ticks), wall, a.rate,
+      stopped ? " (stopped)" : "");
   print_warnings(ex);
   if (!reader.issues().empty()) std::fputs(reader.issues_text().c_str(), stderr);
   return kOk;
@@ -328,8 +338,9 @@ void add_replay_command(CLI::App& app, const Registry& reg, int& exit_code) {
   cmd->add_option("--start", a->start, "start this far into the recording [s]");
   cmd->add_option("--end", a->end, "end this far into the recording [s]");
   cmd->add_flag("--loop", a->loop, "start over at the end until interrupted");
-  cmd->add_option("--topics", a->topics,
-                  "comma-separated globs of topics to replay (default: all); with --graph: of the channels fed");
+  cmd->add_option(
+      "--topics", a->topics,
+      "comma-separated globs of topics to replay (default: all); with --graph: of the channels fed");
   cmd->add_option("--graph", a->graph, "graph to feed: its `recorded:` channels come from FILE");
   cmd->add_option("--set", a->sets, "with --graph: component.param=value (or clock.key=value); repeatable")
       ->allow_extra_args(false);

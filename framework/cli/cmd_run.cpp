@@ -79,10 +79,10 @@ int run(const RunArgs& a, const Registry& reg) {
   std::unique_ptr<record::RunRecording> recording;
   if (!a.record.empty()) {
     try {
-      recording = record_topics(
-          a.record, a.topics,
-          record::run_metadata(spec->file, spec->source_text, spec->clock.seed, overrides_of(a.sets, a.duration)),
-          ex);
+      recording = record_topics(a.record, a.topics,
+                                record::run_metadata(spec->file, spec->source_text, spec->clock.seed,
+                                                     overrides_of(a.sets, a.duration)),
+                                ex);
     } catch (const std::invalid_argument& e) {
       std::cerr << "cohort: error: " << e.what() << "\n";
       return kBadInput;

@@ -118,7 +118,7 @@ class Reader {
       return;
     }
     stack_.insert(key);
-    static const std::set<std::string> known = {"clock",       "args",        "include",  "components",
+    static const std::set<std::string> known = {"clock",       "args",        "include", "components",
                                                 "connections", "description", "recorded"};
     for (const auto& [k, v] : root.entries)
       if (!known.count(k.text))

@@ -26,7 +26,7 @@ struct RawGraph {
   std::string file;
   std::vector<std::string> files;
   std::string source_text;
-  YamlNode clock;  ///< Null when absent
+  YamlNode clock;          ///< Null when absent
   YamlNode recorded;       ///< the top-level `recorded:` list; Null when absent
   SourceLoc recorded_key;  ///< where its key is
   std::vector<RawComponent> components;

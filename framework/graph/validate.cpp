@@ -393,8 +393,8 @@ class Validator {
     const YamlNode& list = raw_.recorded;
     if (list.kind == YamlNode::Null) return;
     if (!list.is_seq()) {
-      diag_.error(list.loc, "'recorded' must be a list of recorded channels like [plant.states], got " +
-                                shown(list));
+      diag_.error(list.loc,
+                  "'recorded' must be a list of recorded channels like [plant.states], got " + shown(list));
       return;
     }
     std::map<std::string, const MsgType*> types;
@@ -421,8 +421,10 @@ class Validator {
       for (const auto& c : out_.components) inside = inside || c.name == producer;
       if (inside) {
         rejected_.insert(item.text);
-        diag_.error(item.loc, "'" + producer + "' is a component of this graph; a recorded channel comes from a "
-                                  "producer the graph does not declare (connect " + item.text + " directly)");
+        diag_.error(item.loc, "'" + producer +
+                                  "' is a component of this graph; a recorded channel comes from a "
+                                  "producer the graph does not declare (connect " +
+                                  item.text + " directly)");
         continue;
       }
       RecordedSpec r;
@@ -435,16 +437,17 @@ class Validator {
         if (!schema) {
           rejected_.insert(item.text);
           const std::string near = closest(item.text, channel_names);
-          diag_.error(item.loc, "the recording " + recording_->file + " has no channel '" + item.text + "'" +
-                                    (near.empty() ? "; `cohort info " + recording_->file + "` lists its channels"
-                                                  : " (did you mean '" + near + "'?)"));
+          diag_.error(item.loc,
+                      "the recording " + recording_->file + " has no channel '" + item.text + "'" +
+                          (near.empty() ? "; `cohort info " + recording_->file + "` lists its channels"
+                                        : " (did you mean '" + near + "'?)"));
           continue;
         }
         auto t = types.find(*schema);
         if (t == types.end()) {
           rejected_.insert(item.text);
-          diag_.error(item.loc, "channel '" + item.text + "' of " + recording_->file + " carries '" + *schema +
-                                    "', which no registered component reads or writes");
+          diag_.error(item.loc, "channel '" + item.text + "' of " + recording_->file + " carries '" +
+                                    *schema + "', which no registered component reads or writes");
           continue;
         }
         r.type = t->second;
@@ -494,11 +497,11 @@ class Validator {
         for (const auto& r : out_.recorded) topics.push_back(r.topic);
         std::string near = output ? closest(n.text, topics) : "";
         if (near.empty()) near = closest(comp, names);
-        diag_.error(n.loc, "no component named '" + comp + "'" +
-                               (output ? " and no recorded channel '" + n.text + "'" : std::string()) +
-                               (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                               (output ? "; a channel read from a recording must be listed under 'recorded'"
-                                       : ""));
+        diag_.error(n.loc,
+                    "no component named '" + comp + "'" +
+                        (output ? " and no recorded channel '" + n.text + "'" : std::string()) +
+                        (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                        (output ? "; a channel read from a recording must be listed under 'recorded'" : ""));
         return false;
       }
       const std::string near = closest(comp, names);
@@ -604,10 +607,11 @@ class Validator {
   std::vector<std::pair<int, int>> edges_;
   std::vector<SourceLoc> edge_locs_;
   std::map<std::pair<int, int>, SourceLoc> fed_;
-  std::set<std::string> given_;      // parameters of the current component that the graph set
+  std::set<std::string> given_;  // parameters of the current component that the graph set
   std::set<std::string> attempted_;
   std::map<std::string, int> recorded_index_;  // topic -> index in out_.recorded
-  std::set<std::string> rejected_;             // recorded entries already reported as errors  // "component.input" targets of connections, valid or not
+  std::set<std::string> rejected_;  // recorded entries already reported as errors  // "component.input"
+                                    // targets of connections, valid or not
 };
 
 }  // namespace

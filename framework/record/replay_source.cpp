@@ -12,7 +12,8 @@ std::uint64_t time_origin(const McapReader& reader) {
   return reader.statistics().message_start_time;
 }
 
-ReplaySource::ReplaySource(McapReader& reader, std::uint64_t origin_ns) : reader_(reader), origin_ns_(origin_ns) {}
+ReplaySource::ReplaySource(McapReader& reader, std::uint64_t origin_ns)
+    : reader_(reader), origin_ns_(origin_ns) {}
 
 const Slot* ReplaySource::feed(const std::string& topic, const MsgType* type, bool before_tick) {
   for (const Fed& f : fed_)

@@ -105,7 +105,8 @@ connections:
   Executor ex(g, registry());
   std::vector<std::int64_t> slow, tenth;
   ex.on_publish(ex.find_topic("slow.out"), [&](const Topic&, const Slot& s) { slow.push_back(s.stamp_ns); });
-  ex.on_publish(ex.find_topic("tenth.stamp"), [&](const Topic&, const Slot& s) { tenth.push_back(s.stamp_ns); });
+  ex.on_publish(ex.find_topic("tenth.stamp"),
+                [&](const Topic&, const Slot& s) { tenth.push_back(s.stamp_ns); });
   ex.start_at(10'500'000);  // 10.5 ms: the clock starts at the next tick, 11 ms
   EXPECT_EQ(ex.now_ns(), 11'000'000);
   while (ex.now_ns() <= 30'000'000) ex.tick();

@@ -96,7 +96,8 @@ std::vector<Case> cases() {
        {{"with_clock.inc.yaml:1:8", "'clock' may only be set in the top-level graph file"}}},
       {"recorded_without_recording.yaml",
        {{"recorded_without_recording.yaml:3:1",
-         "this graph reads recorded channels (src.out) and runs only on a recording: cohort replay FILE --graph "}}},
+         "this graph reads recorded channels (src.out) and runs only on a recording: cohort replay FILE "
+         "--graph "}}},
       {"recorded_bad_entry.yaml",
        {{"recorded_bad_entry.yaml:1:21", "expected a recorded channel component.port, got 'noport'"},
         {"recorded_bad_entry.yaml:1:1", "this graph reads recorded channels (src.out) and runs only on a"}}},
@@ -157,10 +158,9 @@ TEST(BadGraph, EveryFileInTheFolderIsCovered) {
 TEST(BadGraph, RecordedChannelsAreCheckedAgainstTheRecording) {
   const Registry reg = testing_components::make_registry();
   LoadOptions o;
-  o.recording = RecordingChannels{"rec.mcap",
-                                  {{"src.out", "cohort::msgs::Scalar"},
-                                   {"w.pose", "cohort::msgs::Pose2"},
-                                   {"odd.out", "foo::Unknown"}}};
+  o.recording = RecordingChannels{
+      "rec.mcap",
+      {{"src.out", "cohort::msgs::Scalar"}, {"w.pose", "cohort::msgs::Pose2"}, {"odd.out", "foo::Unknown"}}};
   const std::string text =
       "recorded: [src.out, w.pose, odd.out, src.outt, g.out]\n"
       "components:\n"
@@ -175,20 +175,23 @@ TEST(BadGraph, RecordedChannelsAreCheckedAgainstTheRecording) {
   EXPECT_FALSE(load_graph_text(text, "inline.yaml", reg, o, diag));
   std::string all;
   for (const auto& d : diag.items()) all += d.str() + "\n";
-  EXPECT_EQ(all,
-            "inline.yaml:1:29: error: channel 'odd.out' of rec.mcap carries 'foo::Unknown', which no registered "
-            "component reads or writes\n"
-            "inline.yaml:1:38: error: the recording rec.mcap has no channel 'src.outt' (did you mean 'src.out'?)\n"
-            "inline.yaml:1:48: error: 'g' is a component of this graph; a recorded channel comes from a producer the "
-            "graph does not declare (connect g.out directly)\n"
-            "inline.yaml:8:24: error: type mismatch: w.pose (recorded) carries cohort::msgs::Pose2 but h.in takes "
-            "cohort::msgs::Scalar\n"
-            "inline.yaml:9:12: error: no component named 'w' and no recorded channel 'w.pos' (did you mean "
-            "'w.pose'?); a channel read from a recording must be listed under 'recorded'\n");
+  EXPECT_EQ(
+      all,
+      "inline.yaml:1:29: error: channel 'odd.out' of rec.mcap carries 'foo::Unknown', which no registered "
+      "component reads or writes\n"
+      "inline.yaml:1:38: error: the recording rec.mcap has no channel 'src.outt' (did you mean 'src.out'?)\n"
+      "inline.yaml:1:48: error: 'g' is a component of this graph; a recorded channel comes from a producer "
+      "the "
+      "graph does not declare (connect g.out directly)\n"
+      "inline.yaml:8:24: error: type mismatch: w.pose (recorded) carries cohort::msgs::Pose2 but h.in takes "
+      "cohort::msgs::Scalar\n"
+      "inline.yaml:9:12: error: no component named 'w' and no recorded channel 'w.pos' (did you mean "
+      "'w.pose'?); a channel read from a recording must be listed under 'recorded'\n");
   // The good part: src.out feeds g.in through the replay, not through a connection of the schedule.
   Diagnostics ok_diag;
   auto spec = load_graph_text(
-      "recorded: [src.out]\ncomponents:\n  - {name: g, type: gain}\nconnections:\n  - {from: src.out, to: g.in}\n",
+      "recorded: [src.out]\ncomponents:\n  - {name: g, type: gain}\nconnections:\n  - {from: src.out, to: "
+      "g.in}\n",
       "ok.yaml", reg, o, ok_diag);
   ASSERT_TRUE(spec) << ok_diag.items().front().str();
   ASSERT_EQ(spec->recorded.size(), 1u);

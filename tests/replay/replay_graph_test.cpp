@@ -93,7 +93,8 @@ TEST_F(ReplayGraphSim1, DownstreamComponentsRepublishTheRecordedMessages) {
   EXPECT_EQ(printed_count(r.out, "plant.states"), 101) << r.out;
   EXPECT_EQ(printed_count(r.out, "plant.obstacles"), 2) << r.out;
   EXPECT_EQ(printed_count(r.out, "vision_2.observation"), 26) << r.out;
-  EXPECT_NE(r.out.find("fed 181 messages on 5 channels into " + kExample + ": 0.000000 .. 1.000000 s simulated, "
+  EXPECT_NE(r.out.find("fed 181 messages on 5 channels into " + kExample +
+                       ": 0.000000 .. 1.000000 s simulated, "
                        "1001 ticks"),
             std::string::npos)
       << r.out;
@@ -136,11 +137,12 @@ TEST_F(ReplayGraphSim1, CheckWithTheRecordingAndRunWithoutIt) {
   EXPECT_EQ(ok.out, kExample +
                         ": ok (6 components, 3 connections, 1 file, 5 recorded channels, 18 recorded "
                         "connections)\n");
-  const std::string needs = kExample +
-                            ":13:1: error: this graph reads recorded channels (plant.states, plant.obstacles, "
-                            "vision_1.observation, vision_2.observation, vision_3.observation) and runs only on "
-                            "a recording: cohort replay FILE --graph " +
-                            kExample + " (check it with cohort check " + kExample + " --recording FILE)\n";
+  const std::string needs =
+      kExample +
+      ":13:1: error: this graph reads recorded channels (plant.states, plant.obstacles, "
+      "vision_1.observation, vision_2.observation, vision_3.observation) and runs only on "
+      "a recording: cohort replay FILE --graph " +
+      kExample + " (check it with cohort check " + kExample + " --recording FILE)\n";
   for (const char* cmd : {"run ", "check "}) {
     const auto r = run_cohort(cmd + kExample);
     EXPECT_EQ(r.code, 2) << cmd;
@@ -164,22 +166,23 @@ TEST_F(ReplayGraphSim1, BadRecordedInputsNameWhereAndWhat) {
                                    "  - {from: vision_9.observation, to: estimator_1.mates}\n");
   const auto r = run_cohort("check " + g + " --recording " + *file_);
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, g + ":3:5: error: the recording " + *file_ +
-                       " has no channel 'plant.state' (did you mean 'plant.states'?)\n" + g +
-                       ":5:5: error: 'estimator_1' is a component of this graph; a recorded channel comes from a "
-                       "producer the graph does not declare (connect estimator_1.merged directly)\n" +
-                       g +
-                       ":10:30: error: type mismatch: plant.states (recorded) carries cohort::msgs::TeamStates "
-                       "but estimator_1.mates takes cohort::msgs::Observation\n" +
-                       g +
-                       ":11:12: error: no component named 'plantt' and no recorded channel 'plantt.states' (did "
-                       "you mean 'plant.states'?); a channel read from a recording must be listed under "
-                       "'recorded'\n" +
-                       g +
-                       ":12:12: error: no component named 'vision_9' and no recorded channel "
-                       "'vision_9.observation' (did you mean 'vision_1.observation'?); a channel read from a "
-                       "recording must be listed under 'recorded'\n" +
-                       g + ": 5 errors\n");
+  EXPECT_EQ(r.err,
+            g + ":3:5: error: the recording " + *file_ +
+                " has no channel 'plant.state' (did you mean 'plant.states'?)\n" + g +
+                ":5:5: error: 'estimator_1' is a component of this graph; a recorded channel comes from a "
+                "producer the graph does not declare (connect estimator_1.merged directly)\n" +
+                g +
+                ":10:30: error: type mismatch: plant.states (recorded) carries cohort::msgs::TeamStates "
+                "but estimator_1.mates takes cohort::msgs::Observation\n" +
+                g +
+                ":11:12: error: no component named 'plantt' and no recorded channel 'plantt.states' (did "
+                "you mean 'plant.states'?); a channel read from a recording must be listed under "
+                "'recorded'\n" +
+                g +
+                ":12:12: error: no component named 'vision_9' and no recorded channel "
+                "'vision_9.observation' (did you mean 'vision_1.observation'?); a channel read from a "
+                "recording must be listed under 'recorded'\n" +
+                g + ": 5 errors\n");
   // The same through cohort replay, which runs nothing.
   const auto rp = run_cohort("replay " + *file_ + " --graph " + g + " --rate 0");
   EXPECT_EQ(rp.code, 2);
@@ -196,9 +199,10 @@ TEST_F(ReplayGraphSim1, RefusedCombinations) {
             "replay again instead\n");
   const auto plain = run_cohort("replay " + *file_ + " --graph graphs/examples/integrator.yaml --rate 0");
   EXPECT_EQ(plain.code, 2);
-  EXPECT_EQ(plain.err,
-            "cohort replay: error: graphs/examples/integrator.yaml lists no channels under 'recorded:', so the "
-            "recording feeds nothing; run it with cohort run\n");
+  EXPECT_EQ(
+      plain.err,
+      "cohort replay: error: graphs/examples/integrator.yaml lists no channels under 'recorded:', so the "
+      "recording feeds nothing; run it with cohort run\n");
   const auto record_only = run_cohort("replay " + *file_ + " --record /tmp/x.mcap");
   EXPECT_EQ(record_only.code, 2);
   EXPECT_EQ(record_only.err, "cohort replay: error: --set, --seed, --duration and --record need --graph\n");
@@ -258,8 +262,8 @@ TEST_F(ReplayGraphIntegrator, OutputsEqualTheRecordedOnes) {
 
 TEST_F(ReplayGraphIntegrator, StartEndAndDurationChooseTheWindow) {
   const std::string out = scratch("integrator_window.mcap");
-  const auto r = run_cohort("replay " + *file_ + " --graph " + *graph_ + " --rate 0 -q --start 2 --end 3 --record " +
-                            out);
+  const auto r = run_cohort("replay " + *file_ + " --graph " + *graph_ +
+                            " --rate 0 -q --start 2 --end 3 --record " + out);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find(": 2.000000 .. 3.000000 s simulated, 1001 ticks"), std::string::npos) << r.out;
   EXPECT_EQ(printed_count(r.out, "total.out"), 101) << r.out;
@@ -276,7 +280,8 @@ TEST_F(ReplayGraphIntegrator, StartEndAndDurationChooseTheWindow) {
   EXPECT_EQ(replayed.at("rate_copy.out"), window);
   // The integrator starts from 0 at 2 s, so its outputs differ from the recorded run's there.
   EXPECT_NE(replayed.at("position.out").back(), original.at("position.out")[300]);
-  const auto d = run_cohort("replay " + *file_ + " --graph " + *graph_ + " --rate 0 -q --start 1 --duration 0.5");
+  const auto d =
+      run_cohort("replay " + *file_ + " --graph " + *graph_ + " --rate 0 -q --start 1 --duration 0.5");
   EXPECT_EQ(d.code, 0) << d.err;
   EXPECT_NE(d.out.find(": 1.000000 .. 1.500000 s simulated, 501 ticks"), std::string::npos) << d.out;
   std::filesystem::remove(out);
@@ -299,8 +304,8 @@ TEST_F(ReplayGraphIntegrator, TopicsLeaveAChannelOutAndItsInputsReadNothing) {
   EXPECT_NE(replayed.at("position.out").back(), original.at("position.out").back());
   const auto none = run_cohort("replay " + *file_ + " --graph " + *graph_ + " --rate 0 --topics 'plant.*'");
   EXPECT_EQ(none.code, 2);
-  EXPECT_EQ(none.err, "cohort replay: error: --topics 'plant.*' matches none of the channels " + *graph_ +
-                          " reads\n");
+  EXPECT_EQ(none.err,
+            "cohort replay: error: --topics 'plant.*' matches none of the channels " + *graph_ + " reads\n");
   std::filesystem::remove(out);
 }
 
