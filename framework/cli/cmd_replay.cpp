@@ -129,6 +129,11 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
   std::int64_t end_ns = last >= origin ? static_cast<std::int64_t>(last - origin) : 0;
   if (a.end >= 0) end_ns = std::llround(a.end * 1e9);
   if (a.duration > 0) end_ns = std::min<std::int64_t>(end_ns, start_ns + std::llround(a.duration * 1e9));
+  if (start_ns > end_ns) {
+    std::fprintf(stderr, "cohort replay: error: --start %g s is after the end of %s (%s s)\n", a.start,
+                 a.file.c_str(), seconds(end_ns).c_str());
+    return kBadInput;
+  }
 
   Executor ex(*spec, reg);
   record::ReplaySource source(reader, origin);

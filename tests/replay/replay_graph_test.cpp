@@ -284,6 +284,9 @@ TEST_F(ReplayGraphIntegrator, StartEndAndDurationChooseTheWindow) {
       run_cohort("replay " + *file_ + " --graph " + *graph_ + " --rate 0 -q --start 1 --duration 0.5");
   EXPECT_EQ(d.code, 0) << d.err;
   EXPECT_NE(d.out.find(": 1.000000 .. 1.500000 s simulated, 501 ticks"), std::string::npos) << d.out;
+  const auto late = run_cohort("replay " + *file_ + " --graph " + *graph_ + " --rate 0 --start 6");
+  EXPECT_EQ(late.code, 2);
+  EXPECT_EQ(late.err, "cohort replay: error: --start 6 s is after the end of " + *file_ + " (5.000000 s)\n");
   std::filesystem::remove(out);
 }
 
