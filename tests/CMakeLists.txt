@@ -1,10 +1,13 @@
 include(GoogleTest)
 
+# Helpers shared by the end-to-end tests of several folders.
+add_subdirectory(support)
+
 # Framework tests live in tests/framework; each component family keeps its tests in tests/<family>/.
 cohort_test(core_test SOURCES framework/core_test.cpp DEPS cohort_core cohort_msgs cohort_basic)
 cohort_test(graph_bad_test SOURCES framework/graph_bad_test.cpp DEPS cohort_graph cohort_basic)
 cohort_test(exec_test SOURCES framework/exec_test.cpp DEPS cohort_graph cohort_exec cohort_basic)
-cohort_test(cli_test SOURCES framework/cli_test.cpp DEPS cohort_core LABELS "e2e")
+cohort_test(cli_test SOURCES framework/cli_test.cpp DEPS cohort_core cohort_test_support LABELS "e2e")
 add_dependencies(cli_test cohort)
 
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh ${PROJECT_SOURCE_DIR})
@@ -16,6 +19,9 @@ file(GLOB family_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${family_dirs})
   get_filename_component(dirname ${dir} NAME)
   if(COHORT_MINIMAL AND NOT dirname STREQUAL "framework" AND NOT dirname STREQUAL "record")
+    continue()
+  endif()
+  if(dirname STREQUAL "support")
     continue()
   endif()
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

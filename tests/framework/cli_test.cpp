@@ -10,42 +10,21 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/cli_run.h"
+
 namespace {
 
-const std::string kCohort = std::string(COHORT_BINARY_DIR) + "/cohort";
+const std::string kCohort = cohort::testing::cohort_binary();
 const std::string kSrc = COHORT_SOURCE_DIR;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = cohort::testing::CliResult;
 
 Result run(const std::string& args) {
-  // ctest runs tests in parallel processes: every call gets its own file.
-  static int calls = 0;
-  const std::string err_file = ::testing::TempDir() + "cohort_cli_stderr_" + std::to_string(getpid()) + "_" +
-                               std::to_string(++calls) + ".txt";
-  const std::string cmd = kCohort + " " + args + " 2>" + err_file;
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_file);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  r.err = ss.str();
-  return r;
+  return cohort::testing::run_cohort(args);
 }
 
 std::string read(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return cohort::testing::read_file(path);
 }
 
 }  // namespace

@@ -63,28 +63,11 @@ std::map<std::string, std::uint64_t> record_graph(const std::string& graph, cons
 }
 
 std::string scratch(const std::string& name) {
-  return ::testing::TempDir() + "replay_" + std::to_string(getpid()) + "_" + name;
+  return cohort::testing::scratch_path("replay", name);
 }
 
 CliResult run_cohort(const std::string& args) {
-  static int calls = 0;
-  const std::string err_file = scratch("stderr_" + std::to_string(++calls) + ".txt");
-  const std::string cmd = std::string("cd '") + COHORT_SOURCE_DIR + "' && '" + COHORT_BINARY_DIR +
-                          "/cohort' " + args + " 2>'" + err_file + "'";
-  CliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream f(err_file);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  r.err = ss.str();
-  std::filesystem::remove(err_file);
-  return r;
+  return cohort::testing::run_cohort_in(COHORT_SOURCE_DIR, args);
 }
 
 }  // namespace cohort::replay_testing

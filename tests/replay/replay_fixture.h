@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/cli_run.h"
+
 namespace cohort::replay_testing {
 
 /// Runs `graph` (a path under the source tree, or absolute) in simulated time with the given
@@ -16,11 +18,7 @@ std::map<std::string, std::uint64_t> record_graph(const std::string& graph, cons
                                                   const std::vector<std::string>& sets = {},
                                                   double duration_s = 0, const std::string& topics = "");
 
-struct CliResult {
-  int code = -1;    ///< exit code, -1 if it did not exit normally
-  std::string out;  ///< stdout
-  std::string err;  ///< stderr
-};
+using CliResult = cohort::testing::CliResult;
 
 /// Runs COHORT_BINARY_DIR/cohort with `args` (shell words) from the source directory.
 CliResult run_cohort(const std::string& args);

@@ -13,42 +13,25 @@
 #include <sstream>
 
 #include "tests/report/fixture_recording.h"
+#include "tests/support/cli_run.h"
 
 namespace {
 
-const std::string kCohort = std::string(COHORT_BINARY_DIR) + "/cohort";
+const std::string kCohort = cohort::testing::cohort_binary();
 const std::string kSrc = COHORT_SOURCE_DIR;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = cohort::testing::CliResult;
 
 std::string scratch(const std::string& name) {
-  return ::testing::TempDir() + "report_cli_" + std::to_string(getpid()) + "_" + name;
+  return cohort::testing::scratch_path("report_cli", name);
 }
 
 std::string read(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return cohort::testing::read_file(path);
 }
 
 Result run(const std::string& args) {
-  static int calls = 0;
-  const std::string err_file = scratch("stderr_" + std::to_string(++calls) + ".txt");
-  Result r;
-  FILE* p = popen((kCohort + " " + args + " 2>" + err_file).c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read(err_file);
-  std::filesystem::remove(err_file);
-  return r;
+  return cohort::testing::run_cohort(args);
 }
 
 class ReportCli : public ::testing::Test {
