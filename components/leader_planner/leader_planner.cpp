@@ -57,6 +57,22 @@ LeaderPlanner::LeaderPlanner(Builder& b)
     }
     boxes_.push_back({{row[0], row[1]}, 0.5 * row[2], 0.5 * row[3], row[4]});
   }
+  // The field's walls (the nmpfc's `walls`): every path, lawnmower point and detour keeps the
+  // footprint (radius plus clearance) off them, as off any box.
+  const std::vector<double> walls =
+      b.reals("walls", std::vector<double>{}, "m", -1e3, 1e3,
+              "walls around the field to keep off: [x_min, y_min, x_max, y_max]; [] = none");
+  if (!walls.empty()) {
+    if (walls.size() != 4 || !(walls[0] < walls[2]) || !(walls[1] < walls[3]))
+      b.problem("walls",
+                "walls must be [] or [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
+    else
+      for (const auto& w : planner::wall_boxes({{walls[0], walls[1]}, {walls[2], walls[3]}}))
+        boxes_.push_back(w);
+  }
+  config_.brake_accel = b.real("brake_accel", 1.0, "m/s^2", 0.0, 20.0,
+                               "the path follower's braking (its `accel`): a new search first runs on "
+                               "straight to where the robot stops (0: from the robot)");
   config_.reach_tolerance =
       b.real("reach_tolerance", 0.4, "m", 0.01, 10.0, "a search point is reached within");
   config_.horizon = static_cast<int>(b.integer("horizon", 2, 1, 16, "search-pattern legs each path covers"));
@@ -111,8 +127,8 @@ void LeaderPlanner::step(Context& ctx) const {
   }
 
   const planner::P2 robot{me->pose.x, me->pose.y};
-  const planner::SearchStep r =
-      planner::search_step(mem.search, config_, map, area, robot, ctx.time(), ctx.seed());
+  const planner::SearchStep r = planner::search_step(mem.search, config_, map, area, robot, ctx.time(),
+                                                     ctx.seed(), {me->velocity.vx, me->velocity.vy});
   if (r.skipped) ctx.warn("leader_planner: search point unreachable, skipped");
   if (r.failed) ctx.warn("leader_planner: no collision-free path to the next search point");
 

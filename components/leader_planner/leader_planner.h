@@ -46,7 +46,7 @@ class LeaderPlanner : public Component {
   double robot_radius_ = 0.25;               ///< a silent mate's disc [m]
   double silent_after_ = 0.5;                ///< a mate silent this long is an obstacle [s]
   double silent_coast_ = 1.0;                ///< how long it may move on at its last velocity [s]
-  std::vector<planner::BoxObstacle> boxes_;  ///< static boxes from the parameters
+  std::vector<planner::BoxObstacle> boxes_;  ///< static boxes from the parameters, and the walls
 };
 
 }  // namespace cohort

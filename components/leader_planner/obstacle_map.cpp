@@ -85,6 +85,15 @@ bool intersects(const Stadium& s, const Obstacle& o, ccd_support_fn support, ccd
 
 }  // namespace
 
+std::vector<BoxObstacle> wall_boxes(const Rect& f, double t) {
+  const P2 c = 0.5 * (f.min + f.max);
+  const double hx = 0.5 * f.width() + t, hy = 0.5 * f.height() + t;  // long enough to close the corners
+  return {{{c.x, f.min.y - 0.5 * t}, hx, 0.5 * t, 0.0},
+          {{c.x, f.max.y + 0.5 * t}, hx, 0.5 * t, 0.0},
+          {{f.min.x - 0.5 * t, c.y}, 0.5 * t, hy, 0.0},
+          {{f.max.x + 0.5 * t, c.y}, 0.5 * t, hy, 0.0}};
+}
+
 bool ObstacleMap::segment_free(P2 a, P2 b) const {
   const Stadium s{a, b, footprint_};
   for (const auto& d : discs_) {

@@ -29,6 +29,10 @@ struct BoxObstacle {
   double yaw = 0;     ///< rotation of its x axis from the world x axis [rad]
 };
 
+/// The walls around a field, as four boxes `thickness` [m] thick just outside `field` (their
+/// inner faces on its edges), so the footprint keeps off them as off any other box.
+std::vector<BoxObstacle> wall_boxes(const Rect& field, double thickness = 1.0);
+
 class ObstacleMap {
  public:
   /// footprint: radius of the robot disc, including any clearance wanted [m].

@@ -107,9 +107,10 @@ void reset_search(SearchState& s) {
 }
 
 SearchStep search_step(SearchState& s, const SearchConfig& c, const ObstacleMap& map, const Rect& area,
-                       P2 robot, double now, std::uint64_t seed) {
+                       P2 robot, double now, std::uint64_t seed, P2 velocity) {
   SearchStep out;
-  if (s.pattern.empty()) {
+  const bool fresh = s.pattern.empty();
+  if (fresh) {
     new_pattern(s, c, area, robot);
     out.reason = "new search";
   } else if (area != s.area) {
@@ -141,6 +142,27 @@ SearchStep search_step(SearchState& s, const SearchConfig& c, const ObstacleMap&
     if (!map.nearest_free(robot, 0.05, c.escape_radius, free)) return fail(s, c, now, out);
     path.push_back(free);
     from = free;
+  } else if (fresh && c.brake_accel > 0) {
+    // Run on to where the robot can stop, or as far along that line as is free.
+    const double v = norm(velocity);
+    const P2 stop = robot + (v / (2 * c.brake_accel)) * velocity;
+    if (dist(stop, robot) > 0.05) {
+      double lo = 0;
+      if (map.segment_free(robot, stop)) {
+        lo = 1;
+      } else {
+        double hi = 1;
+        for (int i = 0; i < 16; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          (map.segment_free(robot, robot + mid * (stop - robot)) ? lo : hi) = mid;
+        }
+      }
+      const P2 q = robot + lo * (stop - robot);
+      if (dist(q, robot) > 0.05) {
+        path.push_back(q);
+        from = q;
+      }
+    }
   }
 
   // The area's edge is a boundary (the field's walls): the footprint stays inside it.

@@ -28,6 +28,9 @@ struct SearchConfig {
   std::size_t max_points = 64;   ///< most vertices in a path
   int max_attempts = 4;          ///< legs planned at most in one step before giving up for now
   double retry_after = 0.5;      ///< wait after a step found no path at all [s]
+  /// Braking of the path follower [m/s^2]: a new search starts with the straight stretch the
+  /// robot needs to stop from the velocity it has when it takes the lead (0: start at the robot).
+  double brake_accel = 0.0;
 };
 
 /// Everything the planner remembers between steps.
@@ -58,9 +61,12 @@ void reset_search(SearchState& s);
 
 /// One planner step at time `now` [s] for a robot at `robot` searching `area` among the map's
 /// obstacles; `seed` is the stream all plan seeds derive from. A path that cannot be replanned is
-/// dropped (an empty path tells the follower to stop).
+/// dropped (an empty path tells the follower to stop). `velocity` [m/s] is the robot's: a new
+/// search with c.brake_accel > 0 first runs on straight to where the robot can stop (the part of
+/// that stretch free of obstacles and walls), so a robot taking the lead at speed is not swept
+/// past its first corner into a wall.
 SearchStep search_step(SearchState& s, const SearchConfig& c, const ObstacleMap& map, const Rect& area,
-                       P2 robot, double now, std::uint64_t seed);
+                       P2 robot, double now, std::uint64_t seed, P2 velocity = {});
 
 /// Index of the path segment nearest to p and the distance to it [m] (segment i joins vertex i
 /// and i+1; a one-point path has segment 0).
