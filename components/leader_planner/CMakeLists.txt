@@ -15,10 +15,10 @@ endforeach()
 
 cohort_library(cohort_leader_planner_algo
                SOURCES obstacle_map.cpp search_pattern.cpp ompl_planner.cpp search_planner.cpp path_tracker.cpp
-                       silent_robots.cpp
+                       silent_robots.cpp approach_planner.cpp
                PRIVATE_DEPS ${cohort_ompl_libs} ccd Eigen3::Eigen)
 target_include_directories(cohort_leader_planner_algo SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
 
-cohort_library(cohort_leader_planner SOURCES leader_planner.cpp path_follower.cpp register.cpp
+cohort_library(cohort_leader_planner SOURCES leader_planner.cpp path_follower.cpp approach.cpp register.cpp
                DEPS cohort_core cohort_msgs cohort_leader_planner_algo)
 set(COHORT_COMPONENT_LIBS ${COHORT_COMPONENT_LIBS} cohort_leader_planner PARENT_SCOPE)

@@ -32,6 +32,18 @@ struct Waypoint {
   COHORT_MESSAGE("cohort::msgs::Waypoint", robot_id, position, index, count, sweep, stamp)
 };
 
+/// A robot's way to the target round what blocks the straight line to it (the `approach`
+/// component): while `active`, head for `waypoint`; otherwise the line is clear, no detour.
+struct Detour {
+  std::int32_t robot_id = 0;
+  bool active = false;         ///< the straight line to the target is blocked: follow the detour
+  Vec2 waypoint;               ///< next point of the collision-free path to the target [m]
+  Vec2 goal;                   ///< where the path ends: the target, or the free point nearest it [m]
+  std::uint32_t revision = 0;  ///< increases with every replan
+  double stamp = 0;            ///< [s]
+  COHORT_MESSAGE("cohort::msgs::Detour", robot_id, active, waypoint, goal, revision, stamp)
+};
+
 /// An axis-aligned rectangle to search, for changing the area while running.
 struct SearchArea {
   Vec2 min;  ///< lower-left corner [m]

@@ -44,6 +44,8 @@ NmpfcComponent::NmpfcComponent(Builder& b)
           b.input<msgs::Mode>("mode", "track the target or follow a leader; absent = track", Need::Optional)),
       obstacles_(b.input<msgs::Obstacles>("obstacles", "static disc obstacles", Need::Optional)),
       boxes_(b.input<msgs::Boxes>("boxes", "static box obstacles, avoided as the discs are", Need::Optional)),
+      detour_(b.input<msgs::Detour>("detour", "Track mode: waypoint round what blocks the line to the target",
+                                    Need::Optional)),
       cmd_(b.output<msgs::BodyVelocity>("cmd", "body-frame velocity command U(k), id set")),
       plan_(b.output<msgs::NmpfcPlan>("plan", "predicted trajectory, cost terms, iterations, warnings")),
       memory_(b.state<Memory>("memory", Memory{}, "last solution and last command")) {
@@ -58,6 +60,8 @@ NmpfcComponent::NmpfcComponent(Builder& b)
       b.real("p_val", 0.0, "", -1, 1, "P_val of (18d): -1 behind the moving target, 0 beside, 1 in front");
   p_val_follow_ =
       b.real("p_val_follow", 1.0, "", -1, 1, "P_val of (19c): 1 behind the leader, 0 beside, -1 ahead of it");
+  use_detour_ = b.flag("detour", true,
+                       "in Track mode, while the `detour` input is active, head for its waypoint (README)");
 
   CostSettings& c = config_.cost;
   Weights& w = c.w;
@@ -223,6 +227,21 @@ void NmpfcComponent::step(Context& ctx) const {
     p.center.position = Vec2(target->position.x, target->position.y);
     p.center.velocity = Vec2(target->velocity.x, target->velocity.y);
   }
+  // A detour (decision 12): the straight line to the target is blocked, and the paper's cost
+  // would hold the robot in front of the obstacle. Head for the waypoint instead: (19a) with
+  // D = 0 toward a still point, facing it, mates and obstacles as always; no (18a), spread or
+  // rest term (there is no formation to form round a waypoint, and the rest term would brake).
+  bool detouring = false;
+  if (!follow && use_detour_) {
+    const msgs::Detour* d = ctx.get(detour_);
+    if (d && d->active && d->robot_id == id_ && finite(d->waypoint) &&
+        (Vec2(d->waypoint.x, d->waypoint.y) - p.pose.position()).norm() >= kZeroDistance) {
+      detouring = true;
+      p.mode = CostMode::Follow;
+      p.center.position = Vec2(d->waypoint.x, d->waypoint.y);
+      p.center.velocity = Vec2::Zero();
+    }
+  }
   if ((p.center.position - p.pose.position()).norm() < kZeroDistance)
     return stop(ctx, mem, previous, msgs::kNmpfcTargetAtRobot, "nmpfc: target at zero distance");
 
@@ -258,6 +277,10 @@ void NmpfcComponent::step(Context& ctx) const {
 
   Config c = config_;
   c.cost.p_val = follow ? p_val_follow_ : p_val_;
+  if (detouring) {
+    c.cost.d_val = 0;
+    c.cost.w.rest = 0;
+  }
   const Controls start = mem.has_solution ? shift(mem.u, c.cost.nc) : hold(previous, c.cost.nc);
   const Solution sol = solve(c, p, start);
   const BodyCmd u = sol.command;

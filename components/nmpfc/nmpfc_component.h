@@ -1,7 +1,8 @@
 // The `nmpfc` component: one robot's NMPFC around the algorithm library (controller.h).
 //
 // Inputs: team (own state found by `id`), target, mode, obstacles, boxes (param `walls`: the
-// field's). Outputs: cmd (body-frame
+// field's), detour (optional, the `approach` component's: in Track mode, while a detour is active,
+// the robot heads for its waypoint instead of the target; README decision 12). Outputs: cmd (body-frame
 // velocity with id), plan (trajectory, cost terms, iterations, warnings). In Follow mode the
 // leader (mode.leader_id == id) publishes no cmd: its path follower drives it. A bad or missing
 // input (NaN/inf anywhere, own state or leader missing, no target, target at zero distance)
@@ -11,6 +12,7 @@
 #include "components/msgs/boxes.h"
 #include "components/msgs/mode.h"
 #include "components/msgs/nmpfc.h"
+#include "components/msgs/path.h"
 #include "components/msgs/robot.h"
 #include "components/msgs/target.h"
 #include "components/msgs/world.h"
@@ -42,11 +44,13 @@ class NmpfcComponent : public Component {
   InputPort<msgs::Mode> mode_;
   InputPort<msgs::Obstacles> obstacles_;
   InputPort<msgs::Boxes> boxes_;
+  InputPort<msgs::Detour> detour_;
   OutputPort<msgs::BodyVelocity> cmd_;
   OutputPort<msgs::NmpfcPlan> plan_;
   StateHandle<Memory> memory_;
   std::int32_t id_ = 0;
   double p_val_ = 0, p_val_follow_ = 1;
+  bool use_detour_ = true;  ///< follow an active detour in Track mode
   Config config_;
   int n_walls_ = 0;  ///< 4 when the `walls` parameter names a field, else 0
   std::array<Wall, 4> walls_;

@@ -2,7 +2,8 @@
 # graphs/team/robot.yaml (camera, cooperative estimator, NMPFC) plus its mode switch, search
 # planner and path follower. The NMPFC takes the mode: cost (18) in Track, cost (19) toward the
 # leader in Follow; the leader in Follow is driven by its path follower instead (each publishes
-# only when the other does not; the plant keeps the newest). The robot's own settings (K1, K2,
+# only when the other does not; the plant keeps the newest). In Track mode the approach component
+# hands the NMPFC a detour when the straight line to the target is blocked. The robot's own settings (K1, K2,
 # B_FC, lambda_a, the estimator's noise) are robot.yaml's.
 args:
   id: null                  # robot id (1-based, as in the paper)
@@ -47,6 +48,12 @@ components:
     type: leader_planner
     rate: 20
     params: {id: "${id}", area: "${area}", margin: "${margin}", spacing: "${spacing}", walls: "${walls}"}
+  # Track mode's way round what blocks the line to the target (a barrier's gap the ball rolled
+  # through): the NMPFC heads for its waypoint while a detour is active (nmpfc README, decision 12).
+  - name: "approach_${id}"
+    type: approach
+    rate: 10
+    params: {id: "${id}", area: "${area}", walls: "${walls}"}
   - name: "follower_${id}"
     type: path_follower
     rate: 50
@@ -59,6 +66,12 @@ connections:
   - {from: "mode_${id}.mode", to: "planner_${id}.mode"}
   - {from: plant.obstacles, to: "planner_${id}.obstacles"}
   - {from: plant.boxes, to: "planner_${id}.boxes"}
+  - {from: plant.states, to: "approach_${id}.team"}
+  - {from: "estimator_${id}.target", to: "approach_${id}.target"}
+  - {from: "mode_${id}.mode", to: "approach_${id}.mode"}
+  - {from: plant.obstacles, to: "approach_${id}.obstacles"}
+  - {from: plant.boxes, to: "approach_${id}.boxes"}
+  - {from: "approach_${id}.detour", to: "nmpfc_${id}.detour"}
   - {from: plant.states, to: "follower_${id}.team"}
   - {from: "planner_${id}.path", to: "follower_${id}.path"}
   - {from: "mode_${id}.mode", to: "follower_${id}.mode"}
