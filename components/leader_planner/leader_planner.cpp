@@ -70,8 +70,8 @@ LeaderPlanner::LeaderPlanner(Builder& b)
       for (const auto& w : planner::wall_boxes({{walls[0], walls[1]}, {walls[2], walls[3]}}))
         boxes_.push_back(w);
   }
-  config_.brake_accel = b.real("brake_accel", 1.0, "m/s^2", 0.0, 20.0,
-                               "the path follower's braking (its `accel`): a new search first runs on "
+  config_.brake_accel = b.real("brake_accel", 2.0, "m/s^2", 0.0, 20.0,
+                               "the path follower's braking (its `brake`): a new search first runs on "
                                "straight to where the robot stops (0: from the robot)");
   config_.reach_tolerance =
       b.real("reach_tolerance", 0.4, "m", 0.01, 10.0, "a search point is reached within");

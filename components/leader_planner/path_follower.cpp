@@ -16,6 +16,9 @@ PathFollower::PathFollower(Builder& b)
   id_ = static_cast<std::int32_t>(b.integer("id", std::nullopt, 1, 1000, "this robot's id"));
   config_.speed = b.real("speed", 1.0, "m/s", 0.01, 5.0, "cruise speed (paper: 1 in simulation, 0.5 real)");
   config_.accel = b.real("accel", 1.0, "m/s^2", 0.01, 20.0, "largest change of the velocity vector");
+  config_.brake = b.real("brake", 2.0, "m/s^2", 0.01, 20.0,
+                         "largest change of the velocity vector while faster than the speed profile allows "
+                         "(the robot's braking: the NMPFC's a_max)");
   config_.lateral_accel = b.real("lateral_accel", 0.8, "m/s^2", 0.01, 20.0, "centripetal limit in corners");
   config_.min_corner_speed = b.real("min_corner_speed", 0.1, "m/s", 0.0, 5.0, "floor of the corner speed");
   config_.lookahead = b.real("lookahead", 0.5, "m", 0.01, 10.0, "carrot distance along the path");

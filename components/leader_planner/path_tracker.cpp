@@ -51,6 +51,7 @@ TrackerCommand track(TrackerState& s, const TrackerConfig& c, const Polyline& pa
     s.heading = robot.theta;
     s.segment = 0;
     s.revision = revision;
+    s.taking_over = true;
   }
   if (revision != s.revision) {
     s.revision = revision;
@@ -111,9 +112,10 @@ TrackerCommand track(TrackerState& s, const TrackerConfig& c, const Polyline& pa
     out.done = true;
   }
 
-  // Bounded change of the velocity vector.
+  // Bounded change of the velocity vector; harder while taking over from above the profile.
   const P2 dv = want - s.velocity;
-  const double dvn = norm(dv), dmax = c.accel * dt;
+  if (norm(s.velocity) <= out.speed_limit + 1e-9) s.taking_over = false;
+  const double dvn = norm(dv), dmax = (s.taking_over ? std::max(c.accel, c.brake) : c.accel) * dt;
   s.velocity = dvn > dmax ? s.velocity + (dmax / dvn) * dv : want;
 
   // Face the direction of motion.

@@ -20,8 +20,13 @@
 namespace cohort::planner {
 
 struct TrackerConfig {
-  double speed = 1.0;             ///< cruise speed [m/s] (paper: 1 in simulation, 0.5 real)
-  double accel = 1.0;             ///< largest change of the velocity vector [m/s^2]
+  double speed = 1.0;  ///< cruise speed [m/s] (paper: 1 in simulation, 0.5 real)
+  double accel = 1.0;  ///< largest change of the velocity vector [m/s^2]
+  /// Largest change of the velocity vector from taking over (the robot moving as the NMPFC drove
+  /// it) until the robot is first within the speed profile: the robot's own braking, the NMPFC's
+  /// a_max, so a leader handed the lead at speed toward a wall stops in time [m/s^2]. Never
+  /// below `accel`; afterwards `accel` alone (corners as before).
+  double brake = 2.0;
   double lateral_accel = 0.8;     ///< centripetal acceleration allowed in corners [m/s^2]
   double min_corner_speed = 0.1;  ///< floor of the corner speed [m/s]
   double lookahead = 0.5;         ///< carrot distance along the path [m]
@@ -40,6 +45,7 @@ struct TrackerState {
   P2 velocity;                 ///< last commanded world velocity [m/s]
   double w = 0;                ///< last commanded yaw rate [rad/s]
   double heading = 0;          ///< heading held while (nearly) still [rad]
+  bool taking_over = false;    ///< since activation, not yet within the speed profile: brake at `brake`
 };
 
 /// The robot as the tracker sees it.

@@ -111,7 +111,9 @@ TEST(PathTracker, FacesTheDirectionOfMotionAndCommandsInTheBodyFrame) {
   EXPECT_GT(cmd.velocity.x, 0.5);
 }
 
-TEST(PathTracker, NoPathBrakesAtTheAccelerationLimit) {
+// Taking over at speed (no path: stop), it brakes at `brake` (the robot's, 2 m/s^2), not at the
+// comfort `accel` (1 m/s^2): 1 m/s falls by 0.04 m/s per 0.02 s step.
+TEST(PathTracker, NoPathBrakesAtTheBrakingLimitOnTakeover) {
   TrackerState s;
   TrackerConfig c;
   TrackerRobot r;
@@ -119,9 +121,26 @@ TEST(PathTracker, NoPathBrakesAtTheAccelerationLimit) {
   const double dt = 0.02;
   for (int k = 1; k <= 10; ++k) {
     const TrackerCommand cmd = track(s, c, {}, 0, r, dt);
-    EXPECT_NEAR(cmd.velocity.x, 1.0 - k * c.accel * dt, 1e-12);
+    EXPECT_NEAR(cmd.velocity.x, 1.0 - k * 2.0 * dt, 1e-12);
     EXPECT_TRUE(cmd.done);
   }
+}
+
+// Once within the profile, slowing down is bounded by `accel` again: the robot at rest on a
+// 2 m path speeds up at accel, and a path dropped afterwards brakes it at accel too.
+TEST(PathTracker, AfterTheTakeoverBrakingIsBoundedByAccel) {
+  TrackerState s;
+  TrackerConfig c;
+  TrackerRobot r;
+  const double dt = 0.02;
+  const Polyline path{{0, 0}, {2, 0}};
+  track(s, c, path, 1, r, dt);  // at rest: within the profile at once
+  EXPECT_FALSE(s.taking_over);
+  for (int k = 0; k < 20; ++k) r.velocity = track(s, c, path, 1, r, dt).velocity;
+  const double v = norm(r.velocity);
+  EXPECT_NEAR(v, 21 * c.accel * dt, 1e-9);
+  const TrackerCommand cmd = track(s, c, {}, 1, r, dt);
+  EXPECT_NEAR(norm(cmd.velocity), v - c.accel * dt, 1e-12);
 }
 
 TEST(PathTracker, ProgressDoesNotJumpToANearbyLaterLane) {
