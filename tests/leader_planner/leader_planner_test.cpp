@@ -121,6 +121,74 @@ TEST(LeaderPlannerComponent, AvoidsBoxesFromThePlant) {
   EXPECT_GT(p->points.size(), 3u);
 }
 
+// Closest distance of a path, sampled densely, to the walls of the field [-6, 6] x [-4, 4] [m].
+double wall_clearance(const msgs::Path& p) {
+  double closest = 1e9;
+  for (std::uint32_t i = 0; i + 1 < p.points.size(); ++i)
+    for (int k = 0; k <= 1000; ++k) {
+      const double x = p.points[i].x + (p.points[i + 1].x - p.points[i].x) * k / 1000.0;
+      const double y = p.points[i].y + (p.points[i + 1].y - p.points[i].y) * k / 1000.0;
+      closest = std::fmin(closest, std::fmin(std::fmin(6 - x, x + 6), std::fmin(4 - y, y + 4)));
+    }
+  return closest;
+}
+
+// A disc 0.65 m off the south wall blocks the way from (2, -3.3) to the first lane end (4.2, -2.2).
+// The area's edge is no boundary here (bounds_margin 3 m): without `walls` some seeds take the
+// way between disc and wall, nearer than the footprint (0.4 m) to it; with the field's walls no
+// seed does, and the detour keeps 0.4 m off the disc as well.
+TEST(LeaderPlannerComponent, PathsRoundAnObstacleNearAWallKeepOffTheWall) {
+  msgs::Obstacles obs;
+  obs.discs.push_back({{3.1, -2.75}, 0.6});
+  int near_without = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    for (const bool walls : {false, true}) {
+      ParamValues params{{"id", std::int64_t{2}}, {"bounds_margin", 3.0}};
+      if (walls) params.emplace("walls", std::vector<double>{-6, -4, 6, 4});
+      auto h = Harness::of<LeaderPlanner>(params, seed);
+      h.set("obstacles", obs);
+      h.set("team", team_at(2.0, -3.3));
+      h.set("mode", mode(msgs::FormationMode::Follow, 2));
+      h.step(0.0);
+      const msgs::Path* p = h.out<msgs::Path>("path");
+      ASSERT_NE(p, nullptr) << "seed " << seed;
+      ASSERT_GT(p->points.size(), 2u);
+      EXPECT_DOUBLE_EQ(p->points[p->points.size() - 1].x, -4.2);  // the lane ends behind it
+      EXPECT_GE(min_clearance(*p, 3.1, -2.75, 0.6), 0.4 - 1e-6) << "seed " << seed;
+      if (walls)
+        EXPECT_GE(wall_clearance(*p), 0.4 - 1e-3) << "seed " << seed;
+      else
+        near_without += wall_clearance(*p) < 0.4 - 1e-3;
+    }
+  }
+  EXPECT_GE(near_without, 1) << "no seed went between disc and wall: the test shows nothing";
+}
+
+// A leader handed the lead at 1.5 m/s toward the south wall first runs on straight to where it
+// can stop at brake_accel = 2 m/s^2 (0.5625 m on), and no further than 0.4 m off the wall.
+TEST(LeaderPlannerComponent, ANewSearchStartsWithTheStopBeforeTheFirstTurn) {
+  for (const double y0 : {-2.6, -3.2}) {
+    auto h =
+        Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"walls", std::vector<double>{-6, -4, 6, 4}}});
+    msgs::TeamStates team = team_at(1.0, y0);
+    team.robots[1].velocity = {0.0, -1.5, 0.0};
+    h.set("team", team);
+    h.set("mode", mode(msgs::FormationMode::Follow, 2));
+    h.step(0.0);
+    const msgs::Path* p = h.out<msgs::Path>("path");
+    ASSERT_NE(p, nullptr);
+    ASSERT_GE(p->points.size(), 3u);
+    EXPECT_DOUBLE_EQ(p->points[1].x, 1.0);
+    if (y0 == -2.6) {
+      EXPECT_NEAR(p->points[1].y, -2.6 - 0.5625, 1e-12);
+    } else {  // -3.7625 would be 0.24 m from the wall: as far as is free
+      EXPECT_GE(p->points[1].y, -3.6);
+      EXPECT_LT(p->points[1].y, -3.59);
+    }
+    EXPECT_GE(wall_clearance(*p), 0.4 - 1e-3);
+  }
+}
+
 TEST(LeaderPlannerComponent, PlansAroundAMateThatFellSilent) {
   auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}});
   // Robot 1 stands on the first lane (y = -2.2) and stops publishing at t = 0.
@@ -196,6 +264,9 @@ TEST(LeaderPlannerComponent, RejectsBadParameters) {
                std::invalid_argument);
   EXPECT_THROW(
       Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"static_boxes", Table{{0, 0, -1, 1, 0}}}}),
+      std::invalid_argument);
+  EXPECT_THROW(
+      Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"walls", std::vector<double>{6, -4, -6, 4}}}),
       std::invalid_argument);
   EXPECT_THROW(Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}, {"pattern", std::string("spiral")}}),
                std::invalid_argument);

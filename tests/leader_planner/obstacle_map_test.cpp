@@ -112,3 +112,16 @@ TEST(ObstacleMap, FarObstaclesSkipTheNarrowPhase) {
   EXPECT_TRUE(m.segment_free({0, 0}, {1, 1}));
   EXPECT_EQ(m.narrow_checks(), 0u);
 }
+
+// The field's walls as boxes: the footprint (0.4 m) keeps 0.4 m off every edge, corners closed.
+TEST(ObstacleMap, WallBoxesKeepTheFootprintInsideTheField) {
+  ObstacleMap map(0.4);
+  for (const auto& w : wall_boxes({{-6, -4}, {6, 4}})) map.add(w);
+  EXPECT_TRUE(map.point_free({0, -3.59}));
+  EXPECT_FALSE(map.point_free({0, -3.61}));
+  EXPECT_TRUE(map.point_free({5.59, 0}));
+  EXPECT_FALSE(map.point_free({5.61, 0}));
+  EXPECT_FALSE(map.point_free({-5.7, 3.7}));
+  EXPECT_FALSE(map.segment_free({0, -3.0}, {2, -3.7}));  // a straight run into the wall
+  EXPECT_TRUE(map.segment_free({-5.5, -3.5}, {5.5, 3.5}));
+}

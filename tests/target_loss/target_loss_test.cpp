@@ -235,4 +235,43 @@ TEST(Obstacles, TrackModeKeepsOffABoxAndAWall) {
               run.collisions_total, box, wall);
 }
 
+// The Track-mode trap behind a barrier's gap (graphs/target_loss/behind_the_gap.yaml): robot 3
+// straight behind the 0.4 m gap, the ball still 5.9 m away on the other side, robots 1 and 2 at
+// it. With its approach detour robot 3 goes round the barrier's end (between it and the wall)
+// and the team ends converged, no contact; without (nmpfc_3.detour=false: the paper's cost
+// alone) it stays in front of the gap, more than 4 m from the ball.
+TEST(Obstacles, DetourLeavesTheTrapBehindAGap) {
+  const ScenarioRun run = run_graph({"graphs/target_loss/behind_the_gap.yaml"});
+  ASSERT_FALSE(run.samples.empty());
+  expect_no_collision(run);
+  EXPECT_TRUE(run.switches.empty());  // Track all along: the mates see the ball
+  expect_converged(run);
+  const auto at_d_val = [](const Sample& s) {
+    const msgs::RobotState* r = s.find(3);
+    return std::fabs(std::hypot(r->pose.x - s.ball.position.x, r->pose.y - s.ball.position.y) - kDVal) < 0.1;
+  };
+  double reached = -1;
+  for (const auto& s : run.samples)
+    if (reached < 0 && at_d_val(s)) reached = s.t;
+  EXPECT_GT(reached, 0);
+  EXPECT_LT(reached, 15.0);
+
+  RunSpec trap{"graphs/target_loss/behind_the_gap.yaml"};
+  trap.overrides.push_back("nmpfc_3.detour=false");
+  const ScenarioRun stuck = run_graph(trap);
+  ASSERT_FALSE(stuck.samples.empty());
+  const Sample& end = stuck.samples.back();
+  const msgs::RobotState* r3 = end.find(3);
+  const double left = std::hypot(r3->pose.x - end.ball.position.x, r3->pose.y - end.ball.position.y);
+  EXPECT_GT(left, 4.0) << "robot 3 got out without the detour: the test shows nothing";
+  EXPECT_LT(r3->pose.x, -2.3) << "still behind the barrier";
+  const Sample& fin = run.samples.back();
+  const msgs::RobotState* f3 = fin.find(3);
+  std::printf(
+      "[behind_the_gap] detour: robot 3 at D_val +- 0.1 m at %.2f s, ends %.3f m from the ball, "
+      "%u contacts; without: ends %.3f m from it at (%.2f, %.2f), %u contacts\n",
+      reached, std::hypot(f3->pose.x - fin.ball.position.x, f3->pose.y - fin.ball.position.y),
+      run.collisions_total, left, r3->pose.x, r3->pose.y, stuck.collisions_total);
+}
+
 }  // namespace cohort::target_loss_test
