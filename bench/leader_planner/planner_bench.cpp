@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "components/leader_planner/approach_planner.h"
 #include "components/leader_planner/ompl_planner.h"
 #include "components/leader_planner/search_planner.h"
 
@@ -107,8 +108,35 @@ void print_distribution() {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     if (s.path.size() >= 2) robot = s.path[1];  // jump to the next vertex
   }
-  std::printf("search_step replans (2 legs), %zu (%d used OMPL): wall median %.3f ms  max %.3f ms\n\n",
+  std::printf("search_step replans (2 legs), %zu (%d used OMPL): wall median %.3f ms  max %.3f ms\n",
               step_wall.v.size(), with_ompl, step_wall.at(0.5), step_wall.at(1));
+
+  // The approach detour per NMPFC step (10 Hz): the barrier of graphs/target_loss/behind_the_gap.yaml
+  // and the field's walls; robots start behind the gap and move 0.15 m a step (1.5 m/s) toward the
+  // waypoint until the line to the ball is clear. Steps that plan and steps that only check.
+  ObstacleMap gap(0.25 + 0.15);
+  for (double y : {-2.5, -2.0, -1.5, -1.0, -0.5, 0.5, 1.0, 1.5, 2.0, 2.5})
+    gap.add(DiscObstacle{{-2.0, y}, 0.3});
+  for (const auto& w : wall_boxes(kField)) gap.add(w);
+  Stats plan_cpu, check_cpu;
+  for (int run = 0; run < 200; ++run) {
+    ApproachState a;
+    const ApproachConfig ac;
+    P2 r{-3.7, -0.5 + run * 0.005};
+    for (int k = 0; k < 200; ++k) {
+      const double c0 = thread_ms();
+      const ApproachStep st = approach_step(a, ac, gap, kField, r, {2.2, 0}, k * 0.1, run + 1);
+      (st.replanned ? plan_cpu : check_cpu).v.push_back(thread_ms() - c0);
+      if (!st.detour) break;
+      const P2 to = st.waypoint - r;
+      r = r + (std::min(0.15, norm(to)) / std::max(norm(to), 1e-9)) * to;
+    }
+  }
+  std::printf(
+      "approach_step, 200 runs behind a barrier's gap: %zu planning steps cpu median %.3f ms  max %.3f ms; "
+      "%zu checking steps cpu median %.4f ms  max %.3f ms\n\n",
+      plan_cpu.v.size(), plan_cpu.at(0.5), plan_cpu.at(1), check_cpu.v.size(), check_cpu.at(0.5),
+      check_cpu.at(1));
 }
 
 void BM_OmplReplan(benchmark::State& state) {
