@@ -3,13 +3,15 @@
 # graphs/target_loss/team3_search.yaml).
 #   0-6 s    converge: the team gathers around the ball at (-4, 0), 1.2 m away, facing it;
 #   6 s      kick: the ball rolls along +x through a gap in a barrier of discs across the field;
-#   ~9.5 s   lost: no robot has seen it for t_lost = 1 s, and the team switches to Follow;
+#   ~9.4 s   lost: no robot has seen it for t_lost = 1 s, and the team switches to Follow;
 #            search: robot 1 walks a lawnmower over the field, with OMPL paths around the
 #            barrier, robot 2 behind it and robot 3 beside it (cost 19);
-#   ~21 s    found: the fused estimate has been visible for t_found = 0.5 s, back to Track;
+#   ~18 s    found: the fused estimate has been visible for t_found = 0.5 s, back to Track;
 #   then     reconverge around the ball where it came to rest, near (2.2, 0).
 # `cohort run graphs/demo.yaml --trace demo.jsonl` writes every message; --realtime paces it.
-# The field has walls; the NMPFCs keep off them (and the barrier's discs) in their obstacle term.
+# The field has walls; the NMPFCs keep off them (and the barrier's discs) in their obstacle term,
+# the leader's planner plans off them (its `walls`), and a robot whose line to the ball the
+# barrier blocks in Track mode takes the approach component's detour round its end.
 description: "Demo: converge, ball kicked behind a barrier, lost, search, found, reconverge"
 clock: {mode: simulated, step: 0.001, duration: 40.0, seed: 1}
 include:

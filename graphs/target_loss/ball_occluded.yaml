@@ -4,10 +4,10 @@
 # rolls on to rest near (2.2, 0), 4 m behind the barrier: the robots, held off the barrier by
 # their obstacle term, lose sight of it (the barrier hides it, and it is soon beyond the cameras'
 # 3 m). The team follows robot 1 around the barrier on the search (OMPL plans the detours), finds
-# the ball in the open and converges around it. No walls: with them (and the NMPFCs keeping off
-# them, as in graphs/demo.yaml) seeds 1 and 2 pass, but with seed 3 robot 1 pushes the ball in
-# Track mode at 14.8-16 s and robot 3 ends behind the barrier's gap (Track mode has no way round
-# a barrier); the other seeds' runs are the same test as this one, so it stays without walls.
+# the ball in the open and converges around it. In Track mode a robot whose line to the ball
+# the barrier blocks takes the approach component's detour round an end (search_robot.yaml;
+# without it robot 3 ends in front of the gap, 5.96 m from the ball). No walls here (the demo is
+# this scenario with them; seeds 1-8 of both converge with 0 contacts).
 description: "Target loss: ball kicked through a gap in a barrier, out of sight behind it"
 clock: {mode: simulated, step: 0.001, duration: 45.0, seed: 1}
 include:
