@@ -17,7 +17,7 @@ Approach::Approach(Builder& b)
   b.doc(
       "Track-mode detour of one robot: when the straight line to the target is blocked (swept footprint "
       "against discs, boxes and walls), the next waypoint of an OMPL RRT-Connect path round, else none.");
-  b.rate(20);
+  b.rate(10);  // the NMPFC's rate
   b.feedthrough(true);
   id_ = static_cast<std::int32_t>(b.integer("id", std::nullopt, 1, 1000, "this robot's id"));
   const double radius = b.real("footprint", 0.25, "m", 0.0, 5.0, "radius of the robot's disc footprint");
