@@ -164,6 +164,24 @@ TEST(LeaderPlannerComponent, PathsRoundAnObstacleNearAWallKeepOffTheWall) {
   EXPECT_GE(near_without, 1) << "no seed went between disc and wall: the test shows nothing";
 }
 
+// Lanes with no inset (margin 0) lie on the walls: with `walls` their points move off them, to
+// the nearest point the footprint (0.4 m) leaves free, and every path keeps 0.4 m off.
+TEST(LeaderPlannerComponent, LawnmowerPointsOnTheWallsMoveOff) {
+  auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}},
+                                       {"margin", std::vector<double>{0.0, 0.0}},
+                                       {"walls", std::vector<double>{-6, -4, 6, 4}}});
+  h.set("team", team_at(4.3, -3.1));
+  h.set("mode", mode(msgs::FormationMode::Follow, 2));
+  h.step(0.0);
+  const msgs::Path* p = h.out<msgs::Path>("path");
+  ASSERT_NE(p, nullptr);
+  ASSERT_GE(p->points.size(), 2u);
+  // The first lane end, the corner (6, -4), moved to the ring of 0.6 m at 135 degrees.
+  EXPECT_NEAR(p->points[1].x, 6.0 - 0.6 * std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(p->points[1].y, -4.0 + 0.6 * std::sqrt(0.5), 1e-9);
+  EXPECT_GE(wall_clearance(*p), 0.4 - 1e-3);
+}
+
 // A leader handed the lead at 1.5 m/s toward the south wall first runs on straight to where it
 // can stop at brake_accel = 2 m/s^2 (0.5625 m on), and no further than 0.4 m off the wall.
 TEST(LeaderPlannerComponent, ANewSearchStartsWithTheStopBeforeTheFirstTurn) {
