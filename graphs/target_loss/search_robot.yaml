@@ -26,7 +26,7 @@ args:
   spacing: 3.0              # [m] largest distance between lawnmower lanes
   team_source: plant        # whose `states` mode switch and planner hear (a team_dropout in leader_lost)
   cmd_sink: plant           # who takes this robot's `commands` (a cmd_dropout for a dying robot)
-  walls: []                 # [m] walls the NMPFC and the planner keep off: [x_min, y_min, x_max, y_max]; [] = none
+  walls: []                 # [m] walls the NMPFC, planner and approach keep off: [x_min, y_min, x_max, y_max]; [] = none
 include:
   - file: ../team/robot.yaml
     with: {id: "${id}", mate_a: "${mate_a}", mate_b: "${mate_b}", p_val: "${p_val}",
