@@ -2,7 +2,7 @@
 # paper's Sim 3 with every real component. They take a few seconds in a release build and minutes
 # under the sanitizers, so only the leader-lost run is kept in the sanitizer suite.
 cohort_library(cohort_target_loss_run SOURCES target_loss_run.cpp scenario_checks.cpp
-               DEPS cohort_metrics cohort_graph cohort_exec cohort_components cohort_msgs cohort_leader_planner_algo
+               DEPS cohort_test_graph_run cohort_metrics cohort_graph cohort_exec cohort_components cohort_msgs cohort_leader_planner_algo
                     GTest::gtest)
 target_compile_definitions(cohort_target_loss_run PRIVATE COHORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Two labels: cohort_test hands LABELS to gtest_discover_tests, whose generated script splits a

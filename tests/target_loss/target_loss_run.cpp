@@ -5,22 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "components/all_components.h"
 #include "components/msgs/world.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
+#include "tests/support/graph_run.h"
 
 namespace cohort::target_loss_test {
 namespace {
-
-const Registry& registry() {
-  static const Registry reg = [] {
-    Registry r;
-    register_all_components(r);
-    return r;
-  }();
-  return reg;
-}
 
 bool starts_with(const std::string& s, const std::string& p) {
   return s.compare(0, p.size(), p) == 0;
@@ -39,19 +30,9 @@ const msgs::RobotState* Sample::find(std::int32_t id) const {
 
 ScenarioRun run_graph(const RunSpec& spec) {
   ScenarioRun run;
-  LoadOptions opts;
-  opts.overrides = spec.overrides;
-  opts.seed = spec.seed;
-  Diagnostics diag;
-  const std::string path = std::string(COHORT_SOURCE_DIR) + "/" + spec.graph;
-  auto g = load_graph(path, registry(), opts, diag);
-  if (!g) {
-    std::string all;
-    for (const auto& e : diag.items()) all += e.str() + "\n";
-    ADD_FAILURE() << "cannot load " << path << ":\n" << all;
-    return run;
-  }
-  Executor ex(*g, registry());
+  auto g = testing::load_test_graph(spec.graph, spec.overrides, spec.seed);
+  if (!g) return run;
+  Executor ex(*g, testing::all_components());
   const int states = ex.find_topic("plant.states");
   const int ball = ex.find_topic("plant.ball");
   const int collisions = ex.find_topic("plant.collisions");
@@ -78,13 +59,9 @@ ScenarioRun run_graph(const RunSpec& spec) {
       last = std::max(last, r.stamp);
     }
   });
+  testing::ContactLog contacts;
   ex.on_publish(collisions, [&](const Topic&, const Slot& s) {
-    const auto& log = *static_cast<const msgs::CollisionLog*>(s.data);
-    const std::size_t fresh = log.total - run.collisions_total;
-    for (std::size_t k = log.recent.size() - std::min<std::size_t>(fresh, log.recent.size());
-         k < log.recent.size(); ++k)
-      run.contacts.push_back({log.recent[k].time, log.recent[k].a, log.recent[k].b});
-    run.collisions_total = log.total;
+    contacts.add(*static_cast<const msgs::CollisionLog*>(s.data));
   });
   for (std::size_t i = 0; i < ex.topics().size(); ++i) {
     const Topic& topic = ex.topics()[i];
@@ -110,6 +87,8 @@ ScenarioRun run_graph(const RunSpec& spec) {
   for (std::size_t i = 0; i < ex.size(); ++i)
     if (ex.schema(i).type == "mode_switch") run.mode_period = static_cast<double>(ex.period_ns(i)) * 1e-9;
   const RunResult r = ex.run({});
+  run.contacts = contacts.contacts();
+  run.collisions_total = contacts.total();
   run.sim_s = r.sim_s;
   run.wall_s = r.wall_s;
   std::sort(run.sightings.begin(), run.sightings.end());

@@ -1,6 +1,6 @@
 # Closed-loop runs of the paper's scenarios (graphs/paper/) with the real components.
 cohort_library(cohort_world_test_run SOURCES scenario_run.cpp
-               DEPS cohort_metrics cohort_graph cohort_exec cohort_components cohort_msgs GTest::gtest)
+               DEPS cohort_test_graph_run cohort_metrics cohort_graph cohort_exec cohort_components cohort_msgs GTest::gtest)
 target_compile_definitions(cohort_world_test_run PRIVATE COHORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cohort_test(paper_scenarios_test SOURCES paper_scenarios_test.cpp DEPS cohort_world_test_run LABELS integration)
 

@@ -4,42 +4,21 @@
 
 #include <cstdio>
 
-#include "components/all_components.h"
 #include "components/msgs/merged.h"
 #include "components/msgs/robot.h"
 #include "components/msgs/target.h"
 #include "components/msgs/world.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
+#include "tests/support/graph_run.h"
 
 namespace cohort::world_test {
 
-namespace {
-const Registry& registry() {
-  static const Registry reg = [] {
-    Registry r;
-    register_all_components(r);
-    return r;
-  }();
-  return reg;
-}
-}  // namespace
-
 Run run_scenario(const RunSpec& spec) {
   Run run;
-  LoadOptions opts;
-  opts.overrides = spec.overrides;
-  opts.seed = spec.seed;
-  Diagnostics diag;
-  const std::string path = std::string(COHORT_SOURCE_DIR) + "/" + spec.graph;
-  auto g = load_graph(path, registry(), opts, diag);
-  if (!g) {
-    std::string all;
-    for (const auto& e : diag.items()) all += e.str() + "\n";
-    ADD_FAILURE() << "cannot load " << path << ":\n" << all;
-    return run;
-  }
-  Executor ex(*g, registry());
+  auto g = testing::load_test_graph(spec.graph, spec.overrides, spec.seed);
+  if (!g) return run;
+  Executor ex(*g, testing::all_components());
   const int states = ex.find_topic("plant.states");
   const int ball = ex.find_topic("plant.ball");
   const int collisions = ex.find_topic("plant.collisions");
@@ -63,13 +42,9 @@ Run run_scenario(const RunSpec& spec) {
     f.target_velocity = {b.velocity.x, b.velocity.y};
     run.frames.push_back(f);
   });
+  testing::ContactLog contacts;
   ex.on_publish(collisions, [&](const Topic&, const Slot& s) {
-    const auto& log = *static_cast<const msgs::CollisionLog*>(s.data);
-    const std::size_t fresh = log.total - run.collisions_total;
-    for (std::size_t k = log.recent.size() - std::min<std::size_t>(fresh, log.recent.size());
-         k < log.recent.size(); ++k)
-      run.contacts.push_back({log.recent[k].time, log.recent[k].a, log.recent[k].b});
-    run.collisions_total = log.total;
+    contacts.add(*static_cast<const msgs::CollisionLog*>(s.data));
   });
   if (merged >= 0)
     ex.on_publish(merged, [&](const Topic&, const Slot& s) {
@@ -77,6 +52,8 @@ Run run_scenario(const RunSpec& spec) {
       if (m.observers > 0) run.observed_merged_det.add(m.stamp, m.det);
     });
   const RunResult r = ex.run({});
+  run.contacts = contacts.contacts();
+  run.collisions_total = contacts.total();
   run.sim_s = r.sim_s;
   run.wall_s = r.wall_s;
   return run;
