@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "components/leader_planner/walls_param.h"
+
 namespace cohort {
 
 Approach::Approach(Builder& b)
@@ -39,16 +41,7 @@ Approach::Approach(Builder& b)
     b.problem("area", "expected [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
   else
     bounds_ = {{area[0], area[1]}, {area[2], area[3]}};
-  const std::vector<double> walls =
-      b.reals("walls", std::vector<double>{}, "m", -1e3, 1e3,
-              "walls around the field to keep off: [x_min, y_min, x_max, y_max]; [] = none");
-  if (!walls.empty()) {
-    if (walls.size() != 4 || !(walls[0] < walls[2]) || !(walls[1] < walls[3]))
-      b.problem("walls",
-                "walls must be [] or [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
-    else
-      boxes_ = planner::wall_boxes({{walls[0], walls[1]}, {walls[2], walls[3]}});
-  }
+  boxes_ = walls_param(b);
 }
 
 void Approach::step(Context& ctx) const {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "components/leader_planner/walls_param.h"
+
 namespace cohort {
 
 LeaderPlanner::LeaderPlanner(Builder& b)
@@ -59,17 +61,7 @@ LeaderPlanner::LeaderPlanner(Builder& b)
   }
   // The field's walls (the nmpfc's `walls`): every path, lawnmower point and detour keeps the
   // footprint (radius plus clearance) off them, as off any box.
-  const std::vector<double> walls =
-      b.reals("walls", std::vector<double>{}, "m", -1e3, 1e3,
-              "walls around the field to keep off: [x_min, y_min, x_max, y_max]; [] = none");
-  if (!walls.empty()) {
-    if (walls.size() != 4 || !(walls[0] < walls[2]) || !(walls[1] < walls[3]))
-      b.problem("walls",
-                "walls must be [] or [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
-    else
-      for (const auto& w : planner::wall_boxes({{walls[0], walls[1]}, {walls[2], walls[3]}}))
-        boxes_.push_back(w);
-  }
+  for (const auto& w : walls_param(b)) boxes_.push_back(w);
   config_.brake_accel = b.real("brake_accel", 2.0, "m/s^2", 0.0, 20.0,
                                "the path follower's braking (its `brake`): a new search first runs on "
                                "straight to where the robot stops (0: from the robot)");
