@@ -19,6 +19,6 @@ cohort_library(cohort_leader_planner_algo
                PRIVATE_DEPS ${cohort_ompl_libs} ccd Eigen3::Eigen)
 target_include_directories(cohort_leader_planner_algo SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
 
-cohort_library(cohort_leader_planner SOURCES leader_planner.cpp path_follower.cpp approach.cpp walls_param.cpp register.cpp
+cohort_library(cohort_leader_planner SOURCES leader_planner.cpp path_follower.cpp approach.cpp world_inputs.cpp register.cpp
                DEPS cohort_core cohort_msgs cohort_leader_planner_algo)
 set(COHORT_COMPONENT_LIBS ${COHORT_COMPONENT_LIBS} cohort_leader_planner PARENT_SCOPE)

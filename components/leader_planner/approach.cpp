@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "components/leader_planner/walls_param.h"
+#include "components/leader_planner/world_inputs.h"
 
 namespace cohort {
 
@@ -65,11 +65,8 @@ void Approach::step(Context& ctx) const {
 
   planner::ObstacleMap map(footprint_);
   for (const auto& w : boxes_) map.add(w);
-  if (const msgs::Obstacles* obs = ctx.get(obstacles_))
-    for (const auto& d : obs->discs) map.add(planner::DiscObstacle{{d.center.x, d.center.y}, d.radius});
-  if (const msgs::Boxes* bx = ctx.get(boxes_in_))
-    for (const auto& x : bx->boxes)
-      map.add(planner::BoxObstacle{{x.center.x, x.center.y}, 0.5 * x.size_x, 0.5 * x.size_y, x.theta});
+  add_obstacles(map, ctx.get(obstacles_), ctx.get(boxes_in_), ctx,
+                "approach: an obstacle with a non-finite value or a negative size was ignored");
 
   const planner::ApproachStep r =
       planner::approach_step(mem.approach, config_, map, bounds_, {me->pose.x, me->pose.y},

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "components/leader_planner/walls_param.h"
+#include "components/leader_planner/world_inputs.h"
 
 namespace cohort {
 
@@ -102,11 +102,8 @@ void LeaderPlanner::step(Context& ctx) const {
 
   planner::ObstacleMap map(footprint_);
   for (const auto& box : boxes_) map.add(box);
-  if (const msgs::Obstacles* obs = ctx.get(obstacles_))
-    for (const auto& d : obs->discs) map.add(planner::DiscObstacle{{d.center.x, d.center.y}, d.radius});
-  if (const msgs::Boxes* bx = ctx.get(boxes_in_))
-    for (const auto& x : bx->boxes)
-      map.add(planner::BoxObstacle{{x.center.x, x.center.y}, 0.5 * x.size_x, 0.5 * x.size_y, x.theta});
+  add_obstacles(map, ctx.get(obstacles_), ctx.get(boxes_in_), ctx,
+                "leader_planner: an obstacle with a non-finite value or a negative size was ignored");
   for (const auto& s : planner::silent_reaches(mem.heard, id_, ctx.time(), silent_after_, silent_coast_))
     map.add(planner::DiscObstacle{s.center, robot_radius_ + s.reach});
 

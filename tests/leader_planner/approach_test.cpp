@@ -86,3 +86,26 @@ TEST(ApproachComponent, WallsFromItsParameterCloseTheWayRound) {
   EXPECT_THROW(Harness::of<Approach>({{"id", std::int64_t{3}}, {"area", std::vector<double>{1, 0, 0, 1}}}),
                std::invalid_argument);
 }
+
+// Obstacles from the wire are not trusted: a disc with a NaN centre and a box of negative size are
+// left out with a warning, the good ones still count, so libccd and OMPL never see the bad values.
+TEST(ApproachComponent, IgnoresNonFiniteAndNegativeObstaclesWithAWarning) {
+  auto h = Harness::of<Approach>({{"id", std::int64_t{3}}});
+  h.set("team", robot_at(-2.0, 0.0));
+  h.set("target", ball(2.0, 0.0));
+  msgs::Obstacles o = wall_of_discs();
+  o.discs.push_back({{std::nan(""), 0.0}, 0.3});
+  h.set("obstacles", o);
+  msgs::Boxes b;
+  b.boxes.push_back({{1.0, 0.0}, -1.0, 1.0, 0.0});
+  h.set("boxes", b);
+  h.step(0.0);
+  const char* what = "approach: an obstacle with a non-finite value or a negative size was ignored";
+  EXPECT_EQ(h.warnings(what), 1u);
+  ASSERT_TRUE(h.out<msgs::Detour>("detour")->active) << "the good discs still block the line";
+
+  h.set("obstacles", wall_of_discs());
+  h.set("boxes", msgs::Boxes{});
+  h.step();
+  EXPECT_EQ(h.warnings(what), 1u) << "good input counts no further warning";
+}

@@ -298,3 +298,22 @@ TEST(LeaderPlannerComponent, WarnsWithoutItsOwnState) {
   EXPECT_EQ(h.out<msgs::Path>("path"), nullptr);
   EXPECT_EQ(h.warnings("leader_planner: own state missing from team"), 1u);
 }
+
+// An obstacle with a NaN radius from the wire is left out with a warning; the plan is the same
+// as without it.
+TEST(LeaderPlannerComponent, IgnoresANonFiniteObstacleWithAWarning) {
+  auto h = Harness::of<LeaderPlanner>({{"id", std::int64_t{2}}});
+  h.set("team", team_at(4.3, -3.1));
+  h.set("mode", mode(msgs::FormationMode::Follow, 2));
+  msgs::Obstacles o;
+  o.discs.push_back({{0.0, 0.0}, std::nan("")});
+  h.set("obstacles", o);
+  h.step(0.0);
+  EXPECT_EQ(h.warnings("leader_planner: an obstacle with a non-finite value or a negative size was ignored"),
+            1u);
+  const msgs::Path* p = h.out<msgs::Path>("path");
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->points.size(), 3u);
+  EXPECT_DOUBLE_EQ(p->points[1].x, 4.2);
+  EXPECT_DOUBLE_EQ(p->points[1].y, -2.2);
+}
