@@ -31,11 +31,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <map>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "framework/cli/commands.h"
@@ -251,10 +253,19 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
 }
 
 int replay(const ReplayArgs& a, const Registry& reg) {
-  if (a.rate < 0) {
+  if (!(a.rate >= 0) || !std::isfinite(a.rate)) {
     std::fprintf(stderr, "cohort replay: error: --rate must be >= 0 (got %g)\n", a.rate);
     return kBadInput;
   }
+  // Times become nanoseconds in 64 bits: keep them well inside (1e9 s is 31 years).
+  constexpr double kMaxSeconds = 1e9;
+  for (const auto& [name, v] :
+       {std::pair<const char*, double>{"--start", a.start}, {"--end", a.end}, {"--duration", a.duration}})
+    if (!(std::fabs(v) <= kMaxSeconds)) {
+      std::fprintf(stderr, "cohort replay: error: %s must be between 0 and %g s (got %g)\n", name,
+                   kMaxSeconds, v);
+      return kBadInput;
+    }
   if (a.start < 0 || (a.end >= 0 && a.end < a.start)) {
     std::fprintf(stderr, "cohort replay: error: need 0 <= --start <= --end (got %g, %g)\n", a.start, a.end);
     return kBadInput;

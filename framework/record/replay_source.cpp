@@ -1,5 +1,6 @@
 #include "framework/record/replay_source.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -31,16 +32,59 @@ const Slot* ReplaySource::feed(const std::string& topic, const MsgType* type, bo
   return before_tick ? fed_.back().before.get() : fed_.back().at.get();
 }
 
+namespace {
+void copy_sample(const Slot& from, Slot& to) {
+  from.type->copy(from.data, to.data);
+  to.stamp_ns = from.stamp_ns;
+  to.seq = from.seq;
+}
+}  // namespace
+
+void ReplaySource::decode(Fed& f, const std::uint8_t* data, std::size_t size, std::int64_t stamp) {
+  if (!f.at->type->decode_cdr(data, size, f.at->data)) {
+    char when[32];
+    std::snprintf(when, sizeof when, "%.6f", static_cast<double>(stamp) * 1e-9);
+    throw std::runtime_error("cannot decode the recorded message of " + f.topic + " at t = " + when +
+                             " s as " + f.at->type->name);
+  }
+  f.at->stamp_ns = stamp;
+  ++f.at->seq;
+  ++f.injected;
+}
+
 void ReplaySource::start(std::int64_t start_ns, std::int64_t end_ns) {
-  ReadOptions ro;
-  for (const Fed& f : fed_) ro.channels.push_back(f.channel);
-  ro.start = origin_ns_ + static_cast<std::uint64_t>(std::max<std::int64_t>(0, start_ns));
-  ro.end = end_ns < 0 ? ro.start - 1 : origin_ns_ + static_cast<std::uint64_t>(end_ns);
   pending_ = nullptr;
   cursor_.reset();
-  if (fed_.empty() || ro.end < ro.start) return;
+  if (fed_.empty() || end_ns < 0) return;
+  const std::int64_t from_ns = std::max<std::int64_t>(0, start_ns);
+  if (from_ns > 0) prime(from_ns);
+  ReadOptions ro;
+  for (const Fed& f : fed_) ro.channels.push_back(f.channel);
+  ro.start = origin_ns_ + static_cast<std::uint64_t>(from_ns);
+  ro.end = origin_ns_ + static_cast<std::uint64_t>(end_ns);
+  if (ro.end < ro.start) return;
   cursor_.emplace(reader_.messages(ro));
   pull();
+}
+
+void ReplaySource::prime(std::int64_t start_ns) {
+  ReadOptions ro;
+  for (const Fed& f : fed_) ro.channels.push_back(f.channel);
+  ro.start = origin_ns_;
+  ro.end = origin_ns_ + static_cast<std::uint64_t>(start_ns) - 1;
+  std::vector<std::vector<std::uint8_t>> bytes(fed_.size());
+  std::vector<std::int64_t> stamp(fed_.size(), -1);
+  auto cursor = reader_.messages(ro);
+  while (const Message* m = cursor.next()) {
+    const auto k = static_cast<std::size_t>(by_channel_[m->channel_id]);
+    bytes[k].assign(m->data, m->data + m->size);
+    stamp[k] = static_cast<std::int64_t>(m->log_time - origin_ns_);
+  }
+  for (std::size_t k = 0; k < fed_.size(); ++k)
+    if (stamp[k] >= 0) {
+      decode(fed_[k], bytes[k].data(), bytes[k].size(), stamp[k]);
+      copy_sample(*fed_[k].at, *fed_[k].before);
+    }
 }
 
 void ReplaySource::pull() {
@@ -52,14 +96,6 @@ std::optional<std::int64_t> ReplaySource::next_ns() const {
   return static_cast<std::int64_t>(pending_->log_time - origin_ns_);
 }
 
-namespace {
-void copy_sample(const Slot& from, Slot& to) {
-  from.type->copy(from.data, to.data);
-  to.stamp_ns = from.stamp_ns;
-  to.seq = from.seq;
-}
-}  // namespace
-
 void ReplaySource::advance_to(std::int64_t now_ns) {
   // What was stamped at the previous tick is now before this one.
   for (Fed& f : fed_)
@@ -68,15 +104,7 @@ void ReplaySource::advance_to(std::int64_t now_ns) {
     const Message& m = *pending_;
     Fed& f = fed_[by_channel_[m.channel_id]];
     const auto stamp = static_cast<std::int64_t>(m.log_time - origin_ns_);
-    if (!f.at->type->decode_cdr(m.data, m.size, f.at->data)) {
-      char when[32];
-      std::snprintf(when, sizeof when, "%.6f", static_cast<double>(stamp) * 1e-9);
-      throw std::runtime_error("cannot decode the recorded message of " + f.topic + " at t = " + when +
-                               " s as " + f.at->type->name);
-    }
-    f.at->stamp_ns = stamp;
-    ++f.at->seq;
-    ++f.injected;
+    decode(f, m.data, m.size, stamp);
     if (stamp < now_ns) copy_sample(*f.at, *f.before);
     pull();
   }

@@ -51,8 +51,10 @@ class ReplaySource {
   /// has no such channel, or type is null and the channel is not fed yet.
   const Slot* feed(const std::string& topic, const MsgType* type, bool before_tick = false);
 
-  /// Starts reading the fed channels from graph time start_ns to end_ns inclusive [ns]. Messages
-  /// logged before start_ns are not replayed.
+  /// Starts reading the fed channels from graph time start_ns to end_ns inclusive [ns]; nothing
+  /// when end_ns < 0. Each channel begins holding its latest message logged before start_ns, as a
+  /// live input would (a channel published once a second is there from the first tick); earlier
+  /// messages are not replayed.
   void start(std::int64_t start_ns, std::int64_t end_ns);
 
   /// Decodes into their slots every message logged at or before graph time now_ns [ns] not yet
@@ -72,7 +74,9 @@ class ReplaySource {
   const std::vector<Fed>& fed() const { return fed_; }
 
  private:
-  void pull();  // reads the next wanted message into pending_
+  void pull();                        // reads the next wanted message into pending_
+  void prime(std::int64_t start_ns);  // loads each channel's latest message before start_ns
+  void decode(Fed& f, const std::uint8_t* data, std::size_t size, std::int64_t stamp);
   McapReader& reader_;
   std::uint64_t origin_ns_;
   std::vector<Fed> fed_;

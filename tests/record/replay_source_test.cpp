@@ -82,11 +82,37 @@ TEST(ReplaySource, WindowAndOriginOfAForeignRecording) {
   EXPECT_EQ(time_origin(reader), 5'000'000'000u);
   ReplaySource src(reader, time_origin(reader));
   const Slot* at = src.feed("plant.state", msg_type<msgs::RobotState>());
-  src.start(25'000'000, 60'000'000);  // samples 3 .. 6 (30 .. 60 ms)
+  src.start(25'000'000, 60'000'000);  // samples 3 .. 6 (30 .. 60 ms), after sample 2 held from the start
   ASSERT_TRUE(src.next_ns());
   EXPECT_EQ(*src.next_ns(), 30'000'000);
   src.advance_to(1'000'000'000);
   EXPECT_EQ(id_in(at), 6);
   EXPECT_EQ(at->stamp_ns, 60'000'000);
-  EXPECT_EQ(src.fed().at(0).injected, 4u);
+  EXPECT_EQ(src.fed().at(0).injected, 5u);
+}
+
+// From --start on, each channel holds its latest message before the start from the first tick, as
+// a live input would (a channel published once a second must not go missing for up to a second).
+TEST(ReplaySource, StartsHoldingEachChannelsLatestMessageBeforeTheStart) {
+  ScratchDir dir;
+  McapReader reader;
+  ASSERT_TRUE(reader.open(make_recording(dir, true)));
+  ReplaySource src(reader, 0);
+  const MsgType* t = msg_type<msgs::RobotState>();
+  const Slot* at = src.feed("plant.state", t);
+  const Slot* before = src.feed("plant.state", t, true);
+  src.start(45'000'000, 1'000'000'000);
+  EXPECT_EQ(id_in(at), 4);  // logged at 40 ms
+  EXPECT_EQ(at->stamp_ns, 40'000'000);
+  EXPECT_EQ(id_in(before), 4);
+  EXPECT_EQ(before->stamp_ns, 40'000'000);
+  ASSERT_TRUE(src.next_ns());
+  EXPECT_EQ(*src.next_ns(), 50'000'000);  // the window itself starts after the start
+  src.advance_to(50'000'000);
+  EXPECT_EQ(id_in(at), 5);
+  EXPECT_EQ(id_in(before), 4);
+  EXPECT_EQ(src.fed()[0].injected, 2u);
+
+  src.start(0, -1);  // an empty window replays nothing
+  EXPECT_FALSE(src.next_ns());
 }

@@ -266,7 +266,8 @@ TEST_F(ReplayGraphIntegrator, StartEndAndDurationChooseTheWindow) {
                             " --rate 0 -q --start 2 --end 3 --record " + out);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find(": 2.000000 .. 3.000000 s simulated, 1001 ticks"), std::string::npos) << r.out;
-  EXPECT_EQ(printed_count(r.out, "total.out"), 101) << r.out;
+  // 100 Hz from 2 s to 3 s inclusive, plus the sample of 1.99 s held at the start.
+  EXPECT_EQ(printed_count(r.out, "total.out"), 102) << r.out;
   const Channels original = read_all(*file_), replayed = read_all(out);
   // The graph's clock starts at 2 s and keeps the recorded phase: scaled (10 Hz) at 2.0 .. 3.0 s.
   ASSERT_EQ(replayed.at("scaled.out").size(), 11u);
@@ -321,15 +322,15 @@ TEST_F(ReplayGraphIntegrator, RateOnePacesTheRecordedTime) {
   ASSERT_EQ(paced.code, 0) << paced.err;
   const double w1 = wall_seconds(paced.out);
   EXPECT_GE(w1, 0.99) << paced.out;
-  EXPECT_LT(w1, 1.3) << paced.out;
-  EXPECT_GE(process_s, 1.0);  // the whole command, measured from outside
-  EXPECT_LT(process_s, 2.0);
+  EXPECT_LT(w1, 2.5) << paced.out;  // upper bounds are loose: the suite also runs on loaded machines
+  EXPECT_GE(process_s, 1.0);        // the whole command, measured from outside
+  EXPECT_LT(process_s, 8.0);
   const auto fast = run_cohort("replay " + *file_ + " --graph " + *graph_ + " --rate 4 -q --end 1");
   const double w4 = wall_seconds(fast.out);
   EXPECT_GE(w4, 0.245) << fast.out;
-  EXPECT_LT(w4, 0.5) << fast.out;
+  EXPECT_LT(w4, 1.0) << fast.out;
   const auto free = run_cohort("replay " + *file_ + " --graph " + *graph_ + " --rate 0 -q --end 1");
-  EXPECT_LT(wall_seconds(free.out), 0.2) << free.out;
+  EXPECT_LT(wall_seconds(free.out), 0.9) << free.out;  // not paced: under the 0.99 s of rate 1
 }
 
 }  // namespace

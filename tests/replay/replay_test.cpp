@@ -81,6 +81,14 @@ TEST_F(Replay, BadInputIsRefusedClearly) {
   EXPECT_NE(missing.err.find("error"), std::string::npos) << missing.err;
   const auto neg = run_cohort("replay " + *file_ + " --rate -1");
   EXPECT_EQ(neg.code, 2);
+  // Times beyond what nanoseconds in 64 bits hold are refused, not wrapped into other times.
+  const auto huge = run_cohort("replay " + *file_ + " --start 1e11");
+  EXPECT_EQ(huge.code, 2);
+  EXPECT_NE(huge.err.find("cohort replay: error: --start must be between 0 and 1e+09 s (got 1e+11)"),
+            std::string::npos)
+      << huge.err;
+  const auto nan = run_cohort("replay " + *file_ + " --end nan");
+  EXPECT_EQ(nan.code, 2) << nan.err;
 }
 
 }  // namespace
