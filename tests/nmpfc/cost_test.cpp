@@ -355,7 +355,10 @@ TEST(NmpfcCost, ExactGradientMatchesCentralDifferences) {
       p.mode = gc.mode;
       p.pose = Pose{3 * u(gen), 3 * u(gen), 4 * u(gen)};
       p.previous = BodyCmd{u(gen), u(gen), u(gen)};
-      p.center = TargetState{Vec2(2 * u(gen), 2 * u(gen)), Vec2(u(gen), u(gen))};
+      // Half the trials with a still target (below moving_speed), where the spread term and the
+      // rest term's still-ball reference act; the other half with a moving one, where (18d) does.
+      const double v_scale = trial % 2 == 0 ? 0.1 : 1.0;
+      p.center = TargetState{Vec2(2 * u(gen), 2 * u(gen)), v_scale * Vec2(u(gen), u(gen))};
       p.n_mates = 3;
       for (int j = 0; j < 3; ++j)
         p.mates[j] = Mate{p.pose.position() + 1.2 * Vec2(u(gen), u(gen)), Vec2(0.5 * u(gen), 0.5 * u(gen))};
