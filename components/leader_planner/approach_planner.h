@@ -19,6 +19,7 @@
 
 namespace cohort::planner {
 
+/// How a detour is judged and planned.
 struct ApproachConfig {
   double d_val = 1.2;         ///< distance the formation keeps to the target [m]
   double lookahead = 1.0;     ///< carrot distance along the path [m]
@@ -31,6 +32,7 @@ struct ApproachConfig {
   double retry_after = 0.5;    ///< wait after a failed plan [s]
 };
 
+/// What a robot keeps between steps: its current detour.
 struct ApproachState {
   Polyline path;               ///< current detour, empty when none
   P2 goal;                     ///< where it ends [m]
@@ -40,6 +42,7 @@ struct ApproachState {
   double retry_at = 0;         ///< no plan before this time after a failure [s]
 };
 
+/// The outcome of one step.
 struct ApproachStep {
   bool detour = false;     ///< the line is blocked and a path round is known: head for waypoint
   P2 waypoint;             ///< [m]
@@ -49,8 +52,8 @@ struct ApproachStep {
 };
 
 /// The footprint swept from `robot` to the point D_val short of `target` touches nothing (true
-/// within D_val of the target, or when the robot's own footprint already touches an obstacle and
-/// the only segment left is the one ahead: judged from where it is, the map cannot say).
+/// within D_val of the target). False when the robot's own footprint already touches an
+/// obstacle: approach_step then plans from the nearest free point.
 bool line_clear(const ObstacleMap& map, P2 robot, P2 target, double d_val);
 
 /// The point `lookahead` [m] along the path ahead of the robot's projection on its nearest segment

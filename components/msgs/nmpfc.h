@@ -10,10 +10,11 @@
 
 namespace cohort::msgs {
 
-/// Value of each cost term at the solution, summed over the horizon. In Follow mode (19a-f)
+/// Value of each cost term at the solution, summed over the horizon. In Follow mode, and in
+/// Track mode while the robot follows a detour (cost (19) toward the detour's waypoint), (19a-f)
 /// are reported as distance, facing, position, mates, obstacles, effort; covariance is 0.
 struct NmpfcTerms {
-  double covariance = 0;  ///< (18a) merged covariance determinant
+  double covariance = 0;  ///< (18a) merged covariance determinant, plus cohort's spread term
   double distance = 0;    ///< (18b) / (19a) distance to target / leader
   double facing = 0;      ///< (18c) / (19b) facing it
   double position = 0;    ///< (18d) / (19c) place relative to its velocity

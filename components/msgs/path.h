@@ -35,7 +35,7 @@ struct Waypoint {
 /// A robot's way to the target round what blocks the straight line to it (the `approach`
 /// component): while `active`, head for `waypoint`; otherwise the line is clear, no detour.
 struct Detour {
-  std::int32_t robot_id = 0;
+  std::int32_t robot_id = 0;   ///< whose detour: the nmpfc of this robot takes it
   bool active = false;         ///< the straight line to the target is blocked: follow the detour
   Vec2 waypoint;               ///< next point of the collision-free path to the target [m]
   Vec2 goal;                   ///< where the path ends: the target, or the free point nearest it [m]

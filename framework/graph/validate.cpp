@@ -607,11 +607,10 @@ class Validator {
   std::vector<std::pair<int, int>> edges_;
   std::vector<SourceLoc> edge_locs_;
   std::map<std::pair<int, int>, SourceLoc> fed_;
-  std::set<std::string> given_;  // parameters of the current component that the graph set
-  std::set<std::string> attempted_;
+  std::set<std::string> given_;                // parameters of the current component that the graph set
+  std::set<std::string> attempted_;            // "component.input" targets of connections, valid or not
   std::map<std::string, int> recorded_index_;  // topic -> index in out_.recorded
-  std::set<std::string> rejected_;  // recorded entries already reported as errors  // "component.input"
-                                    // targets of connections, valid or not
+  std::set<std::string> rejected_;             // recorded entries already reported as errors
 };
 
 }  // namespace

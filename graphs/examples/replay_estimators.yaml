@@ -1,5 +1,6 @@
 # The downstream half of the paper's team, fed from a recording: the three cooperative estimators
-# and NMPFCs of graphs/team/robot.yaml (same names, same parameters), reading the plant's states
+# and NMPFCs of graphs/team/robot.yaml (same names and parameters, without the boxes and walls that
+# Simulation 1 does not have), reading the plant's states
 # and obstacles and the three cameras' observations from a recording of Simulation 1 instead of
 # running the plant and the cameras. On the same inputs and seed they publish what the recorded
 # run published, message for message; with --set they show what a parameter would have changed.

@@ -26,13 +26,15 @@ args:
   spacing: 3.0              # [m] largest distance between lawnmower lanes
   team_source: plant        # whose `states` mode switch and planner hear (a team_dropout in leader_lost)
   cmd_sink: plant           # who takes this robot's `commands` (a cmd_dropout for a dying robot)
+  d_val: 1.2                # [m] D_val: the distance kept to the target (the approach's "blocked"
+                            # judges the line to D_val short of it) or to the leader
   walls: []                 # [m] walls the NMPFC, planner and approach keep off: [x_min, y_min, x_max, y_max]; [] = none
 include:
   - file: ../team/robot.yaml
     with: {id: "${id}", mate_a: "${mate_a}", mate_b: "${mate_b}", p_val: "${p_val}",
            p_val_follow: "${p_val_follow}", v_max: "${v_max}", noise: "${noise}",
            vision_range: "${vision_range}", estimator: "${estimator}", cmd_sink: "${cmd_sink}",
-           walls: "${walls}"}
+           walls: "${walls}", d_val: "${d_val}"}
 components:
   - name: "mode_${id}"
     type: mode_switch
@@ -53,7 +55,7 @@ components:
   - name: "approach_${id}"
     type: approach
     rate: 10
-    params: {id: "${id}", area: "${area}", walls: "${walls}"}
+    params: {id: "${id}", area: "${area}", walls: "${walls}", d_val: "${d_val}"}
   - name: "follower_${id}"
     type: path_follower
     rate: 50

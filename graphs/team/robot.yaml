@@ -25,6 +25,7 @@ args:
   cmd_sink: plant           # who takes the NMPFC's `commands` (a cmd_dropout for a dying robot)
   walls: []                 # [m] walls the NMPFC keeps off, [x_min, y_min, x_max, y_max] (the plant's
                             # field when it has walls); [] = none
+  d_val: 1.2                # [m] D_val, the distance kept to the target or the leader (section 3)
 components:
   - name: "vision_${id}"
     type: vision
@@ -38,7 +39,7 @@ components:
     type: nmpfc
     rate: 10
     params: {id: "${id}", p_val: "${p_val}", p_val_follow: "${p_val_follow}", v_max: "${v_max}", k1: "${k1}",
-             k2: "${k2}", b_fc: "${b_fc}", lambda_a: "${lambda_a}", walls: "${walls}"}
+             k2: "${k2}", b_fc: "${b_fc}", lambda_a: "${lambda_a}", d_val: "${d_val}", walls: "${walls}"}
 connections:
   - {from: plant.states, to: "vision_${id}.states"}
   - {from: plant.ball, to: "vision_${id}.ball"}

@@ -139,7 +139,7 @@ TEST_F(ReplayGraphSim1, CheckWithTheRecordingAndRunWithoutIt) {
                         "connections)\n");
   const std::string needs =
       kExample +
-      ":13:1: error: this graph reads recorded channels (plant.states, plant.obstacles, "
+      ":14:1: error: this graph reads recorded channels (plant.states, plant.obstacles, "
       "vision_1.observation, vision_2.observation, vision_3.observation) and runs only on "
       "a recording: cohort replay FILE --graph " +
       kExample + " (check it with cohort check " + kExample + " --recording FILE)\n";
