@@ -3,6 +3,9 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <set>
+#include <string>
 
 #include "framework/cli/commands.h"
 #include "framework/cli/load.h"
@@ -68,6 +71,19 @@ std::string dot_escape(const std::string& s) {
 
 }  // namespace
 
+// The channels of `recording` for graphs with `recorded:` inputs; nothing when none is named.
+static bool open_channels(const char* command, const std::string& recording,
+                          std::optional<RecordingChannels>& out) {
+  if (recording.empty()) return true;
+  record::McapReader reader;
+  if (!reader.open(recording)) {
+    std::cerr << "cohort " << command << ": error: " << reader.error() << "\n";
+    return false;
+  }
+  out = channels_of(reader, recording);
+  return true;
+}
+
 void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
   struct Args {
     std::vector<std::string> graphs, sets;
@@ -84,14 +100,9 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
   cmd->callback([a, &reg, &exit_code] {
     int bad = 0;
     std::optional<RecordingChannels> channels;
-    if (!a->recording.empty()) {
-      record::McapReader reader;
-      if (!reader.open(a->recording)) {
-        std::cerr << "cohort check: error: " << reader.error() << "\n";
-        exit_code = kBadInput;
-        return;
-      }
-      channels = channels_of(reader, a->recording);
+    if (!open_channels("check", a->recording, channels)) {
+      exit_code = kBadInput;
+      return;
     }
     for (const auto& g : a->graphs) {
       LoadOptions o;
@@ -140,6 +151,7 @@ void add_graph_command(CLI::App& app, const Registry& reg, int& exit_code) {
   struct Args {
     std::string graph;
     std::vector<std::string> sets;
+    std::string recording;
     bool dot = false;
   };
   auto a = std::make_shared<Args>();
@@ -148,9 +160,15 @@ void add_graph_command(CLI::App& app, const Registry& reg, int& exit_code) {
   cmd->add_option("--set", a->sets, "override a parameter: component.param=value; repeatable")
       ->allow_extra_args(false);
   cmd->add_flag("--dot", a->dot, "Graphviz output (the default and, for now, the only format)");
+  cmd->add_option("--recording", a->recording,
+                  "MCAP recording whose channels feed the graph's `recorded:` inputs (drawn dashed)");
   cmd->callback([a, &reg, &exit_code] {
     LoadOptions o;
     o.overrides = a->sets;
+    if (!open_channels("graph", a->recording, o.recording)) {
+      exit_code = kBadInput;
+      return;
+    }
     auto spec = load_or_report(a->graph, reg, o);
     if (!spec) {
       exit_code = kBadInput;
@@ -169,6 +187,16 @@ void add_graph_command(CLI::App& app, const Registry& reg, int& exit_code) {
     for (const auto& e : spec->connections)
       std::cout << "  \"" << dot_escape(e.from_component) << "\" -> \"" << dot_escape(e.to_component)
                 << "\" [label=\"" << dot_escape(e.from_port) << " -> " << dot_escape(e.to_port) << "\"];\n";
+    // Recorded producers: dashed, named as the recording names them.
+    std::set<std::string> recorded;
+    for (const auto& e : spec->recorded_connections)
+      if (recorded.insert(e.from_component).second)
+        std::cout << "  \"" << dot_escape(e.from_component) << "\" [label=\"" << dot_escape(e.from_component)
+                  << "\\n(recorded)\", style=dashed, shape=ellipse];\n";
+    for (const auto& e : spec->recorded_connections)
+      std::cout << "  \"" << dot_escape(e.from_component) << "\" -> \"" << dot_escape(e.to_component)
+                << "\" [style=dashed, label=\"" << dot_escape(e.from_port) << " -> " << dot_escape(e.to_port)
+                << "\"];\n";
     std::cout << "}\n";
   });
 }

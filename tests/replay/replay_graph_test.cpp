@@ -150,6 +150,21 @@ TEST_F(ReplayGraphSim1, CheckWithTheRecordingAndRunWithoutIt) {
   }
 }
 
+TEST_F(ReplayGraphSim1, GraphDrawsTheRecordedProducersDashed) {
+  const auto g = run_cohort("graph " + kExample + " --recording " + *file_);
+  ASSERT_EQ(g.code, 0) << g.err;
+  EXPECT_NE(g.out.find("\"plant\" [label=\"plant\\n(recorded)\", style=dashed, shape=ellipse];"),
+            std::string::npos)
+      << g.out;
+  EXPECT_NE(g.out.find("\"vision_2\" -> \"estimator_1\" [style=dashed, label=\"observation -> mates\"];"),
+            std::string::npos)
+      << g.out;
+  EXPECT_NE(g.out.find("\"estimator_1\" -> \"nmpfc_1\" [label=\"target -> target\"];"), std::string::npos)
+      << g.out;
+  const auto without = run_cohort("graph " + kExample);
+  EXPECT_EQ(without.code, 2);
+}
+
 TEST_F(ReplayGraphSim1, BadRecordedInputsNameWhereAndWhat) {
   const std::string g = write_file("bad_recorded.yaml",
                                    "recorded:\n"
