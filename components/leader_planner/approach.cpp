@@ -35,13 +35,29 @@ Approach::Approach(Builder& b)
   config_.max_iterations =
       static_cast<int>(b.integer("max_iterations", 5000, 10, 1000000, "RRT-Connect iterations per plan"));
   config_.retry_after = b.real("retry_after", 0.5, "s", 0.0, 60.0, "wait after a failed plan");
-  const std::vector<double> area = b.reals("area", std::vector<double>{-6.0, -4.0, 6.0, 4.0}, "m", -1e3, 1e3,
-                                           "region the planner samples: [x_min, y_min, x_max, y_max]");
+  const std::vector<double> area =
+      b.reals("area", std::vector<double>{-6.0, -4.0, 6.0, 4.0}, "m", -1e3, 1e3,
+              "region the planner samples when there are no walls: [x_min, y_min, x_max, y_max]");
   if (area.size() != 4 || !(area[0] < area[2]) || !(area[1] < area[3]))
     b.problem("area", "expected [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
   else
     bounds_ = {{area[0], area[1]}, {area[2], area[3]}};
-  boxes_ = walls_param(b);
+  boxes_ = walls_param(b, &field_);
+}
+
+planner::Rect Approach::sampling_bounds(double x, double y, const msgs::TargetEstimate& target) const {
+  // The field inside its walls when they are known (a detour may leave the searched area), else
+  // the area; grown to hold the robot and the target when they are outside it (a ball thrown out
+  // of the area), so the planner can reach them.
+  constexpr double kMargin = 1.0;  // [m] room round a point outside the region
+  planner::Rect r = field_ ? *field_ : bounds_;
+  for (const planner::P2 p : {planner::P2{x, y}, planner::P2{target.position.x, target.position.y}}) {
+    if (p.x < r.min.x) r.min.x = p.x - kMargin;
+    if (p.x > r.max.x) r.max.x = p.x + kMargin;
+    if (p.y < r.min.y) r.min.y = p.y - kMargin;
+    if (p.y > r.max.y) r.max.y = p.y + kMargin;
+  }
+  return r;
 }
 
 void Approach::step(Context& ctx) const {
@@ -68,9 +84,9 @@ void Approach::step(Context& ctx) const {
   add_obstacles(map, ctx.get(obstacles_), ctx.get(boxes_in_), ctx,
                 "approach: an obstacle with a non-finite value or a negative size was ignored");
 
-  const planner::ApproachStep r =
-      planner::approach_step(mem.approach, config_, map, bounds_, {me->pose.x, me->pose.y},
-                             {target->position.x, target->position.y}, ctx.time(), ctx.seed());
+  const planner::ApproachStep r = planner::approach_step(
+      mem.approach, config_, map, sampling_bounds(me->pose.x, me->pose.y, *target), {me->pose.x, me->pose.y},
+      {target->position.x, target->position.y}, ctx.time(), ctx.seed());
   if (r.failed) ctx.warn("approach: line to the target blocked and no path round found");
   out.active = r.detour;
   out.waypoint = {r.waypoint.x, r.waypoint.y};

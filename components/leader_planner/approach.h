@@ -7,6 +7,9 @@
 // it plans nothing and publishes an inactive Detour.
 #pragma once
 
+#include <optional>
+#include <vector>
+
 #include "components/leader_planner/approach_planner.h"
 #include "components/msgs/boxes.h"
 #include "components/msgs/mode.h"
@@ -18,6 +21,8 @@
 
 namespace cohort {
 
+/// Track mode's detour: the next waypoint of a collision-free path to the target while the
+/// straight line to it is blocked (components/nmpfc README, decision 12).
 class Approach : public Component {
  public:
   explicit Approach(Builder& b);
@@ -29,6 +34,10 @@ class Approach : public Component {
   };
 
  private:
+  /// The planner's sampling region: the field inside the walls, else `area`; grown to hold the
+  /// robot at (x, y) [m] and the target.
+  planner::Rect sampling_bounds(double x, double y, const msgs::TargetEstimate& target) const;
+
   InputPort<msgs::TeamStates> team_;
   InputPort<msgs::TargetEstimate> target_;
   InputPort<msgs::Mode> mode_;
@@ -40,7 +49,8 @@ class Approach : public Component {
   std::int32_t id_ = 0;
   planner::ApproachConfig config_;
   double footprint_ = 0.4;                   ///< robot disc plus clearance [m]
-  planner::Rect bounds_;                     ///< sampling region of the planner [m]
+  planner::Rect bounds_;                     ///< `area`: the sampling region without walls [m]
+  std::optional<planner::Rect> field_;       ///< inside the walls, when given: the sampling region [m]
   std::vector<planner::BoxObstacle> boxes_;  ///< the field's walls, as boxes
 };
 

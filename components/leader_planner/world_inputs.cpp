@@ -5,7 +5,7 @@
 
 namespace cohort {
 
-std::vector<planner::BoxObstacle> walls_param(Builder& b) {
+std::vector<planner::BoxObstacle> walls_param(Builder& b, std::optional<planner::Rect>* field) {
   const std::vector<double> walls =
       b.reals("walls", std::vector<double>{}, "m", -1e3, 1e3,
               "walls around the field to keep off: [x_min, y_min, x_max, y_max]; [] = none");
@@ -15,7 +15,9 @@ std::vector<planner::BoxObstacle> walls_param(Builder& b) {
               "walls must be [] or [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
     return {};
   }
-  return planner::wall_boxes({{walls[0], walls[1]}, {walls[2], walls[3]}});
+  const planner::Rect inside{{walls[0], walls[1]}, {walls[2], walls[3]}};
+  if (field) *field = inside;
+  return planner::wall_boxes(inside);
 }
 
 void add_obstacles(planner::ObstacleMap& map, const msgs::Obstacles* discs, const msgs::Boxes* boxes,

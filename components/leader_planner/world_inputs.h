@@ -3,6 +3,7 @@
 // box obstacles of their inputs.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "components/leader_planner/obstacle_map.h"
@@ -14,8 +15,9 @@
 namespace cohort {
 
 /// Declares `walls` ([x_min, y_min, x_max, y_max] [m], or [] for none) and returns the walls as
-/// boxes just outside that rectangle; reports a malformed value as a problem of `walls`.
-std::vector<planner::BoxObstacle> walls_param(Builder& b);
+/// boxes just outside that rectangle, and the rectangle itself in `field` when given; reports a
+/// malformed value as a problem of `walls`.
+std::vector<planner::BoxObstacle> walls_param(Builder& b, std::optional<planner::Rect>* field = nullptr);
 
 /// Adds the discs and boxes (either may be null) to `map`. An entry with a non-finite value or a
 /// negative size is left out and counted as the warning `warning` (a string literal, as

@@ -109,3 +109,23 @@ TEST(ApproachComponent, IgnoresNonFiniteAndNegativeObstaclesWithAWarning) {
   h.step();
   EXPECT_EQ(h.warnings(what), 1u) << "good input counts no further warning";
 }
+
+// With walls the planner samples the whole field, not only the searched area: the way round the
+// discs (their ends at y = +-2.3) lies outside an area of y in [-2, 2] but inside the walls.
+TEST(ApproachComponent, DetoursLeaveTheSearchedAreaInsideTheWalls) {
+  const std::vector<double> area{-3, -2, 3, 2};
+  const char* failed = "approach: line to the target blocked and no path round found";
+  auto fenced = Harness::of<Approach>({{"id", std::int64_t{3}}, {"area", area}});
+  auto field = Harness::of<Approach>(
+      {{"id", std::int64_t{3}}, {"area", area}, {"walls", std::vector<double>{-6, -4, 6, 4}}});
+  for (Harness* h : {&fenced, &field}) {
+    h->set("team", robot_at(-2.0, 0.0));
+    h->set("target", ball(2.0, 0.0));
+    h->set("obstacles", wall_of_discs());
+    h->step(0.0);
+  }
+  EXPECT_EQ(fenced.warnings(failed), 1u) << "no way round inside the area alone";
+  EXPECT_FALSE(fenced.out<msgs::Detour>("detour")->active);
+  EXPECT_EQ(field.warnings(failed), 0u);
+  EXPECT_TRUE(field.out<msgs::Detour>("detour")->active);
+}
