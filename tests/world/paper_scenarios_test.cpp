@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include "tests/world/scenario_run.h"
 
@@ -193,16 +192,7 @@ class Jittered : public ::testing::TestWithParam<std::tuple<int, int>> {};
 TEST_P(Jittered, SameOutcomes) {
   const auto [which, seed] = GetParam();
   const Start& st = kStarts[which];
-  // Up to 0.15 m and 0.3 rad from the printed poses; a line start keeps its 1 m spacing free of
-  // overlaps (robots 0.5 m wide).
-  std::mt19937_64 rng(static_cast<std::uint64_t>(1000 * which + seed));
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<metrics::RobotSample> robots = st.robots;
-  for (auto& r : robots) {
-    r.pose.x += 0.15 * u(rng);
-    r.pose.y += 0.15 * u(rng);
-    r.pose.theta += 0.3 * u(rng);
-  }
+  const std::vector<metrics::RobotSample> robots = jittered_start(st.robots, which, seed);
   RunSpec spec;
   spec.graph = st.sc->graph;
   spec.seed = static_cast<std::uint64_t>(seed);

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -160,14 +159,7 @@ int main(int argc, char** argv) {
       }
     for (int seed = 1; seed <= seeds; ++seed) {
       // The same jitter as paper_scenarios_test's Jittered suite.
-      std::mt19937_64 rng(static_cast<std::uint64_t>(1000 * which + seed));
-      std::uniform_real_distribution<double> u(-1.0, 1.0);
-      std::vector<metrics::RobotSample> robots = sc.start;
-      for (auto& r : robots) {
-        r.pose.x += 0.15 * u(rng);
-        r.pose.y += 0.15 * u(rng);
-        r.pose.theta += 0.3 * u(rng);
-      }
+      const std::vector<metrics::RobotSample> robots = jittered_start(sc.start, which, seed);
       RunSpec js = spec;
       js.seed = static_cast<std::uint64_t>(seed);
       js.overrides.push_back(robots_override(robots));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <random>
 
 #include "components/msgs/merged.h"
 #include "components/msgs/robot.h"
@@ -57,6 +58,18 @@ Run run_scenario(const RunSpec& spec) {
   run.sim_s = r.sim_s;
   run.wall_s = r.wall_s;
   return run;
+}
+
+std::vector<metrics::RobotSample> jittered_start(std::vector<metrics::RobotSample> robots, int scenario,
+                                                 int seed) {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(1000 * scenario + seed));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (auto& r : robots) {
+    r.pose.x += 0.15 * u(rng);
+    r.pose.y += 0.15 * u(rng);
+    r.pose.theta += 0.3 * u(rng);
+  }
+  return robots;
 }
 
 std::string robots_override(const std::vector<metrics::RobotSample>& robots) {

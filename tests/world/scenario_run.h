@@ -29,6 +29,12 @@ struct Run {
 /// Loads and runs the graph; fails the current test (and returns an empty run) if it does not load.
 Run run_scenario(const RunSpec& spec);
 
+/// The printed start moved by up to 0.15 m and 0.3 rad per robot, drawn from a generator seeded
+/// by scenario index and seed, so the Jittered tests and world_scenario_report run the same starts.
+/// A line start keeps its 1 m spacing free of overlaps (robots 0.5 m wide).
+std::vector<metrics::RobotSample> jittered_start(std::vector<metrics::RobotSample> robots, int scenario,
+                                                 int seed);
+
 /// `plant.robots=[[id, x, y, theta], ...]` for these poses.
 std::string robots_override(const std::vector<metrics::RobotSample>& robots);
 
