@@ -86,6 +86,16 @@ std::string seconds(std::int64_t ns) {
   return b;
 }
 
+// Opens the recording, printing why it cannot be read, or what its recovery scan kept.
+bool open_recording(const std::string& file, record::McapReader& reader) {
+  if (!reader.open(file)) {
+    std::fprintf(stderr, "cohort replay: error: %s\n", reader.error().c_str());
+    return false;
+  }
+  if (!reader.issues().empty()) std::fputs(reader.issues_text().c_str(), stderr);
+  return true;
+}
+
 /// cohort replay FILE --graph G.
 int replay_graph(const ReplayArgs& a, const Registry& reg) {
   if (a.loop) {
@@ -96,11 +106,7 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
     return kBadInput;
   }
   record::McapReader reader;
-  if (!reader.open(a.file)) {
-    std::fprintf(stderr, "cohort replay: error: %s\n", reader.error().c_str());
-    return kBadInput;
-  }
-  if (!reader.issues().empty()) std::fputs(reader.issues_text().c_str(), stderr);
+  if (!open_recording(a.file, reader)) return kBadInput;
   LoadOptions opts;
   opts.overrides = a.sets;
   if (a.seed >= 0) opts.seed = static_cast<std::uint64_t>(a.seed);
@@ -276,11 +282,7 @@ int replay(const ReplayArgs& a, const Registry& reg) {
     return kBadInput;
   }
   record::McapReader reader;
-  if (!reader.open(a.file)) {
-    std::fprintf(stderr, "cohort replay: error: %s\n", reader.error().c_str());
-    return kBadInput;
-  }
-  if (!reader.issues().empty()) std::fputs(reader.issues_text().c_str(), stderr);
+  if (!open_recording(a.file, reader)) return kBadInput;
 
   const record::TopicFilter filter(a.topics);
   record::ReadOptions ro;
