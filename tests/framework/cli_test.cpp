@@ -4,11 +4,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 
 #include "tests/support/cli_run.h"
 

@@ -2,15 +2,9 @@
 // fixture recording (and on a short recorded Sim 1 when `cohort run --record` exists).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "tests/report/fixture_recording.h"
 #include "tests/support/cli_run.h"
