@@ -1,7 +1,7 @@
 # cohort: the two set-up commands.
 #   make run    install what is missing, build, run graphs/demo.yaml, record it, print its metrics
 #   make test   install what is missing, build, run every test (release, then sanitizers)
-# Also: make build, make bench, make asan, make format, make clean.
+# Also: make build, make bench, make asan, make format, make references, make clean.
 
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
@@ -24,7 +24,7 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 CMAKE_LAUNCHER = $$(command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 GENERATOR = $$(command -v ninja >/dev/null 2>&1 && echo -G Ninja)
 
-.PHONY: run test build bench asan deps format clean test-release test-asan
+.PHONY: run test build bench asan deps format clean test-release test-asan references
 
 run: build
 	@mkdir -p recordings
@@ -65,6 +65,12 @@ deps:
 	    echo "cohort: run 'make' as root, or: apt-get install $$missing" >&2; exit 1; fi; \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
 	fi
+
+# Regenerates the reference recordings that tests/framework/reference_test.cpp compares against;
+# run it only when a change of behaviour is intended, and commit the files with that change.
+references: build
+	./$(BUILD)/cohort run graphs/paper/sim1_convergence.yaml --duration 3 -q --record recordings/reference/sim1_3s.mcap
+	./$(BUILD)/cohort run graphs/examples/integrator.yaml -q --record recordings/reference/integrator.mcap
 
 format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i

@@ -9,6 +9,7 @@
 
 #include "framework/cli/commands.h"
 #include "framework/record/mcap_reader.h"
+#include "framework/record/open_recording.h"
 
 namespace cohort {
 namespace {
@@ -26,11 +27,7 @@ std::string bytes(std::uint64_t n) {
 
 int info(const std::string& path) {
   record::McapReader reader;
-  if (!reader.open(path)) {
-    std::cerr << "cohort info: error: " << reader.error() << "\n";
-    return kBadInput;
-  }
-  for (const auto& issue : reader.issues()) std::cerr << "warning: " << path << ": " << issue.text << "\n";
+  if (!record::open_recording(reader, path, "info", stderr)) return kBadInput;
 
   const record::Statistics& st = reader.statistics();
   const double t0 = static_cast<double>(st.message_start_time) * 1e-9;

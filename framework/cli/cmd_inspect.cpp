@@ -9,6 +9,7 @@
 
 #include "framework/cli/commands.h"
 #include "framework/cli/load.h"
+#include "framework/record/open_recording.h"
 
 namespace cohort {
 namespace {
@@ -71,15 +72,13 @@ std::string dot_escape(const std::string& s) {
 
 }  // namespace
 
-// The channels of `recording` for graphs with `recorded:` inputs; nothing when none is named.
+// The channels of `recording` as the provider of graphs' `external:` inputs; nothing when none
+// is named.
 static bool open_channels(const char* command, const std::string& recording,
-                          std::optional<RecordingChannels>& out) {
+                          std::optional<ExternalChannels>& out) {
   if (recording.empty()) return true;
   record::McapReader reader;
-  if (!reader.open(recording)) {
-    std::cerr << "cohort " << command << ": error: " << reader.error() << "\n";
-    return false;
-  }
+  if (!record::open_recording(reader, recording, command, stderr)) return false;
   out = channels_of(reader, recording);
   return true;
 }
@@ -96,10 +95,10 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
       ->allow_extra_args(false);
   cmd->add_option(
       "--recording", a->recording,
-      "MCAP recording whose channels feed the graphs' `recorded:` inputs (as cohort replay --graph)");
+      "MCAP recording whose channels provide the graphs' `external:` inputs (as cohort replay --graph)");
   cmd->callback([a, &reg, &exit_code] {
     int bad = 0;
-    std::optional<RecordingChannels> channels;
+    std::optional<ExternalChannels> channels;
     if (!open_channels("check", a->recording, channels)) {
       exit_code = kBadInput;
       return;
@@ -107,7 +106,7 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
     for (const auto& g : a->graphs) {
       LoadOptions o;
       o.overrides = a->sets;
-      o.recording = channels;
+      o.external = channels;
       auto spec = load_or_report(g, reg, o);
       if (!spec) {
         ++bad;
@@ -115,9 +114,9 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
       }
       std::cout << g << ": ok (" << spec->components.size() << " components, " << spec->connections.size()
                 << " connections, " << spec->files.size() << (spec->files.size() == 1 ? " file" : " files");
-      if (!spec->recorded.empty())
-        std::cout << ", " << spec->recorded.size() << " recorded channels, "
-                  << spec->recorded_connections.size() << " recorded connections";
+      if (!spec->external.empty())
+        std::cout << ", " << spec->external.size() << " external channels, "
+                  << spec->external_connections.size() << " external connections";
       std::cout << ")\n";
     }
     exit_code = bad ? kBadInput : kOk;
@@ -161,11 +160,11 @@ void add_graph_command(CLI::App& app, const Registry& reg, int& exit_code) {
       ->allow_extra_args(false);
   cmd->add_flag("--dot", a->dot, "Graphviz output (the default and, for now, the only format)");
   cmd->add_option("--recording", a->recording,
-                  "MCAP recording whose channels feed the graph's `recorded:` inputs (drawn dashed)");
+                  "MCAP recording whose channels provide the graph's `external:` inputs (drawn dashed)");
   cmd->callback([a, &reg, &exit_code] {
     LoadOptions o;
     o.overrides = a->sets;
-    if (!open_channels("graph", a->recording, o.recording)) {
+    if (!open_channels("graph", a->recording, o.external)) {
       exit_code = kBadInput;
       return;
     }
@@ -187,13 +186,13 @@ void add_graph_command(CLI::App& app, const Registry& reg, int& exit_code) {
     for (const auto& e : spec->connections)
       std::cout << "  \"" << dot_escape(e.from_component) << "\" -> \"" << dot_escape(e.to_component)
                 << "\" [label=\"" << dot_escape(e.from_port) << " -> " << dot_escape(e.to_port) << "\"];\n";
-    // Recorded producers: dashed, named as the recording names them.
-    std::set<std::string> recorded;
-    for (const auto& e : spec->recorded_connections)
-      if (recorded.insert(e.from_component).second)
+    // External producers: dashed, named as their provider names them.
+    std::set<std::string> external;
+    for (const auto& e : spec->external_connections)
+      if (external.insert(e.from_component).second)
         std::cout << "  \"" << dot_escape(e.from_component) << "\" [label=\"" << dot_escape(e.from_component)
-                  << "\\n(recorded)\", style=dashed, shape=ellipse];\n";
-    for (const auto& e : spec->recorded_connections)
+                  << "\\n(external)\", style=dashed, shape=ellipse];\n";
+    for (const auto& e : spec->external_connections)
       std::cout << "  \"" << dot_escape(e.from_component) << "\" -> \"" << dot_escape(e.to_component)
                 << "\" [style=dashed, label=\"" << dot_escape(e.from_port) << " -> " << dot_escape(e.to_port)
                 << "\"];\n";

@@ -5,56 +5,49 @@
 // path for includes, seed, overrides; --set lines given here are applied after those, to
 // rerun a modified graph on purpose). Only the named components are built into the executor,
 // with the connections among them; every connection from another component into a named one
-// is fed instead by a slot of our own, into which the recorded samples of that channel
-// ("component.port") are decoded at their publish stamps. A sample stamped at the current tick
-// is injected before the tick only when its producer stepped before the consumer in the original
-// run's order (non-feedthrough first, then topological), so the consumer sees exactly what it
-// saw then; otherwise it is injected before the next tick. Instance seeds derive from the graph
-// seed and the instance name, so re-executed components draw the same random numbers.
-// The k-th publish of every recorded output of a named component is compared with the k-th
-// recorded message of its channel: stamp first, then every field (MsgType::flatten). The first
-// divergence is printed as "t=... s channel=... field=... recorded=... rerun=..." (exit 1);
-// otherwise "identical" (exit 0).
+// becomes an external channel of the executor, provided from the recording by a ReplaySource
+// (framework/record/replay_source.h) at the recorded publish stamps. Each such producer keeps
+// the place it had in the original tick (its feedthrough and its position in file order:
+// ExternalSpec), so a consumer sees exactly what it saw then (framework/core/io.h). Instance
+// seeds derive from the graph seed and the instance name, so re-executed components draw the
+// same random numbers. The k-th publish of every recorded output of a named component is
+// compared with the k-th recorded message of its channel: stamp first, then every field
+// (MsgType::flatten). The first divergence is printed as "t=... s channel=... field=...
+// recorded=... rerun=..." (exit 1); otherwise "identical" (exit 0).
 //
 // Limits, refused with a clear error: the recording must hold every channel the named components
 // read, and an input fed both by named and by recorded components (whose connection order
 // would change) is not supported.
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "framework/cli/commands.h"
+#include "framework/cli/run_support.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
 #include "framework/record/mcap_reader.h"
+#include "framework/record/open_recording.h"
+#include "framework/record/replay_source.h"
 #include "framework/record/run_metadata.h"
 
 namespace cohort {
 namespace {
 
+constexpr const char* kCommand = "cohort rerun";
+
 struct RerunArgs {
   std::string file;
   std::string components;         ///< comma-separated instance names
   std::vector<std::string> sets;  ///< extra overrides applied after the recorded ones
-};
-
-struct Recorded {
-  std::int64_t stamp_ns = 0;
-  std::vector<std::uint8_t> bytes;  ///< CDR
-};
-
-/// A connection from a recorded component into a re-executed one.
-struct Feed {
-  std::string topic;
-  std::unique_ptr<Slot> slot;
-  const std::vector<Recorded>* samples = nullptr;
-  std::size_t next = 0;
-  bool same_tick = false;  ///< the producer stepped before the consumer within a tick
 };
 
 using Fields = std::vector<std::pair<std::string, std::string>>;
@@ -85,26 +78,21 @@ std::vector<std::string> split_names(const std::string& s) {
   return out;
 }
 
-struct Divergence {
-  bool found = false;
-  std::int64_t t_ns = 0;
-  std::string channel, field, recorded, rerun;
-};
+std::string seconds_text(std::int64_t ns) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6f", static_cast<double>(ns) * 1e-9);
+  return b;
+}
 
-int rerun(const RerunArgs& a, const Registry& reg) {
-  record::McapReader reader;
-  if (!reader.open(a.file)) {
-    std::fprintf(stderr, "cohort rerun: error: %s\n", reader.error().c_str());
-    return kBadInput;
-  }
-  if (!reader.issues().empty()) std::fputs(reader.issues_text().c_str(), stderr);
+/// The graph of the recording's "cohort.run" metadata, with its overrides and then --set.
+std::optional<GraphSpec> recorded_graph(const RerunArgs& a, const record::McapReader& reader,
+                                        const Registry& reg) {
   const record::Metadata* meta = reader.find_metadata(record::kRunMetadataName);
   if (!meta || !meta->entries.count("graph") || !meta->entries.count("seed")) {
     std::fprintf(stderr,
-                 "cohort rerun: error: %s has no '%s' metadata with the graph and seed (not recorded by "
-                 "cohort run?)\n",
-                 a.file.c_str(), record::kRunMetadataName);
-    return kBadInput;
+                 "%s: error: %s has no '%s' metadata with the graph and seed (not recorded by cohort run?)\n",
+                 kCommand, a.file.c_str(), record::kRunMetadataName);
+    return std::nullopt;
   }
   LoadOptions opts;
   for (const auto& [k, v] : record::run_overrides(*meta)) opts.overrides.push_back(k + "=" + v);
@@ -112,196 +100,238 @@ int rerun(const RerunArgs& a, const Registry& reg) {
   try {
     opts.seed = std::stoull(meta->entries.at("seed"));
   } catch (const std::exception&) {
-    std::fprintf(stderr, "cohort rerun: error: %s: bad seed '%s' in the run metadata\n", a.file.c_str(),
+    std::fprintf(stderr, "%s: error: %s: bad seed '%s' in the run metadata\n", kCommand, a.file.c_str(),
                  meta->entries.at("seed").c_str());
-    return kBadInput;
+    return std::nullopt;
   }
   const std::string graph_path = meta->entries.count("graph_path") ? meta->entries.at("graph_path") : a.file;
   Diagnostics diag;
   auto spec = load_graph_text(meta->entries.at("graph"), graph_path, reg, opts, diag);
   if (!spec) {
     diag.print(std::cerr);
-    std::fprintf(stderr, "cohort rerun: error: the recorded graph (%s) does not load\n", graph_path.c_str());
-    return kBadInput;
+    std::fprintf(stderr, "%s: error: the recorded graph (%s) does not load\n", kCommand, graph_path.c_str());
   }
+  return spec;
+}
 
+/// The components named by --components, each checked against the graph.
+std::optional<std::set<std::string>> named_components(const RerunArgs& a, const GraphSpec& spec) {
   const auto names = split_names(a.components);
   if (names.empty()) {
-    std::fprintf(stderr, "cohort rerun: error: --components names no component\n");
-    return kBadInput;
+    std::fprintf(stderr, "%s: error: --components names no component\n", kCommand);
+    return std::nullopt;
   }
   std::set<std::string> named;
   for (const auto& n : names) {
-    if (!spec->component(n)) {
+    if (!spec.component(n)) {
       std::string all;
-      for (const auto& c : spec->components) all += (all.empty() ? "" : ", ") + c.name;
-      std::fprintf(stderr, "cohort rerun: error: the recorded graph has no component '%s' (it has: %s)\n",
+      for (const auto& c : spec.components) all += (all.empty() ? "" : ", ") + c.name;
+      std::fprintf(stderr, "%s: error: the recorded graph has no component '%s' (it has: %s)\n", kCommand,
                    n.c_str(), all.c_str());
-      return kBadInput;
+      return std::nullopt;
     }
     named.insert(n);
   }
+  return named;
+}
 
-  // The original schedule, for the order of producers and consumers within a tick.
-  Executor full(*spec, reg);
-  std::map<std::string, std::size_t> position;
-  for (std::size_t k = 0; k < full.order().size(); ++k) position[full.name(full.order()[k])] = k;
+/// Refuses an input fed both by named and by recorded components: wired apart, their
+/// connections would change order.
+bool mixed_inputs_refused(const GraphSpec& spec, const std::set<std::string>& named) {
+  std::set<std::pair<std::string, std::string>> inner, outer;
+  for (const auto& c : spec.connections)
+    if (named.count(c.to_component))
+      (named.count(c.from_component) ? inner : outer).insert({c.to_component, c.to_port});
+  for (const auto& in : inner)
+    if (outer.count(in)) {
+      std::fprintf(
+          stderr,
+          "%s: error: input %s.%s is fed both by re-executed and by recorded components; name all or "
+          "none of its sources\n",
+          kCommand, in.first.c_str(), in.second.c_str());
+      return true;
+    }
+  return false;
+}
 
-  GraphSpec reduced = *spec;
+/// The named components alone. Every connection into them from another component reads an
+/// external channel instead, whose producer keeps its place in the original tick.
+GraphSpec reduced_graph(const GraphSpec& spec, const std::set<std::string>& named, const Registry& reg) {
+  GraphSpec reduced = spec;
   reduced.components.clear();
   reduced.connections.clear();
-  for (const auto& c : spec->components)
+  std::map<std::string, std::size_t> position;  // producer -> named components before it
+  for (const auto& c : spec.components) {
+    position[c.name] = reduced.components.size();
     if (named.count(c.name)) reduced.components.push_back(c);
-  std::set<std::pair<std::string, std::string>> inner_inputs, outer_inputs;
-  for (const auto& c : spec->connections) {
+  }
+  std::set<std::string> listed;
+  for (const auto& c : spec.connections) {
     if (!named.count(c.to_component)) continue;
     if (named.count(c.from_component)) {
       reduced.connections.push_back(c);
-      inner_inputs.insert({c.to_component, c.to_port});
-    } else {
-      outer_inputs.insert({c.to_component, c.to_port});
-    }
-  }
-  for (const auto& in : inner_inputs)
-    if (outer_inputs.count(in)) {
-      std::fprintf(stderr,
-                   "cohort rerun: error: input %s.%s is fed both by re-executed and by recorded components; "
-                   "name all or none of its sources\n",
-                   in.first.c_str(), in.second.c_str());
-      return kBadInput;
-    }
-  Executor ex(reduced, reg);
-
-  // Channels to read: those feeding the named components and those they publish.
-  std::map<std::string, std::vector<Recorded>> recorded;
-  for (const auto& c : spec->connections)
-    if (named.count(c.to_component) && !named.count(c.from_component))
-      recorded[c.from_component + "." + c.from_port];
-  for (const auto& t : ex.topics())
-    if (reader.find_channel(t.name)) recorded[t.name];
-  record::ReadOptions ro;
-  std::map<std::uint16_t, std::vector<Recorded>*> by_channel;
-  for (auto& [topic, v] : recorded) {
-    const record::Channel* ch = reader.find_channel(topic);
-    if (!ch) {
-      std::fprintf(stderr,
-                   "cohort rerun: error: %s has no channel '%s', which the re-executed components read "
-                   "(was it recorded with --topics?)\n",
-                   a.file.c_str(), topic.c_str());
-      return kBadInput;
-    }
-    ro.channels.push_back(ch->id);
-    by_channel[ch->id] = &v;
-  }
-  std::uint64_t last_ns = 0;
-  {
-    auto cursor = reader.messages(ro);
-    while (const record::Message* m = cursor.next()) {
-      by_channel[m->channel_id]->push_back(
-          {static_cast<std::int64_t>(m->log_time), std::vector<std::uint8_t>(m->data, m->data + m->size)});
-      last_ns = std::max<std::uint64_t>(last_ns, m->log_time);
-    }
-  }
-  if (!reader.issues().empty()) std::fputs(reader.issues_text().c_str(), stderr);
-
-  // Feed the named components' inputs from the recording, in the original connection order.
-  std::vector<Feed> feeds;
-  feeds.reserve(spec->connections.size());
-  for (const auto& c : spec->connections) {
-    if (!named.count(c.to_component) || named.count(c.from_component)) continue;
-    const int to = ex.find(c.to_component);
-    const auto& ins = ex.schema(to).inputs;
-    int in = -1;
-    for (std::size_t i = 0; i < ins.size(); ++i)
-      if (ins[i].name == c.to_port) in = static_cast<int>(i);
-    Feed f;
-    f.topic = c.from_component + "." + c.from_port;
-    f.slot = ins[in].type->make_slot(ins[in].type);
-    f.samples = &recorded.at(f.topic);
-    f.same_tick = position.at(c.from_component) < position.at(c.to_component);
-    ex.context(to).connect_input(in, f.slot.get());
-    feeds.push_back(std::move(f));
-  }
-
-  // Compare every publish of a recorded output with the recording.
-  Divergence div;
-  std::map<std::string, std::size_t> seen;
-  std::vector<std::string> compared;
-  for (std::size_t i = 0; i < ex.topics().size(); ++i) {
-    const Topic& t = ex.topics()[i];
-    if (!recorded.count(t.name)) {
-      std::fprintf(stderr, "warning: %s was not recorded; it is not compared\n", t.name.c_str());
       continue;
     }
-    compared.push_back(t.name);
-    const std::vector<Recorded>* rec = &recorded.at(t.name);
-    std::size_t* k = &seen[t.name];
-    ex.on_publish(static_cast<int>(i), [rec, k, &div](const Topic& topic, const Slot& s) {
-      if (div.found) return;
-      auto diverge = [&](std::string field, std::string r, std::string n) {
-        div = {true, s.stamp_ns, topic.name, std::move(field), std::move(r), std::move(n)};
-      };
-      const std::size_t idx = (*k)++;
-      if (idx >= rec->size()) return diverge("<message>", "none", "published");
-      const Recorded& want = (*rec)[idx];
-      if (want.stamp_ns != s.stamp_ns) {
-        char r[32], n[32];
-        std::snprintf(r, sizeof r, "%.6f", static_cast<double>(want.stamp_ns) * 1e-9);
-        std::snprintf(n, sizeof n, "%.6f", static_cast<double>(s.stamp_ns) * 1e-9);
-        return diverge("<stamp>", r, n);
-      }
-      auto decoded = topic.type->make_slot(topic.type);
-      if (!topic.type->decode_cdr(want.bytes.data(), want.bytes.size(), decoded->data))
-        return diverge("<message>", "undecodable", "published");
-      const Fields fr = flatten(*topic.type, decoded->data), fn = flatten(*topic.type, s.data);
-      for (std::size_t j = 0; j < std::min(fr.size(), fn.size()); ++j)
-        if (fr[j] != fn[j]) return diverge(fr[j].first, fr[j].second, fn[j].second);
-      if (fr.size() != fn.size()) diverge("<fields>", std::to_string(fr.size()), std::to_string(fn.size()));
-    });
+    const ComponentSchema& producer = reg.schema(spec.component(c.from_component)->type);
+    const std::string topic = c.from_component + "." + c.from_port;
+    if (listed.insert(topic).second) {
+      ExternalSpec x;
+      x.topic = topic;
+      x.type = producer.output(c.from_port)->type;
+      x.loc = c.loc;
+      x.feedthrough = producer.feedthrough;
+      x.position = position.at(c.from_component);
+      reduced.external.push_back(x);
+    }
+    reduced.external_connections.push_back(c);
   }
+  return reduced;
+}
+
+/// Compares every publish of the re-executed components' recorded outputs with the recording
+/// and stops the run at the first difference.
+class Comparator final : public Sink {
+ public:
+  struct Divergence {
+    std::int64_t t_ns = 0;
+    std::string channel, field, recorded, rerun;
+  };
+
+  /// Reads the recorded messages of `topics` (all must be channels of the recording).
+  Comparator(record::McapReader& reader, const std::vector<Topic>& topics);
+  void on_subscribe(const Topic& topic) override { seen_[topic.name] = 0; }
+  void on_sample(const Topic& topic, const Slot& s) override;
+  /// After the run up to end_ns: a recorded message the rerun never published is a divergence.
+  void check_unpublished(std::int64_t end_ns);
+  const std::atomic<bool>* found() const { return &found_; }
+  const std::optional<Divergence>& divergence() const { return div_; }
+
+ private:
+  struct Recorded {
+    std::int64_t stamp_ns = 0;
+    std::vector<std::uint8_t> bytes;  ///< CDR
+  };
+  void diverge(Divergence d);
+  std::map<std::string, std::vector<Recorded>> recorded_;
+  std::map<std::string, std::size_t> seen_;
+  std::optional<Divergence> div_;
+  std::atomic<bool> found_{false};
+};
+
+Comparator::Comparator(record::McapReader& reader, const std::vector<Topic>& topics) {
+  record::ReadOptions ro;
+  std::map<std::uint16_t, std::vector<Recorded>*> by_channel;
+  for (const Topic& t : topics) {
+    const record::Channel* ch = reader.find_channel(t.name);
+    ro.channels.push_back(ch->id);
+    by_channel[ch->id] = &recorded_[t.name];
+  }
+  auto cursor = reader.messages(ro);
+  while (const record::Message* m = cursor.next())
+    by_channel[m->channel_id]->push_back(
+        {static_cast<std::int64_t>(m->log_time), std::vector<std::uint8_t>(m->data, m->data + m->size)});
+}
+
+void Comparator::diverge(Divergence d) {
+  div_ = std::move(d);
+  found_.store(true);
+}
+
+void Comparator::on_sample(const Topic& topic, const Slot& s) {
+  if (div_) return;
+  const std::vector<Recorded>& rec = recorded_.at(topic.name);
+  const std::size_t idx = seen_[topic.name]++;
+  if (idx >= rec.size()) return diverge({s.stamp_ns, topic.name, "<message>", "none", "published"});
+  const Recorded& want = rec[idx];
+  if (want.stamp_ns != s.stamp_ns)
+    return diverge(
+        {s.stamp_ns, topic.name, "<stamp>", seconds_text(want.stamp_ns), seconds_text(s.stamp_ns)});
+  auto decoded = topic.type->make_slot(topic.type);
+  if (!topic.type->decode_cdr(want.bytes.data(), want.bytes.size(), decoded->data))
+    return diverge({s.stamp_ns, topic.name, "<message>", "undecodable", "published"});
+  const Fields fr = flatten(*topic.type, decoded->data), fn = flatten(*topic.type, s.data);
+  for (std::size_t j = 0; j < std::min(fr.size(), fn.size()); ++j)
+    if (fr[j] != fn[j]) return diverge({s.stamp_ns, topic.name, fr[j].first, fr[j].second, fn[j].second});
+  if (fr.size() != fn.size())
+    diverge({s.stamp_ns, topic.name, "<fields>", std::to_string(fr.size()), std::to_string(fn.size())});
+}
+
+void Comparator::check_unpublished(std::int64_t end_ns) {
+  if (div_) return;
+  for (const auto& [name, rec] : recorded_) {
+    const std::size_t k = seen_[name];
+    if (k < rec.size() && rec[k].stamp_ns <= end_ns)
+      return diverge({rec[k].stamp_ns, name, "<message>", "published", "none"});
+  }
+}
+
+/// The re-executed components' topics that the recording holds (the others are not compared).
+std::vector<Topic> compared_topics(const Executor& ex, const record::McapReader& reader) {
+  std::vector<Topic> compared;
+  for (const Topic& t : ex.topics()) {
+    if (reader.find_channel(t.name))
+      compared.push_back(t);
+    else
+      std::fprintf(stderr, "warning: %s was not recorded; it is not compared\n", t.name.c_str());
+  }
+  return compared;
+}
+
+/// Feeds every external channel of `ex` from the recording; false (after saying which) when one
+/// is missing.
+bool feed_inputs(const RerunArgs& a, Executor& ex, record::ReplaySource& source) {
+  for (Inlet* in : ex.inlets())
+    if (!source.feed(*in)) {
+      std::fprintf(
+          stderr,
+          "%s: error: %s has no channel '%s', which the re-executed components read (was it recorded "
+          "with --topics?)\n",
+          kCommand, a.file.c_str(), in->topic.c_str());
+      return false;
+    }
+  return true;
+}
+
+int rerun(const RerunArgs& a, const Registry& reg) {
+  record::McapReader reader;
+  if (!record::open_recording(reader, a.file, "rerun", stderr)) return kBadInput;
+  const std::size_t reported = reader.issues().size();
+  const auto spec = recorded_graph(a, reader, reg);
+  if (!spec) return kBadInput;
+  const auto named = named_components(a, *spec);
+  if (!named || mixed_inputs_refused(*spec, *named)) return kBadInput;
+
+  Executor ex(reduced_graph(*spec, *named, reg), reg);
+  record::ReplaySource source(reader, 0);
+  if (!feed_inputs(a, ex, source)) return kBadInput;
+  ex.add_source(source);
+  const std::vector<Topic> compared = compared_topics(ex, reader);
   if (compared.empty()) {
-    std::fprintf(stderr, "cohort rerun: error: no output of %s was recorded; nothing to compare\n",
+    std::fprintf(stderr, "%s: error: no output of %s was recorded; nothing to compare\n", kCommand,
                  a.components.c_str());
     return kBadInput;
   }
+  Comparator cmp(reader, compared);
+  for (const Topic& t : compared) ex.subscribe(t.index, cmp);
 
-  // Run until the end of the recorded run (the graph's duration, or earlier if it was stopped).
-  const double duration = spec->clock.duration_s;
-  std::int64_t end_ns = static_cast<std::int64_t>(last_ns);
-  if (duration > 0) end_ns = std::min<std::int64_t>(end_ns, static_cast<std::int64_t>(duration * 1e9 + 0.5));
-  try {
-    while (ex.now_ns() <= end_ns && !div.found) {
-      const std::int64_t now = ex.now_ns();
-      for (Feed& f : feeds) {
-        while (f.next < f.samples->size()) {
-          const Recorded& r = (*f.samples)[f.next];
-          if (r.stamp_ns > now || (r.stamp_ns == now && !f.same_tick)) break;
-          if (!f.slot->type->decode_cdr(r.bytes.data(), r.bytes.size(), f.slot->data))
-            throw std::runtime_error("cannot decode a recorded message of " + f.topic);
-          f.slot->stamp_ns = r.stamp_ns;
-          ++f.slot->seq;
-          ++f.next;
-        }
-      }
-      ex.tick();
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cohort rerun: error: %s\n", e.what());
-    return kFailure;
-  }
-  // Recorded messages the rerun never published (up to where it ran).
-  if (!div.found)
-    for (const auto& name : compared) {
-      const auto& rec = recorded.at(name);
-      const std::size_t k = seen[name];
-      if (k < rec.size() && rec[k].stamp_ns <= end_ns) {
-        div = {true, rec[k].stamp_ns, name, "<message>", "published", "none"};
-        break;
-      }
-    }
-  if (div.found) {
-    std::printf("t=%.6f s channel=%s field=%s recorded=%s rerun=%s\n", static_cast<double>(div.t_ns) * 1e-9,
-                div.channel.c_str(), div.field.c_str(), div.recorded.c_str(), div.rerun.c_str());
+  // Until the end of the recorded run (the graph's duration, or earlier if it was stopped).
+  std::int64_t end_ns = static_cast<std::int64_t>(reader.statistics().message_end_time);
+  if (spec->clock.duration_s > 0)
+    end_ns = std::min<std::int64_t>(end_ns, static_cast<std::int64_t>(spec->clock.duration_s * 1e9 + 0.5));
+  source.start(0, end_ns);
+  RunOptions ro;
+  ro.end_ns = end_ns;
+  ro.stop = cmp.found();
+  RunDisplay display;
+  display.command = kCommand;
+  display.progress = false;
+  display.quiet = true;
+  if (!run_graph(ex, ro, display, nullptr)) return kFailure;
+  record::report_new_issues(reader, a.file, reported, stderr);
+  cmp.check_unpublished(end_ns);
+  if (const auto& d = cmp.divergence()) {
+    std::printf("t=%.6f s channel=%s field=%s recorded=%s rerun=%s\n", static_cast<double>(d->t_ns) * 1e-9,
+                d->channel.c_str(), d->field.c_str(), d->recorded.c_str(), d->rerun.c_str());
     return kFailure;
   }
   std::printf("identical\n");

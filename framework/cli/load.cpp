@@ -15,9 +15,10 @@ std::optional<GraphSpec> load_or_report(const std::string& path, const Registry&
   return spec;
 }
 
-RecordingChannels channels_of(const record::McapReader& reader, const std::string& file) {
-  RecordingChannels rc;
-  rc.file = file;
+ExternalChannels channels_of(const record::McapReader& reader, const std::string& file) {
+  ExternalChannels rc;
+  rc.name = "the recording " + file;
+  rc.listing = "`cohort info " + file + "` lists its channels";
   for (const auto& [id, ch] : reader.channels()) {
     auto s = reader.schemas().find(ch.schema_id);
     rc.channels.emplace_back(ch.topic, s != reader.schemas().end() ? s->second.name : std::string());

@@ -16,7 +16,8 @@ namespace cohort {
 std::optional<GraphSpec> load_or_report(const std::string& path, const Registry& reg,
                                         const LoadOptions& opts);
 
-/// The channels of an open recording with their schema names, for LoadOptions::recording.
-RecordingChannels channels_of(const record::McapReader& reader, const std::string& file);
+/// The channels of an open recording with their schema names, as the provider of a graph's
+/// external channels (LoadOptions::external).
+ExternalChannels channels_of(const record::McapReader& reader, const std::string& file);
 
 }  // namespace cohort

@@ -1,9 +1,37 @@
 #include "framework/cli/run_support.h"
 
+#include <unistd.h>
+
+#include <csignal>
 #include <cstdio>
 #include <stdexcept>
 
+#include "framework/cli/commands.h"
+#include "framework/cli/progress.h"
+
 namespace cohort {
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) {
+  g_stop.store(true);
+}
+}  // namespace
+
+StopOnSignal::StopOnSignal() {
+  g_stop.store(false);
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+StopOnSignal::~StopOnSignal() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+const std::atomic<bool>* StopOnSignal::flag() const {
+  return &g_stop;
+}
 
 std::map<std::string, std::string> overrides_of(const std::vector<std::string>& sets, double duration_s) {
   std::map<std::string, std::string> m;
@@ -15,21 +43,43 @@ std::map<std::string, std::string> overrides_of(const std::vector<std::string>& 
   return m;
 }
 
-std::unique_ptr<record::RunRecording> record_topics(const std::string& path, const std::string& topics,
-                                                    const record::Metadata& run, Executor& ex) {
-  auto rec = std::make_unique<record::RunRecording>(path, run, ex.spec().clock.mode == ClockMode::Wall);
+std::unique_ptr<record::RunRecording> start_recording(const std::string& path, const std::string& topics,
+                                                      const record::Metadata& run, Executor& ex,
+                                                      const char* command, int& exit_code) {
   const record::TopicFilter filter(topics);
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < ex.topics().size(); ++i) {
-    const Topic& t = ex.topics()[i];
-    if (!filter.matches(t.name)) continue;
-    const auto id = rec->add(t.name, t.type);
-    record::RunRecording* r = rec.get();
-    ex.on_publish(static_cast<int>(i), [r, id](const Topic&, const Slot& s) { r->push(id, s); });
-    ++n;
+  std::size_t matching = 0;
+  for (const Topic& t : ex.topics()) matching += filter.matches(t.name) ? 1 : 0;
+  if (matching == 0) {
+    std::fprintf(stderr, "%s: error: --topics '%s' matches no topic of the graph\n", command, topics.c_str());
+    exit_code = kBadInput;
+    return nullptr;
   }
-  if (n == 0) throw std::invalid_argument("--topics '" + topics + "' matches no topic of the graph");
+  std::unique_ptr<record::RunRecording> rec;
+  try {
+    rec = std::make_unique<record::RunRecording>(path, run, ex.spec().clock.mode == ClockMode::Wall);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: cannot record to '%s': %s\n", command, path.c_str(), e.what());
+    exit_code = kFailure;
+    return nullptr;
+  }
+  ex.subscribe(*rec, [&](const Topic& t) { return filter.matches(t.name); });
   return rec;
+}
+
+std::optional<RunResult> run_graph(Executor& ex, RunOptions options, const RunDisplay& display,
+                                   record::RunRecording* recording) {
+  Progress progress(display.total_s, isatty(STDERR_FILENO) != 0);
+  if (display.progress) options.progress = [&](double s, double w) { progress.update(s, w); };
+  RunResult r;
+  try {
+    r = ex.run(options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", display.command, e.what());
+    if (recording) recording->finish(stderr, display.quiet);  // keep what was recorded
+    return std::nullopt;
+  }
+  if (display.progress) progress.finish(r.sim_s, r.wall_s);
+  return r;
 }
 
 void print_warnings(const Executor& ex) {

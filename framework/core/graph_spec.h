@@ -3,6 +3,7 @@
 // also be built in code or from a recording's metadata.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -48,12 +49,17 @@ struct ConnectionSpec {
   SourceLoc loc;
 };
 
-/// A channel of a recording that the graph reads (its top-level `recorded:` list); only
-/// `cohort replay FILE --graph G` feeds it (framework/record/replay_source.h).
-struct RecordedSpec {
-  std::string topic;              ///< "component.port" as the recording names it
-  const MsgType* type = nullptr;  ///< from the channel's schema; null when loaded without a recording
-  SourceLoc loc;                  ///< its entry in `recorded:`
+/// A channel the graph reads from outside (its top-level `external:` list): no component of the
+/// graph produces it; a source chosen when the graph is run provides it (a recording:
+/// `cohort replay FILE --graph G`). See framework/core/io.h for where its samples appear in a tick.
+struct ExternalSpec {
+  std::string topic;              ///< "component.port": producer and port as the provider names them
+  const MsgType* type = nullptr;  ///< from the provider; null when loaded without one
+  SourceLoc loc;                  ///< its entry in `external:`
+  /// Place of its producer within a tick: like a component with direct feedthrough (true, the
+  /// default), or without it, stepping in file order before components[position] (false).
+  bool feedthrough = true;
+  std::size_t position = 0;  ///< with feedthrough false: index in components it steps before
 };
 
 struct GraphSpec {
@@ -64,10 +70,10 @@ struct GraphSpec {
   ClockSpec clock;
   std::vector<ComponentSpec> components;
   std::vector<ConnectionSpec> connections;
-  std::vector<RecordedSpec> recorded;  ///< channels read from a recording
-  /// Connections out of a recorded channel (from_component.from_port is its topic); the
-  /// executor leaves these inputs alone, the replay source feeds them.
-  std::vector<ConnectionSpec> recorded_connections;
+  std::vector<ExternalSpec> external;  ///< channels provided from outside when the graph runs
+  /// Connections out of an external channel (from_component.from_port is its topic), in file
+  /// order among themselves; the executor wires them to the channel's producer.
+  std::vector<ConnectionSpec> external_connections;
 
   const ComponentSpec* component(const std::string& name) const;
 };

@@ -27,6 +27,16 @@ const ComponentSchema& Registry::schema(const std::string& type) const {
   return *e.schema;
 }
 
+std::map<std::string, const MsgType*> Registry::message_types() const {
+  std::map<std::string, const MsgType*> m;
+  for (const auto& [type, entry] : entries_) {
+    const ComponentSchema& s = schema(type);
+    for (const auto* ports : {&s.inputs, &s.outputs})
+      for (const auto& p : *ports) m[p.type->name] = p.type;
+  }
+  return m;
+}
+
 Instance Registry::make(const std::string& type, const ParamValues& values) const {
   const Entry& e = entries_.at(type);
   Builder b(type, values);

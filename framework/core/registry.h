@@ -34,6 +34,9 @@ class Registry {
   std::vector<std::string> types() const;
   /// The schema of a type, read by constructing it with default parameters.
   const ComponentSchema& schema(const std::string& type) const;
+  /// Every message type some registered component reads or writes, by IDL name: what a graph's
+  /// external channels, `cohort export` and `cohort metrics` can decode.
+  std::map<std::string, const MsgType*> message_types() const;
   /// Constructs a component with validated parameter values.
   Instance make(const std::string& type, const ParamValues& values) const;
 

@@ -3,12 +3,39 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
-#include <thread>
 
 #include "framework/core/schedule.h"
+#include "framework/exec/pacer.h"
 
 namespace cohort {
+
+namespace {
+
+int port_index(const std::vector<PortSpec>& ports, const std::string& n) {
+  for (std::size_t i = 0; i < ports.size(); ++i)
+    if (ports[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+/// A sink made of a function (Executor::subscribe(int, function)).
+class FunctionSink final : public Sink {
+ public:
+  explicit FunctionSink(std::function<void(const Topic&, const Slot&)> f) : f_(std::move(f)) {}
+  void on_sample(const Topic& t, const Slot& s) override { f_(t, s); }
+
+ private:
+  std::function<void(const Topic&, const Slot&)> f_;
+};
+
+void copy_sample(const Slot& from, Slot& to) {
+  from.type->copy(from.data, to.data);
+  to.stamp_ns = from.stamp_ns;
+  ++to.seq;
+}
+
+}  // namespace
 
 struct Executor::Node {
   std::string name;
@@ -21,9 +48,46 @@ struct Executor::Node {
     int output;
     int topic;
     std::uint64_t last_seq = 0;
-    std::vector<Tap> taps;
+    std::vector<Sink*> sinks;
   };
-  std::vector<Watched> watched;  // outputs somebody taps
+  std::vector<Watched> watched;  // outputs some sink subscribed to
+};
+
+/// The producer of a graph's external channels with one component name: it steps every tick at
+/// its place in the order and publishes what its sources staged since its last step.
+struct Executor::External {
+  std::string name;
+  bool feedthrough = true;
+  std::size_t position = 0;  // without feedthrough: steps before the component at this index
+  struct Channel {
+    std::string port;
+    Inlet inlet;
+    std::unique_ptr<Slot> staged;  // filled by a source
+    std::unique_ptr<Slot> out;     // what consumers read
+    std::uint64_t published = 0;   // staged->seq last published
+  };
+  std::vector<std::unique_ptr<Channel>> channels;
+
+  Channel* channel(const std::string& port) {
+    for (auto& c : channels)
+      if (c->port == port) return c.get();
+    return nullptr;
+  }
+  /// At the start of a tick: what was staged with a stamp before it belongs to an earlier time,
+  /// so every consumer of this tick reads it.
+  void publish_earlier(std::int64_t now_ns) {
+    for (auto& c : channels)
+      if (c->staged->seq != c->published && c->staged->stamp_ns < now_ns) publish(*c);
+  }
+  /// At its place in the tick: the rest (stamped at the tick).
+  void step() {
+    for (auto& c : channels)
+      if (c->staged->seq != c->published) publish(*c);
+  }
+  static void publish(Channel& c) {
+    c.published = c.staged->seq;
+    copy_sample(*c.staged, *c.out);
+  }
 };
 
 Executor::Executor(const GraphSpec& spec, const Registry& registry)
@@ -44,34 +108,102 @@ Executor::Executor(const GraphSpec& spec, const Registry& registry)
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const auto& outs = nodes_[i]->inst.schema.outputs;
     for (std::size_t p = 0; p < outs.size(); ++p)
-      topics_.push_back({nodes_[i]->name + "." + outs[p].name, static_cast<int>(i), static_cast<int>(p),
-                         outs[p].type, &nodes_[i]->ctx->output_slot(static_cast<int>(p))});
+      topics_.push_back({nodes_[i]->name + "." + outs[p].name, static_cast<int>(topics_.size()),
+                         static_cast<int>(i), static_cast<int>(p), outs[p].type,
+                         &nodes_[i]->ctx->output_slot(static_cast<int>(p))});
   }
-  auto port_index = [](const std::vector<PortSpec>& ports, const std::string& n) {
-    for (std::size_t i = 0; i < ports.size(); ++i)
-      if (ports[i].name == n) return static_cast<int>(i);
-    return -1;
-  };
-  std::vector<std::pair<int, int>> edges;
+  build_externals();
   for (const auto& c : spec_.connections) {
-    const int a = find(c.from_component), b = find(c.to_component);
-    if (a < 0 || b < 0) throw std::invalid_argument("connection names an unknown component");
+    const int a = find(c.from_component);
+    if (a < 0)
+      throw std::invalid_argument("connection names an unknown component '" + c.from_component + "'");
     const int out = port_index(nodes_[a]->inst.schema.outputs, c.from_port);
-    const int in = port_index(nodes_[b]->inst.schema.inputs, c.to_port);
-    if (out < 0 || in < 0) throw std::invalid_argument("connection names an unknown port");
-    if (nodes_[a]->inst.schema.outputs[out].type != nodes_[b]->inst.schema.inputs[in].type)
-      throw std::invalid_argument("connection joins ports of different types");
-    nodes_[b]->ctx->connect_input(in, &nodes_[a]->ctx->output_slot(out));
-    edges.emplace_back(a, b);
+    if (out < 0)
+      throw std::invalid_argument("connection names an unknown port " + c.from_component + "." + c.from_port);
+    wire(c, nodes_[a]->ctx->output_slot(out), find(c.to_component));
   }
-  std::vector<bool> ft;
-  for (const auto& n : nodes_) ft.push_back(n->inst.schema.feedthrough);
-  ScheduleResult r = schedule(ft, edges);
-  if (!r.loop.empty()) throw std::invalid_argument("the graph has an algebraic loop");
-  order_ = std::move(r.order);
+  for (const auto& c : spec_.external_connections) {
+    Inlet* in = inlet(c.from_component + "." + c.from_port);
+    if (!in) throw std::invalid_argument("connection names an unknown external channel");
+    for (auto& e : externals_)
+      if (e->name == c.from_component) wire(c, *e->channel(c.from_port)->out, find(c.to_component));
+  }
+  compute_order();
 }
 
 Executor::~Executor() = default;
+
+void Executor::build_externals() {
+  std::map<std::string, External*> by_name;
+  for (const ExternalSpec& x : spec_.external) {
+    if (!x.type) throw std::invalid_argument("external channel '" + x.topic + "' has no message type");
+    const auto dot = x.topic.find('.');
+    const std::string producer = x.topic.substr(0, dot);
+    External*& e = by_name[producer];
+    if (!e) {
+      externals_.push_back(std::make_unique<External>());
+      e = externals_.back().get();
+      e->name = producer;
+      e->feedthrough = x.feedthrough;
+      e->position = x.position;
+    } else if (e->feedthrough != x.feedthrough || e->position != x.position) {
+      throw std::invalid_argument("external channels of '" + producer +
+                                  "' are placed differently in the tick");
+    }
+    auto c = std::make_unique<External::Channel>();
+    c->port = x.topic.substr(dot + 1);
+    c->staged = x.type->make_slot(x.type);
+    c->out = x.type->make_slot(x.type);
+    c->inlet = Inlet{x.topic, c->staged.get()};
+    e->channels.push_back(std::move(c));
+  }
+}
+
+void Executor::wire(const ConnectionSpec& c, Slot& from, int to) {
+  if (to < 0) throw std::invalid_argument("connection names an unknown component '" + c.to_component + "'");
+  const int in = port_index(nodes_[to]->inst.schema.inputs, c.to_port);
+  if (in < 0)
+    throw std::invalid_argument("connection names an unknown port " + c.to_component + "." + c.to_port);
+  if (from.type != nodes_[to]->inst.schema.inputs[in].type)
+    throw std::invalid_argument("connection joins ports of different types");
+  nodes_[to]->ctx->connect_input(in, &from);
+}
+
+// Schedules instances and external producers together. File order, which breaks ties and
+// orders the components without feedthrough, puts each external producer without feedthrough
+// before the component at its position, and those with feedthrough last.
+void Executor::compute_order() {
+  const int n = static_cast<int>(nodes_.size());
+  std::vector<int> file_order;  // step-order ids: i < n an instance, n + k externals_[k]
+  for (int i = 0; i <= n; ++i) {
+    for (std::size_t k = 0; k < externals_.size(); ++k)
+      if (!externals_[k]->feedthrough &&
+          static_cast<int>(std::min<std::size_t>(externals_[k]->position, n)) == i)
+        file_order.push_back(n + static_cast<int>(k));
+    if (i < n) file_order.push_back(i);
+  }
+  for (std::size_t k = 0; k < externals_.size(); ++k)
+    if (externals_[k]->feedthrough) file_order.push_back(n + static_cast<int>(k));
+  std::vector<int> rank(file_order.size());
+  for (std::size_t r = 0; r < file_order.size(); ++r) rank[file_order[r]] = static_cast<int>(r);
+
+  std::vector<bool> ft(file_order.size());
+  for (std::size_t r = 0; r < file_order.size(); ++r) {
+    const int id = file_order[r];
+    ft[r] = id < n ? nodes_[id]->inst.schema.feedthrough : externals_[id - n]->feedthrough;
+  }
+  std::vector<std::pair<int, int>> edges;
+  for (const auto& c : spec_.connections)
+    edges.emplace_back(rank[find(c.from_component)], rank[find(c.to_component)]);
+  for (const auto& c : spec_.external_connections)
+    for (std::size_t k = 0; k < externals_.size(); ++k)
+      if (externals_[k]->name == c.from_component)
+        edges.emplace_back(rank[n + k], rank[find(c.to_component)]);
+  ScheduleResult r = schedule(ft, edges);
+  if (!r.loop.empty()) throw std::invalid_argument("the graph has an algebraic loop");
+  order_.clear();
+  for (int x : r.order) order_.push_back(file_order[x]);
+}
 
 const std::string& Executor::name(std::size_t i) const {
   return nodes_.at(i)->name;
@@ -92,6 +224,13 @@ std::int64_t Executor::period_ns(std::size_t i) const {
   return nodes_.at(i)->ctx->period_ns();
 }
 
+std::vector<int> Executor::order() const {
+  std::vector<int> o;
+  for (int i : order_)
+    if (i < static_cast<int>(nodes_.size())) o.push_back(i);
+  return o;
+}
+
 int Executor::find(const std::string& name) const {
   for (std::size_t i = 0; i < nodes_.size(); ++i)
     if (nodes_[i]->name == name) return static_cast<int>(i);
@@ -104,15 +243,44 @@ int Executor::find_topic(const std::string& name) const {
   return -1;
 }
 
-void Executor::on_publish(int topic, Tap tap) {
+void Executor::subscribe(int topic, Sink& sink) {
   const Topic& t = topics_.at(topic);
+  sink.on_subscribe(t);
   Node& n = *nodes_[t.component];
   for (auto& w : n.watched)
     if (w.output == t.output) {
-      w.taps.push_back(std::move(tap));
+      w.sinks.push_back(&sink);
       return;
     }
-  n.watched.push_back({t.output, topic, t.slot->seq, {std::move(tap)}});
+  n.watched.push_back({t.output, topic, t.slot->seq, {&sink}});
+}
+
+std::size_t Executor::subscribe(Sink& sink, const std::function<bool(const Topic&)>& wants) {
+  std::size_t count = 0;
+  for (const Topic& t : topics_)
+    if (wants(t)) {
+      subscribe(t.index, sink);
+      ++count;
+    }
+  return count;
+}
+
+void Executor::subscribe(int topic, std::function<void(const Topic&, const Slot&)> on_sample) {
+  owned_sinks_.push_back(std::make_unique<FunctionSink>(std::move(on_sample)));
+  subscribe(topic, *owned_sinks_.back());
+}
+
+Inlet* Executor::inlet(const std::string& topic) {
+  for (auto& e : externals_)
+    for (auto& c : e->channels)
+      if (c->inlet.topic == topic) return &c->inlet;
+  return nullptr;
+}
+
+std::vector<Inlet*> Executor::inlets() {
+  std::vector<Inlet*> all;
+  for (const ExternalSpec& x : spec_.external) all.push_back(inlet(x.topic));
+  return all;
 }
 
 void Executor::step_node(Node& n) {
@@ -131,11 +299,15 @@ void Executor::step_node(Node& n) {
     throw std::runtime_error("component '" + n.name + "' failed at t = " + when + " s: " + e.what());
   }
   ++n.stats.steps;
+  notify(n);
+}
+
+void Executor::notify(Node& n) {
   for (auto& w : n.watched) {
     const Slot& s = n.ctx->output_slot(w.output);
     if (s.seq == w.last_seq) continue;
     w.last_seq = s.seq;
-    for (auto& tap : w.taps) tap(topics_[w.topic], s);
+    for (Sink* sink : w.sinks) sink->on_sample(topics_[w.topic], s);
   }
 }
 
@@ -147,64 +319,71 @@ void Executor::start_at(std::int64_t t_ns) {
 }
 
 void Executor::tick() {
+  for (Source* s : sources_) s->advance_to(now_ns());
+  for (auto& e : externals_) e->publish_earlier(now_ns());
+  const int n = static_cast<int>(nodes_.size());
   for (int i : order_) {
-    Node& n = *nodes_[i];
-    if (tick_ < n.next_tick) continue;
-    step_node(n);
-    n.next_tick = tick_ + n.period_ticks;
+    if (i >= n) {
+      externals_[i - n]->step();
+      continue;
+    }
+    Node& node = *nodes_[i];
+    if (tick_ < node.next_tick) continue;
+    step_node(node);
+    node.next_tick = tick_ + node.period_ticks;
   }
   ++tick_;
 }
 
+std::uint64_t Executor::end_tick(const RunOptions& o) const {
+  if (o.end_ns) return *o.end_ns < 0 ? 0 : static_cast<std::uint64_t>(*o.end_ns / step_ns_) + 1;
+  const double duration = spec_.clock.duration_s;
+  // The last tick run is the one at `duration` (inclusive), unless the duration is 0 (forever).
+  if (duration <= 0) return UINT64_MAX;
+  return static_cast<std::uint64_t>(std::llround(duration * 1e9 / static_cast<double>(step_ns_))) + 1;
+}
+
 RunResult Executor::run(const RunOptions& o) {
   using clock = std::chrono::steady_clock;
-  const double duration = o.duration_s > 0 ? o.duration_s : spec_.clock.duration_s;
-  // The last tick run is the one at `duration` (inclusive), unless the duration is 0 (forever).
-  const std::uint64_t end_tick =
-      duration > 0
-          ? static_cast<std::uint64_t>(std::llround(duration * 1e9 / static_cast<double>(step_ns_))) + 1
-          : UINT64_MAX;
+  const std::uint64_t last = end_tick(o);
   const bool wall = spec_.clock.mode == ClockMode::Wall;
-  const bool paced = wall || o.realtime;
+  const double rate = wall ? 1.0 : o.rate;
+  const double step_s = static_cast<double>(step_ns_) * 1e-9;
   RunResult r;
-  const auto start = clock::now();
+  r.start_s = static_cast<double>(now_ns()) * 1e-9;
+  const Pacer pacer(rate > 0 ? rate : 1.0);
   const std::uint64_t first_tick = tick_;
-  auto next_progress = start;
+  auto next_progress = pacer.start();
   const auto progress_step =
       std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(o.progress_period_s));
-  while (tick_ < end_tick) {
+  while (tick_ < last) {
     if (o.stop && o.stop->load(std::memory_order_relaxed)) {
       r.stopped = true;
       break;
     }
-    if (paced) {
-      const auto due =
-          start + std::chrono::nanoseconds(static_cast<std::int64_t>(tick_ - first_tick) * step_ns_);
-      const auto now = clock::now();
-      if (now < due) {
-        std::this_thread::sleep_until(due);
-      } else if (wall) {
-        // Wall clock: a tick that is already a step late is skipped, so time stays real.
-        const auto behind = static_cast<std::uint64_t>((now - due).count() / step_ns_);
-        if (behind > 0) {
-          r.late_ticks += behind;
-          tick_ += behind;
-          if (tick_ >= end_tick) break;
-        }
+    if (rate > 0) {
+      const double late_s = pacer.wait(static_cast<double>(tick_ - first_tick) * step_s);
+      // Wall clock: a tick that is already a step late is skipped, so time stays real.
+      const auto behind = wall ? static_cast<std::uint64_t>(late_s / step_s) : 0;
+      if (behind > 0) {
+        r.late_ticks += behind;
+        tick_ += behind;
+        if (tick_ >= last) break;
       }
     }
     tick();
     ++r.ticks;
-    if (o.progress && (paced || (r.ticks & 63) == 0)) {  // reading the clock every tick costs
+    if (o.progress && (rate > 0 || (r.ticks & 63) == 0)) {  // reading the clock every tick costs
       const auto now = clock::now();
       if (now >= next_progress) {
-        o.progress(static_cast<double>(now_ns()) * 1e-9, std::chrono::duration<double>(now - start).count());
+        o.progress(static_cast<double>(now_ns()) * 1e-9, pacer.elapsed_s());
         next_progress = now + progress_step;
       }
     }
   }
   r.sim_s = tick_ > 0 ? static_cast<double>((tick_ - 1) * static_cast<std::uint64_t>(step_ns_)) * 1e-9 : 0;
-  r.wall_s = std::chrono::duration<double>(clock::now() - start).count();
+  if (r.ticks == 0) r.sim_s = r.start_s;
+  r.wall_s = pacer.elapsed_s();
   return r;
 }
 

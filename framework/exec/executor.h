@@ -1,45 +1,49 @@
-// The scheduler: runs a validated graph on a simulated or a wall clock.
+// The scheduler: runs a validated graph on a simulated or a wall clock, and owns the one run loop
+// that `cohort run`, `cohort replay --graph` and `cohort rerun` use.
 //
 // Time advances in ticks of clock.step. A component steps on the ticks its period falls on,
 // first at t = 0. Within a tick, components without direct feedthrough step first (graph order),
 // the others in topological order (framework/core/schedule.h). Inputs read the latest sample
-// published at or before the tick. A simulated run is a pure function of graph and seed.
+// published at or before the tick. A simulated run is a pure function of graph, seed and what
+// its sources provide.
+//
+// Data into and out of the graph (framework/core/io.h): sources registered with add_source()
+// fill the inlets of the graph's external channels before each tick, and the executor publishes
+// them at their producer's place in the tick; sinks subscribed to topics receive every publish.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "framework/core/context.h"
 #include "framework/core/graph_spec.h"
+#include "framework/core/io.h"
 #include "framework/core/registry.h"
 
 namespace cohort {
 
-/// One output port of one instance: what a recorder, a bridge or the live page subscribes to.
-struct Topic {
-  std::string name;   ///< "component.port"
-  int component = 0;  ///< instance index
-  int output = 0;     ///< output index in the instance's schema
-  const MsgType* type = nullptr;
-  const Slot* slot = nullptr;
-};
-
 struct RunOptions {
-  double duration_s = 0;                    ///< 0: the graph's clock.duration
-  bool realtime = false;                    ///< simulated clock paced to wall time
-  const std::atomic<bool>* stop = nullptr;  ///< set from elsewhere (a signal) to end early
+  /// Time of the last tick, inclusive [ns]; unset: the graph's clock.duration (0 there: until
+  /// stopped).
+  std::optional<std::int64_t> end_ns;
+  /// Simulated clock: simulated seconds per wall second; 0 runs as fast as possible. The wall
+  /// clock always runs at 1 and skips ticks a step overran.
+  double rate = 0;
+  const std::atomic<bool>* stop = nullptr;  ///< set from elsewhere (a signal, a sink) to end early
   /// Called about every progress_period_s of wall time with simulated and wall seconds.
   std::function<void(double sim_s, double wall_s)> progress;
   double progress_period_s = 0.1;
 };
 
 struct RunResult {
-  double sim_s = 0;   ///< simulated time reached [s]
-  double wall_s = 0;  ///< wall time taken [s]
+  double start_s = 0;  ///< simulated time of the first tick run [s]
+  double sim_s = 0;    ///< simulated time of the last tick run [s]
+  double wall_s = 0;   ///< wall time taken [s]
   std::uint64_t ticks = 0;
   std::uint64_t late_ticks = 0;  ///< wall clock: ticks skipped because a step overran
   bool stopped = false;          ///< ended by the stop flag
@@ -53,13 +57,15 @@ struct InstanceStats {
 
 class Executor {
  public:
-  /// Builds every instance and wires it; the spec must have passed the loader's validation.
+  /// Builds every instance and wires it, with a producer for each external channel; the spec
+  /// must have passed the loader's validation (with the external channels' types resolved).
   Executor(const GraphSpec& spec, const Registry& registry);
   ~Executor();
   Executor(const Executor&) = delete;
   Executor& operator=(const Executor&) = delete;
 
   // --- introspection -----------------------------------------------------------------------
+  /// Number of component instances (external producers are not instances).
   std::size_t size() const { return nodes_.size(); }
   const std::string& name(std::size_t i) const;
   const ComponentSchema& schema(std::size_t i) const;
@@ -67,8 +73,8 @@ class Executor {
   const Context& context(std::size_t i) const;
   /// Instance index by name, or -1.
   int find(const std::string& name) const;
-  /// Step order within a tick.
-  const std::vector<int>& order() const { return order_; }
+  /// Step order of the instances within a tick (external producers left out).
+  std::vector<int> order() const;
   /// Every output port of every instance, in instance then port order.
   const std::vector<Topic>& topics() const { return topics_; }
   int find_topic(const std::string& name) const;
@@ -76,12 +82,24 @@ class Executor {
   const InstanceStats& stats(std::size_t i) const;
   std::int64_t period_ns(std::size_t i) const;
 
-  // --- observing ---------------------------------------------------------------------------
-  using Tap = std::function<void(const Topic&, const Slot&)>;
-  /// Calls tap right after the producing component's step whenever it wrote the topic.
-  void on_publish(int topic, Tap tap);
+  // --- data out: sinks ---------------------------------------------------------------------
+  /// Subscribes `sink` to topic `topic` (index in topics()): from now on it receives every
+  /// publish there (see Sink). The sink must outlive the executor's runs.
+  void subscribe(int topic, Sink& sink);
+  /// Subscribes `sink` to every topic for which wants(topic) holds; returns how many.
+  std::size_t subscribe(Sink& sink, const std::function<bool(const Topic&)>& wants);
+  /// Subscribes a function, kept by the executor (a sink for tests and small tools).
+  void subscribe(int topic, std::function<void(const Topic&, const Slot&)> on_sample);
   /// Measure wall time spent in each step() (off by default: reading the clock has a cost).
   void set_profiling(bool on) { profiling_ = on; }
+
+  // --- data in: sources --------------------------------------------------------------------
+  /// The inlet of external channel `topic`, or nullptr when the graph lists no such channel.
+  Inlet* inlet(const std::string& topic);
+  /// Every external channel's inlet, in the order of the graph's `external:` list.
+  std::vector<Inlet*> inlets();
+  /// Registers a source: advance_to(now) is called before each tick. It must outlive the runs.
+  void add_source(Source& source) { sources_.push_back(&source); }
 
   // --- running -----------------------------------------------------------------------------
   /// Time of the next tick [ns].
@@ -91,18 +109,28 @@ class Executor {
   /// at 0 (a replay from --start). Each component keeps the phase it has in a run from 0: it
   /// first steps on the first tick at or after that start that its period falls on.
   void start_at(std::int64_t t_ns);
-  /// Runs one tick at now_ns() and advances the clock by one step.
+  /// Advances the sources to now_ns(), runs one tick there, and advances the clock by one step.
   void tick();
-  /// Runs ticks until the duration is reached or stop is set.
+  /// The run loop: ticks until options.end_ns (or the graph's duration) or the stop flag, paced
+  /// as options.rate and the clock mode say.
   RunResult run(const RunOptions& options);
 
  private:
   struct Node;
+  struct External;
+  void build_externals();
+  void wire(const ConnectionSpec& c, Slot& from, int to);
+  void compute_order();
   void step_node(Node& n);
+  void notify(Node& n);
+  std::uint64_t end_tick(const RunOptions& o) const;
   GraphSpec spec_;
   std::vector<std::unique_ptr<Node>> nodes_;
-  std::vector<int> order_;
+  std::vector<std::unique_ptr<External>> externals_;
+  std::vector<int> order_;  // step order: i < size() an instance, else externals_[i - size()]
   std::vector<Topic> topics_;
+  std::vector<Source*> sources_;
+  std::vector<std::unique_ptr<Sink>> owned_sinks_;
   std::int64_t step_ns_ = 1;
   std::uint64_t tick_ = 0;
   bool profiling_ = false;

@@ -119,11 +119,11 @@ class Reader {
     }
     stack_.insert(key);
     static const std::set<std::string> known = {"clock",       "args",        "include", "components",
-                                                "connections", "description", "recorded"};
+                                                "connections", "description", "external"};
     for (const auto& [k, v] : root.entries)
       if (!known.count(k.text))
         diag_.error(k.loc, "unknown key '" + k.text +
-                               "'; expected one of: clock, args, include, components, connections, recorded, "
+                               "'; expected one of: clock, args, include, components, connections, external, "
                                "description");
 
     const std::size_t errors_before = diag_.size();
@@ -139,12 +139,12 @@ class Reader {
         diag_.error(clock->loc, "'clock' may only be set in the top-level graph file");
     }
     for (const auto& [k, v] : root.entries)
-      if (k.text == "recorded") {
+      if (k.text == "external") {
         if (top) {
-          out_.recorded = v;
-          out_.recorded_key = k.loc;
+          out_.external = v;
+          out_.external_key = k.loc;
         } else {
-          diag_.error(k.loc, "'recorded' may only be set in the top-level graph file");
+          diag_.error(k.loc, "'external' may only be set in the top-level graph file");
         }
       }
     if (const YamlNode* inc = root.get("include")) read_includes(*inc, env, path);

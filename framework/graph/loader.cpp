@@ -9,7 +9,7 @@ std::optional<GraphSpec> finish(const RawGraph& raw, const Registry& registry, c
                                 Diagnostics& diag) {
   GraphSpec spec;
   // Validation goes on after structural errors, so that one run reports all it can.
-  validate_graph(raw, registry, options.overrides, options.recording ? &*options.recording : nullptr, spec,
+  validate_graph(raw, registry, options.overrides, options.external ? &*options.external : nullptr, spec,
                  diag);
   if (options.duration_s) spec.clock.duration_s = *options.duration_s;
   if (options.seed) spec.clock.seed = *options.seed;

@@ -14,10 +14,11 @@
 
 namespace cohort {
 
-/// The channels of a recording, for a graph that reads some (`recorded:`): what the validator
-/// checks that graph's recorded channels and their types against.
-struct RecordingChannels {
-  std::string file;  ///< the recording, named in messages
+/// What provides a graph's external channels when it runs (a recording today): what the validator
+/// checks the graph's `external:` list and the channels' types against.
+struct ExternalChannels {
+  std::string name;     ///< the provider in messages: "the recording run.mcap"
+  std::string listing;  ///< how a user lists its channels: "`cohort info run.mcap` lists its channels"
   /// topic -> schema name (the message type's IDL name, e.g. "cohort::msgs::TeamStates")
   std::vector<std::pair<std::string, std::string>> channels;
 };
@@ -26,9 +27,9 @@ struct LoadOptions {
   std::vector<std::string> overrides;  ///< "component.param=value" or "clock.key=value"
   std::optional<double> duration_s;    ///< replaces clock.duration
   std::optional<std::uint64_t> seed;   ///< replaces clock.seed
-  /// The recording a graph with `recorded:` channels runs on; without it such a graph is an
-  /// error ("it runs only on a recording").
-  std::optional<RecordingChannels> recording;
+  /// What provides a graph's `external:` channels; without it such a graph is an error ("it
+  /// runs only where something provides them").
+  std::optional<ExternalChannels> external;
 };
 
 /// Loads and validates a graph file. On any error returns nullopt with every error found in

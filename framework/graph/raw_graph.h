@@ -27,8 +27,8 @@ struct RawGraph {
   std::vector<std::string> files;
   std::string source_text;
   YamlNode clock;          ///< Null when absent
-  YamlNode recorded;       ///< the top-level `recorded:` list; Null when absent
-  SourceLoc recorded_key;  ///< where its key is
+  YamlNode external;       ///< the top-level `external:` list; Null when absent
+  SourceLoc external_key;  ///< where its key is
   std::vector<RawComponent> components;
   std::vector<RawConnection> connections;
 };
@@ -39,6 +39,6 @@ bool read_raw_graph(const std::string& path, const std::string* text, RawGraph& 
 
 /// Checks a raw graph against the registry and produces the runnable spec.
 bool validate_graph(const RawGraph& raw, const Registry& registry, const std::vector<std::string>& overrides,
-                    const RecordingChannels* recording, GraphSpec& out, Diagnostics& diag);
+                    const ExternalChannels* provider, GraphSpec& out, Diagnostics& diag);
 
 }  // namespace cohort

@@ -139,15 +139,15 @@ struct Endpoint {
   int component = -1;
   const PortSpec* port = nullptr;
   int port_index = -1;
-  int recorded = -1;              ///< index in GraphSpec::recorded when the source is a recorded channel
+  int external = -1;              ///< index in GraphSpec::external when the source is an external channel
   const MsgType* type = nullptr;  ///< what it carries (null: unknown, not checked)
 };
 
 class Validator {
  public:
-  Validator(const RawGraph& raw, const Registry& reg, const RecordingChannels* recording, GraphSpec& out,
+  Validator(const RawGraph& raw, const Registry& reg, const ExternalChannels* provider, GraphSpec& out,
             Diagnostics& diag)
-      : raw_(raw), reg_(reg), recording_(recording), out_(out), diag_(diag) {}
+      : raw_(raw), reg_(reg), provider_(provider), out_(out), diag_(diag) {}
 
   void run(const std::vector<std::string>& overrides) {
     out_.file = raw_.file;
@@ -159,7 +159,7 @@ class Validator {
     apply_overrides(overrides);
     read_clock();
     read_components();
-    read_recorded();
+    read_external();
     read_connections();
     check_required_inputs();
     check_loops();
@@ -377,88 +377,86 @@ class Validator {
     }
   }
 
-  // --- recorded channels -------------------------------------------------------------------
-  /// Message types by IDL name: every type some registered component reads or writes.
-  std::map<std::string, const MsgType*> message_types() const {
-    std::map<std::string, const MsgType*> m;
-    for (const auto& t : reg_.types()) {
-      const ComponentSchema& s = reg_.schema(t);
-      for (const auto* ports : {&s.inputs, &s.outputs})
-        for (const auto& p : *ports) m[p.type->name] = p.type;
+  // --- external channels -------------------------------------------------------------------
+  /// Checks one `external:` entry; returns its spec, or nullopt after reporting why not.
+  std::optional<ExternalSpec> external_entry(const YamlNode& item,
+                                             const std::map<std::string, const MsgType*>& types,
+                                             const std::vector<std::string>& channel_names) {
+    const std::size_t dot = item.is_scalar() ? item.text.find('.') : std::string::npos;
+    if (dot == std::string::npos || dot == 0 || dot + 1 == item.text.size()) {
+      diag_.error(item.loc, "expected an external channel component.port, got " + shown(item));
+      return std::nullopt;
     }
-    return m;
+    const std::string producer = item.text.substr(0, dot);
+    if (auto it = external_index_.find(item.text); it != external_index_.end()) {
+      diag_.error(item.loc, "'" + item.text + "' is listed twice in 'external' (first at " +
+                                out_.external[it->second].loc.str() + ")");
+      return std::nullopt;
+    }
+    bool inside = false;
+    for (const auto& c : out_.components) inside = inside || c.name == producer;
+    if (inside) {
+      rejected_.insert(item.text);
+      diag_.error(item.loc, "'" + producer +
+                                "' is a component of this graph; an external channel comes from a "
+                                "producer the graph does not declare (connect " +
+                                item.text + " directly)");
+      return std::nullopt;
+    }
+    ExternalSpec r;
+    r.topic = item.text;
+    r.loc = item.loc;
+    if (!provider_) return r;
+    const std::string* schema = nullptr;
+    for (const auto& ch : provider_->channels)
+      if (ch.first == item.text) schema = &ch.second;
+    if (!schema) {
+      rejected_.insert(item.text);
+      const std::string near = closest(item.text, channel_names);
+      diag_.error(item.loc,
+                  provider_->name + " has no channel '" + item.text + "'" +
+                      (near.empty() ? "; " + provider_->listing : " (did you mean '" + near + "'?)"));
+      return std::nullopt;
+    }
+    auto t = types.find(*schema);
+    if (t == types.end()) {
+      rejected_.insert(item.text);
+      diag_.error(item.loc, "channel '" + item.text + "' of " + provider_->name + " carries '" + *schema +
+                                "', which no registered component reads or writes");
+      return std::nullopt;
+    }
+    r.type = t->second;
+    return r;
   }
 
-  void read_recorded() {
-    const YamlNode& list = raw_.recorded;
+  void read_external() {
+    const YamlNode& list = raw_.external;
     if (list.kind == YamlNode::Null) return;
     if (!list.is_seq()) {
       diag_.error(list.loc,
-                  "'recorded' must be a list of recorded channels like [plant.states], got " + shown(list));
+                  "'external' must be a list of channels provided from outside like [plant.states], got " +
+                      shown(list));
       return;
     }
     std::map<std::string, const MsgType*> types;
     std::vector<std::string> channel_names;
-    if (recording_) {
-      types = message_types();
-      for (const auto& ch : recording_->channels) channel_names.push_back(ch.first);
+    if (provider_) {
+      types = reg_.message_types();
+      for (const auto& ch : provider_->channels) channel_names.push_back(ch.first);
     }
     std::string listed;
     for (const auto& item : list.items) {
       if (item.poisoned) continue;
-      const std::size_t dot = item.is_scalar() ? item.text.find('.') : std::string::npos;
-      if (dot == std::string::npos || dot == 0 || dot + 1 == item.text.size()) {
-        diag_.error(item.loc, "expected a recorded channel component.port, got " + shown(item));
-        continue;
-      }
-      const std::string producer = item.text.substr(0, dot);
-      if (auto it = recorded_index_.find(item.text); it != recorded_index_.end()) {
-        diag_.error(item.loc, "'" + item.text + "' is listed twice in 'recorded' (first at " +
-                                  out_.recorded[it->second].loc.str() + ")");
-        continue;
-      }
-      bool inside = false;
-      for (const auto& c : out_.components) inside = inside || c.name == producer;
-      if (inside) {
-        rejected_.insert(item.text);
-        diag_.error(item.loc, "'" + producer +
-                                  "' is a component of this graph; a recorded channel comes from a "
-                                  "producer the graph does not declare (connect " +
-                                  item.text + " directly)");
-        continue;
-      }
-      RecordedSpec r;
-      r.topic = item.text;
-      r.loc = item.loc;
-      if (recording_) {
-        const std::string* schema = nullptr;
-        for (const auto& ch : recording_->channels)
-          if (ch.first == item.text) schema = &ch.second;
-        if (!schema) {
-          rejected_.insert(item.text);
-          const std::string near = closest(item.text, channel_names);
-          diag_.error(item.loc,
-                      "the recording " + recording_->file + " has no channel '" + item.text + "'" +
-                          (near.empty() ? "; `cohort info " + recording_->file + "` lists its channels"
-                                        : " (did you mean '" + near + "'?)"));
-          continue;
-        }
-        auto t = types.find(*schema);
-        if (t == types.end()) {
-          rejected_.insert(item.text);
-          diag_.error(item.loc, "channel '" + item.text + "' of " + recording_->file + " carries '" +
-                                    *schema + "', which no registered component reads or writes");
-          continue;
-        }
-        r.type = t->second;
-      }
-      recorded_index_[r.topic] = static_cast<int>(out_.recorded.size());
-      out_.recorded.push_back(std::move(r));
+      std::optional<ExternalSpec> r = external_entry(item, types, channel_names);
+      if (!r) continue;
+      external_index_[r->topic] = static_cast<int>(out_.external.size());
+      out_.external.push_back(std::move(*r));
       listed += (listed.empty() ? "" : ", ") + item.text;
     }
-    if (!recording_ && !listed.empty())
-      diag_.error(raw_.recorded_key, "this graph reads recorded channels (" + listed +
-                                         ") and runs only on a recording: cohort replay FILE --graph " +
+    if (!provider_ && !listed.empty())
+      diag_.error(raw_.external_key, "this graph reads external channels (" + listed +
+                                         ") and runs only where something provides them, such as a "
+                                         "recording: cohort replay FILE --graph " +
                                          raw_.file + " (check it with cohort check " + raw_.file +
                                          " --recording FILE)");
   }
@@ -484,24 +482,24 @@ class Validator {
     }
     if (e.component < 0 && output && rejected_.count(n.text)) return false;  // reported at its entry
     if (e.component < 0 && output) {
-      if (auto it = recorded_index_.find(n.text); it != recorded_index_.end()) {
-        e.recorded = it->second;
-        e.type = out_.recorded[it->second].type;
+      if (auto it = external_index_.find(n.text); it != external_index_.end()) {
+        e.external = it->second;
+        e.type = out_.external[it->second].type;
         return true;
       }
     }
     if (e.component < 0) {
-      if (raw_.recorded.kind != YamlNode::Null || recording_) {
-        // The graph reads a recording: the name may also be a misspelt or unlisted channel.
+      if (raw_.external.kind != YamlNode::Null || provider_) {
+        // The graph reads external channels: the name may also be a misspelt or unlisted one.
         std::vector<std::string> topics;
-        for (const auto& r : out_.recorded) topics.push_back(r.topic);
+        for (const auto& r : out_.external) topics.push_back(r.topic);
         std::string near = output ? closest(n.text, topics) : "";
         if (near.empty()) near = closest(comp, names);
         diag_.error(n.loc,
                     "no component named '" + comp + "'" +
-                        (output ? " and no recorded channel '" + n.text + "'" : std::string()) +
+                        (output ? " and no external channel '" + n.text + "'" : std::string()) +
                         (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                        (output ? "; a channel read from a recording must be listed under 'recorded'" : ""));
+                        (output ? "; a channel provided from outside must be listed under 'external'" : ""));
         return false;
       }
       const std::string near = closest(comp, names);
@@ -536,7 +534,7 @@ class Validator {
       const bool b = rc.to.kind != YamlNode::Null && endpoint(rc.to, false, to);
       if (!a || !b) continue;
       if (from.type && from.type != to.type) {
-        diag_.error(rc.to.loc, "type mismatch: " + rc.from.text + (from.recorded >= 0 ? " (recorded)" : "") +
+        diag_.error(rc.to.loc, "type mismatch: " + rc.from.text + (from.external >= 0 ? " (external)" : "") +
                                    " carries " + from.type->name + " but " + rc.to.text + " takes " +
                                    to.type->name);
         continue;
@@ -552,11 +550,11 @@ class Validator {
       cs.to_component = out_.components[to.component].name;
       cs.to_port = to.port->name;
       cs.loc = rc.loc;
-      if (from.recorded >= 0) {  // fed by the replay source, not an edge of the schedule
-        const std::string& topic = out_.recorded[from.recorded].topic;
+      if (from.external >= 0) {  // provided from outside, not an edge among the graph's components
+        const std::string& topic = out_.external[from.external].topic;
         cs.from_component = topic.substr(0, topic.find('.'));
         cs.from_port = topic.substr(topic.find('.') + 1);
-        out_.recorded_connections.push_back(cs);
+        out_.external_connections.push_back(cs);
         continue;
       }
       cs.from_component = out_.components[from.component].name;
@@ -598,7 +596,7 @@ class Validator {
 
   const RawGraph& raw_;
   const Registry& reg_;
-  const RecordingChannels* recording_;
+  const ExternalChannels* provider_;
   GraphSpec& out_;
   Diagnostics& diag_;
   std::vector<RawComponent> comps_;
@@ -609,16 +607,16 @@ class Validator {
   std::map<std::pair<int, int>, SourceLoc> fed_;
   std::set<std::string> given_;                // parameters of the current component that the graph set
   std::set<std::string> attempted_;            // "component.input" targets of connections, valid or not
-  std::map<std::string, int> recorded_index_;  // topic -> index in out_.recorded
-  std::set<std::string> rejected_;             // recorded entries already reported as errors
+  std::map<std::string, int> external_index_;  // topic -> index in out_.external
+  std::set<std::string> rejected_;             // external entries already reported as errors
 };
 
 }  // namespace
 
 bool validate_graph(const RawGraph& raw, const Registry& registry, const std::vector<std::string>& overrides,
-                    const RecordingChannels* recording, GraphSpec& out, Diagnostics& diag) {
+                    const ExternalChannels* provider, GraphSpec& out, Diagnostics& diag) {
   const std::size_t before = diag.size();
-  Validator(raw, registry, recording, out, diag).run(overrides);
+  Validator(raw, registry, provider, out, diag).run(overrides);
   return diag.size() == before;
 }
 

@@ -16,39 +16,24 @@ std::uint64_t time_origin(const McapReader& reader) {
 ReplaySource::ReplaySource(McapReader& reader, std::uint64_t origin_ns)
     : reader_(reader), origin_ns_(origin_ns) {}
 
-const Slot* ReplaySource::feed(const std::string& topic, const MsgType* type, bool before_tick) {
-  for (const Fed& f : fed_)
-    if (f.topic == topic) return before_tick ? f.before.get() : f.at.get();
-  const Channel* ch = reader_.find_channel(topic);
-  if (!ch || !type) return nullptr;
-  Fed f;
-  f.topic = topic;
-  f.channel = ch->id;
-  f.at = type->make_slot(type);
-  f.before = type->make_slot(type);
+bool ReplaySource::feed(Inlet& inlet) {
+  const Channel* ch = reader_.find_channel(inlet.topic);
+  if (!ch) return false;
   if (by_channel_.size() <= ch->id) by_channel_.resize(ch->id + 1u, -1);
   by_channel_[ch->id] = static_cast<int>(fed_.size());
-  fed_.push_back(std::move(f));
-  return before_tick ? fed_.back().before.get() : fed_.back().at.get();
+  fed_.push_back({inlet.topic, ch->id, inlet.staged, 0});
+  return true;
 }
-
-namespace {
-void copy_sample(const Slot& from, Slot& to) {
-  from.type->copy(from.data, to.data);
-  to.stamp_ns = from.stamp_ns;
-  to.seq = from.seq;
-}
-}  // namespace
 
 void ReplaySource::decode(Fed& f, const std::uint8_t* data, std::size_t size, std::int64_t stamp) {
-  if (!f.at->type->decode_cdr(data, size, f.at->data)) {
+  if (!f.slot->type->decode_cdr(data, size, f.slot->data)) {
     char when[32];
     std::snprintf(when, sizeof when, "%.6f", static_cast<double>(stamp) * 1e-9);
     throw std::runtime_error("cannot decode the recorded message of " + f.topic + " at t = " + when +
-                             " s as " + f.at->type->name);
+                             " s as " + f.slot->type->name);
   }
-  f.at->stamp_ns = stamp;
-  ++f.at->seq;
+  f.slot->stamp_ns = stamp;
+  ++f.slot->seq;
   ++f.injected;
 }
 
@@ -81,10 +66,7 @@ void ReplaySource::prime(std::int64_t start_ns) {
     stamp[k] = static_cast<std::int64_t>(m->log_time - origin_ns_);
   }
   for (std::size_t k = 0; k < fed_.size(); ++k)
-    if (stamp[k] >= 0) {
-      decode(fed_[k], bytes[k].data(), bytes[k].size(), stamp[k]);
-      copy_sample(*fed_[k].at, *fed_[k].before);
-    }
+    if (stamp[k] >= 0) decode(fed_[k], bytes[k].data(), bytes[k].size(), stamp[k]);
 }
 
 void ReplaySource::pull() {
@@ -97,15 +79,11 @@ std::optional<std::int64_t> ReplaySource::next_ns() const {
 }
 
 void ReplaySource::advance_to(std::int64_t now_ns) {
-  // What was stamped at the previous tick is now before this one.
-  for (Fed& f : fed_)
-    if (f.at->seq != f.before->seq && f.at->stamp_ns < now_ns) copy_sample(*f.at, *f.before);
   while (pending_ && static_cast<std::int64_t>(pending_->log_time - origin_ns_) <= now_ns) {
     const Message& m = *pending_;
     Fed& f = fed_[by_channel_[m.channel_id]];
     const auto stamp = static_cast<std::int64_t>(m.log_time - origin_ns_);
     decode(f, m.data, m.size, stamp);
-    if (stamp < now_ns) copy_sample(*f.at, *f.before);
     pull();
   }
 }

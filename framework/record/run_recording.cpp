@@ -33,6 +33,12 @@ RunRecording::RunRecording(const std::string& path, const Metadata& run, bool wa
   recorder_ = std::make_unique<Recorder>(path, o);
 }
 
+void RunRecording::on_subscribe(const Topic& topic) {
+  const auto k = static_cast<std::size_t>(topic.index);
+  if (channel_.size() <= k) channel_.resize(k + 1, 0);
+  channel_[k] = recorder_->add_channel(topic.name, topic.type);
+}
+
 bool RunRecording::finish(std::FILE* err, bool quiet) {
   if (!finished_) {
     finished_ = true;

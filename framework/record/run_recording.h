@@ -1,14 +1,12 @@
-// What `cohort run --record FILE [--topics PATTERN]` needs, kept apart from the executor:
-// choosing topics, starting the background recorder with the run's metadata, and reporting at
-// the end. The CLI connects it to the executor's publish taps:
+// A run's recording as a sink of the executor: `cohort run --record FILE [--topics PATTERN]` and
+// `cohort replay --graph G --record FILE`. It starts the background recorder with the run's
+// metadata, adds a channel for each topic it is subscribed to, queues every sample (the
+// recorder encodes it on the loop thread, so nothing is kept that the slot owns), and reports
+// at the end:
 //
 //   RunRecording rec(path, run_metadata(graph, spec.source_text, spec.clock.seed, overrides), wall);
 //   const TopicFilter filter(patterns);
-//   for (std::size_t i = 0; i < ex.topics().size(); ++i)
-//     if (const Topic& t = ex.topics()[i]; filter.matches(t.name)) {
-//       const auto id = rec.add(t.name, t.type);
-//       ex.on_publish(int(i), [&rec, id](const Topic&, const Slot& s) { rec.push(id, s); });
-//     }
+//   ex.subscribe(rec, [&](const Topic& t) { return filter.matches(t.name); });
 //   ... ex.run(...) ...;  rec.finish(stderr, quiet);   // also after SIGINT / SIGTERM
 #pragma once
 
@@ -17,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/core/msg_type.h"
+#include "framework/core/io.h"
 #include "framework/record/recorder.h"
 
 namespace cohort::record {
@@ -34,17 +32,17 @@ class TopicFilter {
   std::vector<std::string> patterns_;
 };
 
-class RunRecording {
+class RunRecording final : public Sink {
  public:
   /// Creates the file and writes `run` (see run_metadata()) as its first Metadata record. On a
   /// wall clock, chunks are also written after a second of wall time. Throws RecordError.
   RunRecording(const std::string& path, const Metadata& run, bool wall_clock);
-  /// Adds a channel for a topic; returns the id for push().
-  std::uint16_t add(const std::string& topic, const MsgType* type) {
-    return recorder_->add_channel(topic, type);
+  /// Adds a channel for the topic (channels are numbered in subscription order).
+  void on_subscribe(const Topic& topic) override;
+  /// Queues the sample, logged at its publish time. Never blocks.
+  void on_sample(const Topic& topic, const Slot& s) override {
+    recorder_->push(channel_[static_cast<std::size_t>(topic.index)], s.stamp_ns, s.data);
   }
-  /// Queues the slot's latest sample, logged at its publish time. Never blocks.
-  void push(std::uint16_t id, const Slot& s) { recorder_->push(id, s.stamp_ns, s.data); }
   /// Finishes the file and prints what was recorded to `err` ("recorded N messages on K
   /// channels to FILE (M MB)", unless quiet) and any drops as warnings, per channel (always).
   /// Returns false if writing failed (the error is printed).
@@ -54,6 +52,7 @@ class RunRecording {
  private:
   std::string path_;
   std::unique_ptr<Recorder> recorder_;
+  std::vector<std::uint16_t> channel_;  // by Topic::index
   RecordSummary summary_;
   bool finished_ = false;
 };

@@ -11,7 +11,7 @@
 #       --record /tmp/downstream.mcap [--set nmpfc_1.d_val=2.0]
 description: estimators + NMPFCs of the three-robot team on recorded plant and camera channels
 clock: {mode: simulated, step: 0.001, seed: 1}
-recorded:                    # channels read from the recording (cohort replay FILE --graph this)
+external:                    # provided from outside: here by the recording (cohort replay FILE --graph this)
   - plant.states
   - plant.obstacles
   - vision_1.observation

@@ -34,7 +34,7 @@ const Registry& registry() {
 std::vector<std::string> record(Executor& ex) {
   auto log = std::make_shared<std::vector<std::string>>();
   for (std::size_t i = 0; i < ex.topics().size(); ++i)
-    ex.on_publish(static_cast<int>(i), [log](const Topic& t, const Slot& s) {
+    ex.subscribe(static_cast<int>(i), [log](const Topic& t, const Slot& s) {
       std::string line = std::to_string(s.stamp_ns) + " " + t.name + " ";
       t.type->to_json(s.data, line);
       log->push_back(line);
@@ -77,7 +77,7 @@ connections:
 )");
   Executor ex(g, registry());
   std::map<std::int64_t, double> fast_seen;
-  ex.on_publish(ex.find_topic("fast.stamp"), [&](const Topic&, const Slot& s) {
+  ex.subscribe(ex.find_topic("fast.stamp"), [&](const Topic&, const Slot& s) {
     fast_seen[s.stamp_ns] = static_cast<const msgs::Scalar*>(s.data)->value;
   });
   const RunResult r = ex.run({});
@@ -104,9 +104,9 @@ connections:
 )");
   Executor ex(g, registry());
   std::vector<std::int64_t> slow, tenth;
-  ex.on_publish(ex.find_topic("slow.out"), [&](const Topic&, const Slot& s) { slow.push_back(s.stamp_ns); });
-  ex.on_publish(ex.find_topic("tenth.stamp"),
-                [&](const Topic&, const Slot& s) { tenth.push_back(s.stamp_ns); });
+  ex.subscribe(ex.find_topic("slow.out"), [&](const Topic&, const Slot& s) { slow.push_back(s.stamp_ns); });
+  ex.subscribe(ex.find_topic("tenth.stamp"),
+               [&](const Topic&, const Slot& s) { tenth.push_back(s.stamp_ns); });
   ex.start_at(10'500'000);  // 10.5 ms: the clock starts at the next tick, 11 ms
   EXPECT_EQ(ex.now_ns(), 11'000'000);
   while (ex.now_ns() <= 30'000'000) ex.tick();
@@ -133,10 +133,10 @@ connections:
 )");
   Executor ex(g, registry());
   std::vector<double> stamps, integral;
-  ex.on_publish(ex.find_topic("probe.stamp"), [&](const Topic&, const Slot& s) {
+  ex.subscribe(ex.find_topic("probe.stamp"), [&](const Topic&, const Slot& s) {
     stamps.push_back(static_cast<const msgs::Scalar*>(s.data)->value);
   });
-  ex.on_publish(ex.find_topic("i.out"), [&](const Topic&, const Slot& s) {
+  ex.subscribe(ex.find_topic("i.out"), [&](const Topic&, const Slot& s) {
     integral.push_back(static_cast<const msgs::Scalar*>(s.data)->value);
   });
   ex.run({});
@@ -210,9 +210,8 @@ TEST(Includes, TeamDefinedOnceResolvesArgumentsAndOverrides) {
 
   Executor ex(*g, registry());
   double total = 0;
-  ex.on_publish(ex.find_topic("total.out"), [&](const Topic&, const Slot& s) {
-    total = static_cast<const msgs::Scalar*>(s.data)->value;
-  });
+  ex.subscribe(ex.find_topic("total.out"),
+               [&](const Topic&, const Slot& s) { total = static_cast<const msgs::Scalar*>(s.data)->value; });
   ex.run({});
   EXPECT_DOUBLE_EQ(total, 1 * 1.0 + 2 * 10.0 + 3 * 1000.0);
 }
@@ -253,7 +252,7 @@ TEST(Executor, RealtimePacesTheSimulatedClock) {
   Executor ex(load("clock: {step: 0.01, duration: 0.2}\ncomponents:\n  - {name: a, type: constant}\n"),
               registry());
   RunOptions o;
-  o.realtime = true;
+  o.rate = 1;
   const RunResult r = ex.run(o);
   EXPECT_GE(r.wall_s, 0.19);
   EXPECT_NEAR(r.sim_s, 0.2, 1e-9);

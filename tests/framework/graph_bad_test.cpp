@@ -94,13 +94,15 @@ std::vector<Case> cases() {
        {{"clock_bad_mode.yaml:1:15", "clock.mode must be 'simulated' or 'wall', got 'fast'"}}},
       {"clock_in_included_file.yaml",
        {{"with_clock.inc.yaml:1:8", "'clock' may only be set in the top-level graph file"}}},
-      {"recorded_without_recording.yaml",
-       {{"recorded_without_recording.yaml:3:1",
-         "this graph reads recorded channels (src.out) and runs only on a recording: cohort replay FILE "
+      {"external_without_provider.yaml",
+       {{"external_without_provider.yaml:3:1",
+         "this graph reads external channels (src.out) and runs only where something provides them, such as "
+         "a recording: cohort replay FILE "
          "--graph "}}},
-      {"recorded_bad_entry.yaml",
-       {{"recorded_bad_entry.yaml:1:21", "expected a recorded channel component.port, got 'noport'"},
-        {"recorded_bad_entry.yaml:1:1", "this graph reads recorded channels (src.out) and runs only on a"}}},
+      {"external_bad_entry.yaml",
+       {{"external_bad_entry.yaml:1:21", "expected an external channel component.port, got 'noport'"},
+        {"external_bad_entry.yaml:1:1",
+         "this graph reads external channels (src.out) and runs only where something provides them"}}},
       {"multiple_errors.yaml",
        {{"multiple_errors.yaml:3:39", "rate 300 Hz of 'src'"},
         {"multiple_errors.yaml:4:45", "parameter 'speed' = 9 is out of range"},
@@ -155,14 +157,15 @@ TEST(BadGraph, EveryFileInTheFolderIsCovered) {
   EXPECT_GE(n, 20u);
 }
 
-TEST(BadGraph, RecordedChannelsAreCheckedAgainstTheRecording) {
+TEST(BadGraph, ExternalChannelsAreCheckedAgainstTheirProvider) {
   const Registry reg = testing_components::make_registry();
   LoadOptions o;
-  o.recording = RecordingChannels{
-      "rec.mcap",
+  o.external = ExternalChannels{
+      "the recording rec.mcap",
+      "`cohort info rec.mcap` lists its channels",
       {{"src.out", "cohort::msgs::Scalar"}, {"w.pose", "cohort::msgs::Pose2"}, {"odd.out", "foo::Unknown"}}};
   const std::string text =
-      "recorded: [src.out, w.pose, odd.out, src.outt, g.out]\n"
+      "external: [src.out, w.pose, odd.out, src.outt, g.out]\n"
       "components:\n"
       "  - {name: g, type: gain}\n"
       "  - {name: h, type: gain}\n"
@@ -177,31 +180,32 @@ TEST(BadGraph, RecordedChannelsAreCheckedAgainstTheRecording) {
   for (const auto& d : diag.items()) all += d.str() + "\n";
   EXPECT_EQ(
       all,
-      "inline.yaml:1:29: error: channel 'odd.out' of rec.mcap carries 'foo::Unknown', which no registered "
+      "inline.yaml:1:29: error: channel 'odd.out' of the recording rec.mcap carries 'foo::Unknown', which no "
+      "registered "
       "component reads or writes\n"
       "inline.yaml:1:38: error: the recording rec.mcap has no channel 'src.outt' (did you mean 'src.out'?)\n"
-      "inline.yaml:1:48: error: 'g' is a component of this graph; a recorded channel comes from a producer "
+      "inline.yaml:1:48: error: 'g' is a component of this graph; an external channel comes from a producer "
       "the "
       "graph does not declare (connect g.out directly)\n"
-      "inline.yaml:8:24: error: type mismatch: w.pose (recorded) carries cohort::msgs::Pose2 but h.in takes "
+      "inline.yaml:8:24: error: type mismatch: w.pose (external) carries cohort::msgs::Pose2 but h.in takes "
       "cohort::msgs::Scalar\n"
-      "inline.yaml:9:12: error: no component named 'w' and no recorded channel 'w.pos' (did you mean "
-      "'w.pose'?); a channel read from a recording must be listed under 'recorded'\n");
+      "inline.yaml:9:12: error: no component named 'w' and no external channel 'w.pos' (did you mean "
+      "'w.pose'?); a channel provided from outside must be listed under 'external'\n");
   // The good part: src.out feeds g.in through the replay, not through a connection of the schedule.
   Diagnostics ok_diag;
   auto spec = load_graph_text(
-      "recorded: [src.out]\ncomponents:\n  - {name: g, type: gain}\nconnections:\n  - {from: src.out, to: "
+      "external: [src.out]\ncomponents:\n  - {name: g, type: gain}\nconnections:\n  - {from: src.out, to: "
       "g.in}\n",
       "ok.yaml", reg, o, ok_diag);
   ASSERT_TRUE(spec) << ok_diag.items().front().str();
-  ASSERT_EQ(spec->recorded.size(), 1u);
-  EXPECT_EQ(spec->recorded[0].topic, "src.out");
-  EXPECT_EQ(spec->recorded[0].type->name, "cohort::msgs::Scalar");
+  ASSERT_EQ(spec->external.size(), 1u);
+  EXPECT_EQ(spec->external[0].topic, "src.out");
+  EXPECT_EQ(spec->external[0].type->name, "cohort::msgs::Scalar");
   EXPECT_TRUE(spec->connections.empty());
-  ASSERT_EQ(spec->recorded_connections.size(), 1u);
-  EXPECT_EQ(spec->recorded_connections[0].from_component, "src");
-  EXPECT_EQ(spec->recorded_connections[0].from_port, "out");
-  EXPECT_EQ(spec->recorded_connections[0].to_component, "g");
+  ASSERT_EQ(spec->external_connections.size(), 1u);
+  EXPECT_EQ(spec->external_connections[0].from_component, "src");
+  EXPECT_EQ(spec->external_connections[0].from_port, "out");
+  EXPECT_EQ(spec->external_connections[0].to_component, "g");
 }
 
 TEST(BadGraph, OverrideErrorsNameTheOverride) {

@@ -1,6 +1,6 @@
-// ReplaySource: recorded samples reach the slots at their stamps, the latest at or before the
-// tick for consumers with direct feedthrough and the latest before it for consumers without,
-// within the chosen window.
+// ReplaySource: recorded samples reach the inlets at their stamps, the latest at or before the
+// tick, within the chosen window. Where a consumer sees them within a tick is the executor's rule
+// (tests/framework/external_test.cpp).
 #include <gtest/gtest.h>
 
 #include "framework/record/replay_source.h"
@@ -20,12 +20,13 @@ std::string make_recording(const ScratchDir& dir, bool with_run_metadata) {
   Metadata meta = run_metadata("g.yaml", "", 1);
   if (!with_run_metadata) meta.name = "other";
   RunRecording rec(path, meta, false);
-  const auto id = rec.add("plant.state", msg_type<msgs::RobotState>());
   TypedSlot<msgs::RobotState> slot(msg_type<msgs::RobotState>());
+  const Topic topic{"plant.state", 0, 0, 0, slot.type, &slot};
+  rec.on_subscribe(topic);
   for (int k = 0; k < 10; ++k) {
     slot.value = robot_state(k);
     slot.stamp_ns = 10'000'000ll * k + (with_run_metadata ? 0 : 5'000'000'000ll);
-    rec.push(id, slot);
+    rec.on_sample(topic, slot);
   }
   EXPECT_TRUE(rec.finish(stderr, true));
   return path;
@@ -38,38 +39,39 @@ int id_in(const Slot* s) {
 
 }  // namespace
 
-TEST(ReplaySource, InjectsAtTheStampsAtAndBeforeTheTick) {
+// An inlet of the executor's, as a source sees it: a staging slot.
+struct TestInlet {
+  TypedSlot<msgs::RobotState> slot{msg_type<msgs::RobotState>()};
+  Inlet inlet{"plant.state", &slot};
+};
+
+TEST(ReplaySource, StagesEachMessageAtItsStamp) {
   ScratchDir dir;
   McapReader reader;
   ASSERT_TRUE(reader.open(make_recording(dir, true)));
   EXPECT_EQ(time_origin(reader), 0u);  // a cohort run: its own clock
   ReplaySource src(reader, 0);
-  const MsgType* t = msg_type<msgs::RobotState>();
-  const Slot* at = src.feed("plant.state", t);
-  const Slot* before = src.feed("plant.state", t, true);
-  ASSERT_TRUE(at && before);
-  EXPECT_EQ(src.feed("plant.state", nullptr), at);  // the same slots for every consumer
-  EXPECT_EQ(src.feed("plant.nothing", t), nullptr);
+  TestInlet in;
+  ASSERT_TRUE(src.feed(in.inlet));
+  Inlet missing{"plant.nothing", &in.slot};
+  EXPECT_FALSE(src.feed(missing));
   src.start(0, 1'000'000'000);
   ASSERT_TRUE(src.next_ns());
   EXPECT_EQ(*src.next_ns(), 0);
   src.advance_to(0);
-  EXPECT_EQ(at->seq, 1u);
-  EXPECT_EQ(id_in(at), 0);
-  EXPECT_EQ(before->seq, 0u);  // nothing was published before t = 0
-  src.advance_to(5'000'000);   // between samples: both hold the one of 0 ms
-  EXPECT_EQ(before->seq, 1u);
-  EXPECT_EQ(before->stamp_ns, 0);
+  EXPECT_EQ(in.slot.seq, 1u);
+  EXPECT_EQ(id_in(&in.slot), 0);
+  src.advance_to(5'000'000);  // between samples: still the one of 0 ms
+  EXPECT_EQ(in.slot.seq, 1u);
+  EXPECT_EQ(in.slot.stamp_ns, 0);
   src.advance_to(10'000'000);
-  EXPECT_EQ(id_in(at), 1);
-  EXPECT_EQ(at->stamp_ns, 10'000'000);
-  EXPECT_EQ(id_in(before), 0);
-  src.advance_to(45'000'000);  // several samples in one step: the latest wins in both
-  EXPECT_EQ(id_in(at), 4);
-  EXPECT_EQ(id_in(before), 4);
-  EXPECT_EQ(at->seq, 5u);
+  EXPECT_EQ(id_in(&in.slot), 1);
+  EXPECT_EQ(in.slot.stamp_ns, 10'000'000);
+  src.advance_to(45'000'000);  // several samples in one step: the latest wins
+  EXPECT_EQ(id_in(&in.slot), 4);
+  EXPECT_EQ(in.slot.seq, 5u);
   src.advance_to(2'000'000'000);
-  EXPECT_EQ(id_in(at), 9);
+  EXPECT_EQ(id_in(&in.slot), 9);
   EXPECT_EQ(src.fed().at(0).injected, 10u);
   EXPECT_FALSE(src.next_ns());
 }
@@ -81,13 +83,14 @@ TEST(ReplaySource, WindowAndOriginOfAForeignRecording) {
   // Not a cohort run: graph time 0 is the first message (logged at 5 s).
   EXPECT_EQ(time_origin(reader), 5'000'000'000u);
   ReplaySource src(reader, time_origin(reader));
-  const Slot* at = src.feed("plant.state", msg_type<msgs::RobotState>());
+  TestInlet in;
+  ASSERT_TRUE(src.feed(in.inlet));
   src.start(25'000'000, 60'000'000);  // samples 3 .. 6 (30 .. 60 ms), after sample 2 held from the start
   ASSERT_TRUE(src.next_ns());
   EXPECT_EQ(*src.next_ns(), 30'000'000);
   src.advance_to(1'000'000'000);
-  EXPECT_EQ(id_in(at), 6);
-  EXPECT_EQ(at->stamp_ns, 60'000'000);
+  EXPECT_EQ(id_in(&in.slot), 6);
+  EXPECT_EQ(in.slot.stamp_ns, 60'000'000);
   EXPECT_EQ(src.fed().at(0).injected, 5u);
 }
 
@@ -98,19 +101,15 @@ TEST(ReplaySource, StartsHoldingEachChannelsLatestMessageBeforeTheStart) {
   McapReader reader;
   ASSERT_TRUE(reader.open(make_recording(dir, true)));
   ReplaySource src(reader, 0);
-  const MsgType* t = msg_type<msgs::RobotState>();
-  const Slot* at = src.feed("plant.state", t);
-  const Slot* before = src.feed("plant.state", t, true);
+  TestInlet in;
+  ASSERT_TRUE(src.feed(in.inlet));
   src.start(45'000'000, 1'000'000'000);
-  EXPECT_EQ(id_in(at), 4);  // logged at 40 ms
-  EXPECT_EQ(at->stamp_ns, 40'000'000);
-  EXPECT_EQ(id_in(before), 4);
-  EXPECT_EQ(before->stamp_ns, 40'000'000);
+  EXPECT_EQ(id_in(&in.slot), 4);  // logged at 40 ms
+  EXPECT_EQ(in.slot.stamp_ns, 40'000'000);
   ASSERT_TRUE(src.next_ns());
   EXPECT_EQ(*src.next_ns(), 50'000'000);  // the window itself starts after the start
   src.advance_to(50'000'000);
-  EXPECT_EQ(id_in(at), 5);
-  EXPECT_EQ(id_in(before), 4);
+  EXPECT_EQ(id_in(&in.slot), 5);
   EXPECT_EQ(src.fed()[0].injected, 2u);
 
   src.start(0, -1);  // an empty window replays nothing

@@ -38,12 +38,13 @@ TEST(RunRecording, RecordsWithTheRunMetadataAndReportsAtTheEnd) {
   const std::string path = dir.file("run.mcap");
   {
     RunRecording rec(path, run_metadata("graphs/demo.yaml", "clock: {}\n", 4, {{"a.b", "1"}}), false);
-    const auto id = rec.add("plant.states", msg_type<msgs::RobotState>());
     TypedSlot<msgs::RobotState> slot(msg_type<msgs::RobotState>());
+    const Topic topic{"plant.states", 3, 0, 0, slot.type, &slot};  // any index: the sink's own key
+    rec.on_subscribe(topic);
     for (int i = 0; i < 100; ++i) {
       slot.value = robot_state(i);
       slot.stamp_ns = 1'000'000ll * i;
-      rec.push(id, slot);
+      rec.on_sample(topic, slot);
     }
     std::FILE* err = std::tmpfile();
     ASSERT_TRUE(rec.finish(err, false));

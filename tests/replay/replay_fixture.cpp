@@ -42,16 +42,11 @@ std::map<std::string, std::uint64_t> record_graph(const std::string& graph, cons
       out, record::run_metadata(spec->file, spec->source_text, spec->clock.seed, overrides), false);
   std::map<std::string, std::uint64_t> counts;
   const record::TopicFilter filter(topics);
-  for (std::size_t i = 0; i < ex.topics().size(); ++i) {
-    const Topic& t = ex.topics()[i];
+  ex.subscribe(rec, [&](const Topic& t) { return filter.matches(t.name); });
+  for (const Topic& t : ex.topics()) {
     if (!filter.matches(t.name)) continue;
-    const auto id = rec.add(t.name, t.type);
-    counts[t.name] = 0;
     std::uint64_t* n = &counts[t.name];
-    ex.on_publish(static_cast<int>(i), [&rec, id, n](const Topic&, const Slot& s) {
-      rec.push(id, s);
-      ++*n;
-    });
+    ex.subscribe(t.index, [n](const Topic&, const Slot&) { ++*n; });
   }
   ex.run(RunOptions{});
   if (!rec.finish(stderr, true)) throw std::runtime_error("cannot write " + out);

@@ -135,13 +135,13 @@ TEST_F(ReplayGraphSim1, CheckWithTheRecordingAndRunWithoutIt) {
   const auto ok = run_cohort("check " + kExample + " --recording " + *file_);
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_EQ(ok.out, kExample +
-                        ": ok (6 components, 3 connections, 1 file, 5 recorded channels, 18 recorded "
+                        ": ok (6 components, 3 connections, 1 file, 5 external channels, 18 external "
                         "connections)\n");
   const std::string needs =
       kExample +
-      ":14:1: error: this graph reads recorded channels (plant.states, plant.obstacles, "
-      "vision_1.observation, vision_2.observation, vision_3.observation) and runs only on "
-      "a recording: cohort replay FILE --graph " +
+      ":14:1: error: this graph reads external channels (plant.states, plant.obstacles, "
+      "vision_1.observation, vision_2.observation, vision_3.observation) and runs only where "
+      "something provides them, such as a recording: cohort replay FILE --graph " +
       kExample + " (check it with cohort check " + kExample + " --recording FILE)\n";
   for (const char* cmd : {"run ", "check "}) {
     const auto r = run_cohort(cmd + kExample);
@@ -153,7 +153,7 @@ TEST_F(ReplayGraphSim1, CheckWithTheRecordingAndRunWithoutIt) {
 TEST_F(ReplayGraphSim1, GraphDrawsTheRecordedProducersDashed) {
   const auto g = run_cohort("graph " + kExample + " --recording " + *file_);
   ASSERT_EQ(g.code, 0) << g.err;
-  EXPECT_NE(g.out.find("\"plant\" [label=\"plant\\n(recorded)\", style=dashed, shape=ellipse];"),
+  EXPECT_NE(g.out.find("\"plant\" [label=\"plant\\n(external)\", style=dashed, shape=ellipse];"),
             std::string::npos)
       << g.out;
   EXPECT_NE(g.out.find("\"vision_2\" -> \"estimator_1\" [style=dashed, label=\"observation -> mates\"];"),
@@ -166,8 +166,8 @@ TEST_F(ReplayGraphSim1, GraphDrawsTheRecordedProducersDashed) {
 }
 
 TEST_F(ReplayGraphSim1, BadRecordedInputsNameWhereAndWhat) {
-  const std::string g = write_file("bad_recorded.yaml",
-                                   "recorded:\n"
+  const std::string g = write_file("bad_external.yaml",
+                                   "external:\n"
                                    "  - plant.states\n"
                                    "  - plant.state\n"
                                    "  - vision_1.observation\n"
@@ -184,19 +184,19 @@ TEST_F(ReplayGraphSim1, BadRecordedInputsNameWhereAndWhat) {
   EXPECT_EQ(r.err,
             g + ":3:5: error: the recording " + *file_ +
                 " has no channel 'plant.state' (did you mean 'plant.states'?)\n" + g +
-                ":5:5: error: 'estimator_1' is a component of this graph; a recorded channel comes from a "
+                ":5:5: error: 'estimator_1' is a component of this graph; an external channel comes from a "
                 "producer the graph does not declare (connect estimator_1.merged directly)\n" +
                 g +
-                ":10:30: error: type mismatch: plant.states (recorded) carries cohort::msgs::TeamStates "
+                ":10:30: error: type mismatch: plant.states (external) carries cohort::msgs::TeamStates "
                 "but estimator_1.mates takes cohort::msgs::Observation\n" +
                 g +
-                ":11:12: error: no component named 'plantt' and no recorded channel 'plantt.states' (did "
-                "you mean 'plant.states'?); a channel read from a recording must be listed under "
-                "'recorded'\n" +
+                ":11:12: error: no component named 'plantt' and no external channel 'plantt.states' (did "
+                "you mean 'plant.states'?); a channel provided from outside must be listed under "
+                "'external'\n" +
                 g +
-                ":12:12: error: no component named 'vision_9' and no recorded channel "
-                "'vision_9.observation' (did you mean 'vision_1.observation'?); a channel read from a "
-                "recording must be listed under 'recorded'\n" +
+                ":12:12: error: no component named 'vision_9' and no external channel "
+                "'vision_9.observation' (did you mean 'vision_1.observation'?); a channel provided from "
+                "outside must be listed under 'external'\n" +
                 g + ": 5 errors\n");
   // The same through cohort replay, which runs nothing.
   const auto rp = run_cohort("replay " + *file_ + " --graph " + g + " --rate 0");
@@ -216,16 +216,16 @@ TEST_F(ReplayGraphSim1, RefusedCombinations) {
   EXPECT_EQ(plain.code, 2);
   EXPECT_EQ(
       plain.err,
-      "cohort replay: error: graphs/examples/integrator.yaml lists no channels under 'recorded:', so the "
+      "cohort replay: error: graphs/examples/integrator.yaml lists no channels under 'external:', so the "
       "recording feeds nothing; run it with cohort run\n");
   const auto record_only = run_cohort("replay " + *file_ + " --record /tmp/x.mcap");
   EXPECT_EQ(record_only.code, 2);
   EXPECT_EQ(record_only.err, "cohort replay: error: --set, --seed, --duration and --record need --graph\n");
-  const std::string inc = write_file("included_recorded.yaml", "recorded: [a.b]\ncomponents: []\n");
-  const std::string top = write_file("includes_recorded.yaml", "include: [" + inc + "]\ncomponents: []\n");
+  const std::string inc = write_file("included_external.yaml", "external: [a.b]\ncomponents: []\n");
+  const std::string top = write_file("includes_external.yaml", "include: [" + inc + "]\ncomponents: []\n");
   const auto nested = run_cohort("check " + top + " --recording " + *file_);
   EXPECT_EQ(nested.code, 2);
-  EXPECT_NE(nested.err.find(inc + ":1:1: error: 'recorded' may only be set in the top-level graph file"),
+  EXPECT_NE(nested.err.find(inc + ":1:1: error: 'external' may only be set in the top-level graph file"),
             std::string::npos)
       << nested.err;
   std::filesystem::remove(inc);
@@ -240,7 +240,7 @@ class ReplayGraphIntegrator : public ::testing::Test {
     record_graph("graphs/examples/integrator.yaml", *file_);  // 5 s
     graph_ = new std::string(write_file("integrator_downstream.yaml",
                                         "clock: {step: 0.001, seed: 7}\n"
-                                        "recorded: [total.out, rate.out]\n"
+                                        "external: [total.out, rate.out]\n"
                                         "components:\n"
                                         "  - {name: position, type: integrator, rate: 100}\n"
                                         "  - {name: scaled, type: gain, rate: 10, params: {k: 2.0}}\n"

@@ -44,7 +44,7 @@ ScenarioRun run_graph(const RunSpec& spec) {
   }
   const auto sample_ns = static_cast<std::int64_t>(spec.sample_period * 1e9 + 0.5);
   const Slot* ball_slot = ex.topics()[ball].slot;
-  ex.on_publish(states, [&](const Topic&, const Slot& s) {
+  ex.subscribe(states, [&](const Topic&, const Slot& s) {
     if (s.stamp_ns % sample_ns != 0) return;
     const auto& team = *static_cast<const msgs::TeamStates*>(s.data);
     Sample smp;
@@ -53,31 +53,31 @@ ScenarioRun run_graph(const RunSpec& spec) {
     smp.ball = *static_cast<const msgs::BallTruth*>(ball_slot->data);  // the plant wrote both this step
     run.samples.push_back(smp);
   });
-  ex.on_publish(heard, [&](const Topic&, const Slot& s) {
+  ex.subscribe(heard, [&](const Topic&, const Slot& s) {
     for (const auto& r : static_cast<const msgs::TeamStates*>(s.data)->robots) {
       double& last = run.last_relayed[r.id];
       last = std::max(last, r.stamp);
     }
   });
   testing::ContactLog contacts;
-  ex.on_publish(collisions, [&](const Topic&, const Slot& s) {
+  ex.subscribe(collisions, [&](const Topic&, const Slot& s) {
     contacts.add(*static_cast<const msgs::CollisionLog*>(s.data));
   });
   for (std::size_t i = 0; i < ex.topics().size(); ++i) {
     const Topic& topic = ex.topics()[i];
     const int ti = static_cast<int>(i);
     if (starts_with(topic.name, "vision_") && ends_with(topic.name, ".observation")) {
-      ex.on_publish(ti, [&](const Topic&, const Slot& s) {
+      ex.subscribe(ti, [&](const Topic&, const Slot& s) {
         const auto& o = *static_cast<const msgs::Observation*>(s.data);
         if (o.visible) run.sightings.push_back(static_cast<double>(s.stamp_ns) * 1e-9);
       });
     } else if (starts_with(topic.name, "mode_") && ends_with(topic.name, ".switches")) {
-      ex.on_publish(ti, [&](const Topic&, const Slot& s) {
+      ex.subscribe(ti, [&](const Topic&, const Slot& s) {
         const auto& e = *static_cast<const msgs::ModeSwitch*>(s.data);
         run.switches.push_back({e.time, e.robot_id, e.from, e.to, e.leader_id, e.reason.str()});
       });
     } else if (starts_with(topic.name, "planner_") && ends_with(topic.name, ".path")) {
-      ex.on_publish(ti, [&](const Topic& t, const Slot& s) {
+      ex.subscribe(ti, [&](const Topic& t, const Slot& s) {
         std::string json = t.name + " ";
         t.type->to_json(s.data, json);
         run.paths.push_back(json);

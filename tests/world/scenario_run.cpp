@@ -30,7 +30,7 @@ Run run_scenario(const RunSpec& spec) {
   }
   const auto frame_ns = static_cast<std::int64_t>(spec.frame_period * 1e9 + 0.5);
   const Slot* ball_slot = ex.topics()[ball].slot;
-  ex.on_publish(states, [&](const Topic&, const Slot& s) {
+  ex.subscribe(states, [&](const Topic&, const Slot& s) {
     if (s.stamp_ns % frame_ns != 0) return;
     const auto& team = *static_cast<const msgs::TeamStates*>(s.data);
     const auto& b = *static_cast<const msgs::BallTruth*>(ball_slot->data);
@@ -44,11 +44,11 @@ Run run_scenario(const RunSpec& spec) {
     run.frames.push_back(f);
   });
   testing::ContactLog contacts;
-  ex.on_publish(collisions, [&](const Topic&, const Slot& s) {
+  ex.subscribe(collisions, [&](const Topic&, const Slot& s) {
     contacts.add(*static_cast<const msgs::CollisionLog*>(s.data));
   });
   if (merged >= 0)
-    ex.on_publish(merged, [&](const Topic&, const Slot& s) {
+    ex.subscribe(merged, [&](const Topic&, const Slot& s) {
       const auto& m = *static_cast<const msgs::MergedCovariance*>(s.data);
       if (m.observers > 0) run.observed_merged_det.add(m.stamp, m.det);
     });

@@ -1,5 +1,5 @@
-recorded: [src.out, noport]
 components:
   - {name: g, type: gain}
+external: [src.out]
 connections:
   - {from: src.out, to: g.in}

@@ -1,11 +1,10 @@
-#include "tools/report/open_recording.h"
+#include "framework/record/open_recording.h"
 
 #include <sys/stat.h>
 
-namespace cohort::report {
+namespace cohort::record {
 
-bool open_recording(record::McapReader& reader, const std::string& path, const char* command,
-                    std::FILE* err) {
+bool open_recording(McapReader& reader, const std::string& path, const char* command, std::FILE* err) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     std::fprintf(err, "cohort %s: error: %s: no such file\n", command, path.c_str());
@@ -23,11 +22,11 @@ bool open_recording(record::McapReader& reader, const std::string& path, const c
   return true;
 }
 
-void report_new_issues(const record::McapReader& reader, const std::string& path,
-                       std::size_t already_reported, std::FILE* err) {
+void report_new_issues(const McapReader& reader, const std::string& path, std::size_t already_reported,
+                       std::FILE* err) {
   const auto& issues = reader.issues();
   for (std::size_t i = already_reported; i < issues.size(); ++i)
     std::fprintf(err, "warning: %s: %s\n", path.c_str(), issues[i].text.c_str());
 }
 
-}  // namespace cohort::report
+}  // namespace cohort::record

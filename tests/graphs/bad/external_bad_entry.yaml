@@ -1,5 +1,5 @@
+external: [src.out, noport]
 components:
   - {name: g, type: gain}
-recorded: [src.out]
 connections:
   - {from: src.out, to: g.in}

@@ -1,0 +1,68 @@
+// Data into and out of a running graph: the two interfaces the executor (framework/exec) wires.
+//
+// A Sink takes published samples out: the recorder, the tracer, a DDS writer, the live server.
+// A Source puts samples in: a recording today, a DDS reader or the live page's commands next.
+// Both are plain interfaces here, so the libraries that implement them (framework/record, ...)
+// depend on core only, not on the executor.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "framework/core/msg_type.h"
+
+namespace cohort {
+
+/// One output port of a running graph, as sinks see it.
+struct Topic {
+  std::string name;               ///< "component.port"
+  int index = 0;                  ///< position in the executor's topics(): a key for per-topic state
+  int component = 0;              ///< producing instance index
+  int output = 0;                 ///< output index in the instance's schema
+  const MsgType* type = nullptr;  ///< message type of the port
+  const Slot* slot = nullptr;     ///< the port's slot: its latest sample
+};
+
+/// Receives the samples published on the topics it is subscribed to (Executor::subscribe).
+///
+/// Contract: on_sample runs on the loop thread, right after the producing component's step,
+/// once per publish. `sample` is the producer's slot: it is valid only during the call and is
+/// overwritten by the next publish, so a sink copies or encodes what it keeps before returning,
+/// and returns quickly (a slow sink slows the run; hand work to a thread of your own).
+class Sink {
+ public:
+  virtual ~Sink() = default;
+  /// Called once for each topic when the sink is subscribed to it, before the run starts.
+  virtual void on_subscribe(const Topic& topic) { (void)topic; }
+  /// Called for each published sample of a subscribed topic.
+  virtual void on_sample(const Topic& topic, const Slot& sample) = 0;
+};
+
+/// The staging slot of one external channel: what a source fills. The executor publishes its
+/// latest sample on the channel when the channel's turn comes in the tick (see Source).
+struct Inlet {
+  std::string topic;       ///< "component.port": the channel as the graph names it
+  Slot* staged = nullptr;  ///< fill data, set stamp_ns (<= the tick's time), then ++seq
+};
+
+/// Provides the samples of external channels (a graph's `external:` list).
+///
+/// Before each tick the executor calls advance_to(now) on every source; the source writes into
+/// the inlets of its channels the samples due at or before now (the latest one counts: an inlet
+/// holds one sample, as an output slot does). The executor then publishes each channel as if a
+/// component produced it, which is the one rule for what a consumer sees of outside data:
+/// - a sample stamped before the tick was produced at an earlier time: every consumer of the
+///   tick reads it;
+/// - a sample stamped at the tick is published at its producer's place in the tick's order, by
+///   default that of a component with direct feedthrough (consumers without feedthrough step
+///   before it and still read the previous sample, the others after it and read this one). A
+///   source that re-creates a recorded run gives each producer the place it had
+///   (ExternalSpec::feedthrough and ::position).
+class Source {
+ public:
+  virtual ~Source() = default;
+  /// Called before each tick at now_ns [ns]; throws std::runtime_error on data it cannot use.
+  virtual void advance_to(std::int64_t now_ns) = 0;
+};
+
+}  // namespace cohort
