@@ -202,7 +202,10 @@ void Executor::compute_order() {
   ScheduleResult r = schedule(ft, edges);
   if (!r.loop.empty()) throw std::invalid_argument("the graph has an algebraic loop");
   order_.clear();
-  for (int x : r.order) order_.push_back(file_order[x]);
+  for (int x : r.order) {
+    const int id = file_order[x];
+    order_.push_back(id < n ? Step{nodes_[id].get(), nullptr} : Step{nullptr, externals_[id - n].get()});
+  }
 }
 
 const std::string& Executor::name(std::size_t i) const {
@@ -226,8 +229,8 @@ std::int64_t Executor::period_ns(std::size_t i) const {
 
 std::vector<int> Executor::order() const {
   std::vector<int> o;
-  for (int i : order_)
-    if (i < static_cast<int>(nodes_.size())) o.push_back(i);
+  for (const Step& st : order_)
+    if (st.node) o.push_back(find(st.node->name));
   return o;
 }
 
@@ -299,10 +302,6 @@ void Executor::step_node(Node& n) {
     throw std::runtime_error("component '" + n.name + "' failed at t = " + when + " s: " + e.what());
   }
   ++n.stats.steps;
-  notify(n);
-}
-
-void Executor::notify(Node& n) {
   for (auto& w : n.watched) {
     const Slot& s = n.ctx->output_slot(w.output);
     if (s.seq == w.last_seq) continue;
@@ -321,16 +320,14 @@ void Executor::start_at(std::int64_t t_ns) {
 void Executor::tick() {
   for (Source* s : sources_) s->advance_to(now_ns());
   for (auto& e : externals_) e->publish_earlier(now_ns());
-  const int n = static_cast<int>(nodes_.size());
-  for (int i : order_) {
-    if (i >= n) {
-      externals_[i - n]->step();
-      continue;
+  for (const Step& st : order_) {
+    if (Node* node = st.node) {
+      if (tick_ < node->next_tick) continue;
+      step_node(*node);
+      node->next_tick = tick_ + node->period_ticks;
+    } else {
+      st.ext->step();
     }
-    Node& node = *nodes_[i];
-    if (tick_ < node.next_tick) continue;
-    step_node(node);
-    node.next_tick = tick_ + node.period_ticks;
   }
   ++tick_;
 }

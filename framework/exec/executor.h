@@ -122,12 +122,15 @@ class Executor {
   void wire(const ConnectionSpec& c, Slot& from, int to);
   void compute_order();
   void step_node(Node& n);
-  void notify(Node& n);
   std::uint64_t end_tick(const RunOptions& o) const;
   GraphSpec spec_;
   std::vector<std::unique_ptr<Node>> nodes_;
   std::vector<std::unique_ptr<External>> externals_;
-  std::vector<int> order_;  // step order: i < size() an instance, else externals_[i - size()]
+  struct Step {
+    Node* node;     // an instance, or
+    External* ext;  // an external producer
+  };
+  std::vector<Step> order_;  // step order within a tick
   std::vector<Topic> topics_;
   std::vector<Source*> sources_;
   std::vector<std::unique_ptr<Sink>> owned_sinks_;
