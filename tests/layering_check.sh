@@ -5,7 +5,9 @@
 #   components/msgs       -> only framework/core/msg.h and other messages
 #   components/<family>/  -> its own family, components/msgs, framework/core; never another family
 #                            (components/geometry, the shared algorithm library, is open to all)
-#   algorithm files (each family lists them in ALGORITHM_FILES) -> never framework/ or msgs
+#   algorithm files listed in components/<family>/ALGORITHM_FILES -> never framework/ or msgs
+#                            (no family has that list yet: the algorithm libraries are kept off the
+#                            framework by not linking cohort_core)
 #   tools/                -> framework/ and components/ (the composition point), never tests/
 set -u
 cd "${1:-.}" || exit 2

@@ -1,5 +1,5 @@
 // Framework costs: one message hop between two components, and the scheduler's overhead per
-// component step. Budget (issue 2): <= 100 ns a hop for a small message.
+// component step. Budget: <= 100 ns a hop for a small message.
 #include <benchmark/benchmark.h>
 
 #include "components/msgs/geometry.h"

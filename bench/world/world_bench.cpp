@@ -7,7 +7,7 @@
 // time (the real-time factor), and sim_x_cpu per second of this thread's CPU time, which the
 // other users of a shared machine disturb less.
 //
-// After the runs it prints the budgets of issue 4: the closed loop at least 35x real time and at
+// After the runs it prints its two budgets: the closed loop at least 35x real time and at
 // least 70% of the plant alone's speed. With --world_bench_check it exits 1 when one is missed.
 #include <benchmark/benchmark.h>
 

@@ -1,5 +1,5 @@
-// A robot's way to the target in Track mode when the straight line to it is blocked (issue 5:
-// the ball rolled through a gap in a barrier the robot cannot pass). The NMPFC is a local
+// A robot's way to the target in Track mode when the straight line to it is blocked (the ball
+// rolled through a gap in a barrier the robot cannot pass). The NMPFC is a local
 // optimiser with a 0.7 s horizon: pulled straight at the target and pushed off the obstacles, it
 // can settle in front of a gap for good. This finds a collision-free path round (OMPL, the same
 // planner and libccd checks as the search: ompl_planner.h) and hands out a carrot on it, until

@@ -1,5 +1,5 @@
-# omni_plant: the simulated world. Simbody stays inside simbody_world.cpp (compiled with -UNDEBUG,
-# see ../../shared notes: Debian's SimTKcommon is built without NDEBUG).
+# omni_plant: the simulated world. Simbody stays inside simbody_world.cpp, compiled with -UNDEBUG:
+# Debian's SimTKcommon is built without NDEBUG, and its State changes layout under NDEBUG.
 find_package(Simbody REQUIRED)
 
 # Contact geometry is the shared algorithm library cohort_geometry (components/geometry/).

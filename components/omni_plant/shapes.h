@@ -1,5 +1,5 @@
-// The plant's shapes are components/geometry/shapes.h; this forward stays only for
-// tests/omni_plant/shapes_test.cpp until that test moves to tests/geometry/.
+// The plant's shapes are components/geometry/shapes.h; this forward exists only because
+// tests/omni_plant/shapes_test.cpp includes it.
 #pragma once
 
 #include "components/geometry/shapes.h"

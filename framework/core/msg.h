@@ -1,9 +1,10 @@
 // Message reflection: the one source of truth for a message type.
 //
-// A message is a plain struct that lists its fields with COHORT_FIELDS. From that list come the
-// CDR encoding (recordings and DDS), the OMG IDL schema (MCAP `omgidl`, Foxglove), JSON (the web
-// page) and flattened columns (CSV export). Field types: arithmetic types, enums, nested messages,
-// std::array<T, N>, Bounded<T, N> (a sequence with a fixed capacity) and FixedString<N>.
+// A message is a plain struct that names its type and lists its fields with COHORT_MESSAGE. From
+// that list come the CDR encoding (recordings, and DDS later), the OMG IDL schema (MCAP `omgidl`,
+// Foxglove), JSON (`cohort run --trace`) and flattened columns (CSV export, `cohort rerun`).
+// Field types: arithmetic types, enums, nested messages, std::array<T, N>, Bounded<T, N> (a
+// sequence with a fixed capacity) and FixedString<N>.
 #pragma once
 
 #include <array>
@@ -95,14 +96,15 @@ struct has_fields<
     : std::true_type {};
 }  // namespace detail
 
-/// True for a struct declared with COHORT_MESSAGE / COHORT_FIELDS.
+/// True for a struct declared with COHORT_MESSAGE.
 template <class T>
 inline constexpr bool is_message_v = detail::has_fields<T>::value;
 
 }  // namespace cohort
 
 // --- field-list macro -------------------------------------------------------------------------
-// COHORT_FIELDS(a, b, c) expands to visit(v) calling v("a", a); v("b", b); ... (const and not).
+// COHORT_FOR_EACH(m, a, b, c) expands to m(a) m(b) m(c), for up to 24 fields; COHORT_MESSAGE uses
+// it to write visit(v) calling v("a", a); v("b", b); ... (const and not).
 #define COHORT_FE_1(m, x) m(x)
 #define COHORT_FE_2(m, x, ...) m(x) COHORT_FE_1(m, __VA_ARGS__)
 #define COHORT_FE_3(m, x, ...) m(x) COHORT_FE_2(m, __VA_ARGS__)

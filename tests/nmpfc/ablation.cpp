@@ -1,8 +1,8 @@
 // nmpfc_ablation: the evidence table of components/nmpfc/README.md. Runs the kinematic closed
 // loop (closed_loop.h) for cohort's defaults and for each decision undone, on the paper's
-// layouts, and prints one row per variant. Not a test: it asserts nothing and takes ~10 s.
+// layouts, and prints one row per variant. Not a test: it asserts nothing.
 //
-//   build-x/tests/nmpfc/nmpfc_ablation [seeds]
+//   build/tests/nmpfc/nmpfc_ablation [seeds]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -12,8 +12,8 @@ using namespace cohort::nmpfc::test;
 
 namespace {
 
-// 20 jittered seeds per line start (the "at least 20"); the sanitizer build, which only
-// looks for memory and UB errors and runs ~20x slower, checks 4 of them.
+// 20 jittered seeds per line start (with the printed start, the 21 runs of the README's table);
+// the sanitizer build, which only looks for memory and UB errors and runs much slower, checks 4.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kSeeds = 4;
 #else

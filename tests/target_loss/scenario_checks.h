@@ -1,5 +1,5 @@
-// Judgements of issue 5's outcomes on a target-loss run, shared by the scenario tests. Each
-// adds gtest failures naming what was expected where.
+// Judgements of a target-loss run (the outcomes target_loss_test.cpp lists), shared by the
+// scenario tests. Each adds gtest failures naming what was expected where.
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Runs a target-loss graph in process and keeps what the tests judge: the true robot states and
 // ball, every mode switch, every camera sighting, the leader planners' paths and the plant's
-// contacts. Helpers then answer the questions of issue 5 from the run.
+// contacts. Helpers then answer the scenario tests' questions from the run.
 #pragma once
 
 #include <cstdint>

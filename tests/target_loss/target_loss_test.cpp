@@ -1,4 +1,4 @@
-// The target-loss scenarios of issue 5 in closed loop (plant, cameras, estimators, NMPFCs, mode
+// The target-loss scenarios in closed loop (plant, cameras, estimators, NMPFCs, mode
 // switches, search planners and path followers from the graph files), judged on the run:
 //   - the switch to search comes t_lost after the last sighting, within one mode-switch period,
 //     and the whole team switches together, to one leader;
