@@ -1,7 +1,8 @@
 // Scenario aids for a robot that falls silent (its process dies, its link drops): relays that
 // withhold what that robot publishes over a time window. In one simulated process every robot's
 // state comes from the plant, so "the leader stops publishing" has to be modelled on the way
-// from the plant to its mates; across processes the DDS bridge's liveliness does the same.
+// from the plant to its mates. Across processes DDS liveliness is to do the same (there is no DDS
+// bridge yet).
 #pragma once
 
 #include "components/msgs/robot.h"
