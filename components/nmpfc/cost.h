@@ -1,6 +1,7 @@
-// The NMPFC cost: (18a-g) with a target, (19a-f) following a leader, plus cohort's rest term,
-// each term reported separately, and its exact gradient by a reverse (adjoint) pass over the
-// predicted trajectory. Controls are the Nc body-frame moves U(k..k+Nc-1); the last is held.
+// The NMPFC cost: (18a-g) with a target, (19a-f) following a leader, plus cohort's rest and
+// spread terms, each term reported separately, and its exact gradient by a reverse (adjoint)
+// pass over the predicted trajectory. Controls are the Nc body-frame moves U(k..k+Nc-1); the
+// last is held.
 #pragma once
 
 #include <array>

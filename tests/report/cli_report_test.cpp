@@ -1,5 +1,5 @@
 // `cohort export`, `cohort metrics` and `cohort plot` end to end through the binary, on the
-// fixture recording (and on a short recorded Sim 1 when `cohort run --record` exists).
+// fixture recording, and on a short recorded Sim 1.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -117,7 +117,7 @@ TEST(ReportCliErrors, BadFilesExitTwoWithAClearError) {
   std::filesystem::remove(text);
 }
 
-// A real recording, when `cohort run --record` is there: a few simulated seconds of Sim 1.
+// A real recording: a few simulated seconds of Sim 1.
 TEST(ReportCliRecorded, Sim1ShortRun) {
   if (run("run --help").out.find("--record") == std::string::npos)
     GTEST_SKIP() << "cohort run has no --record yet";
