@@ -12,8 +12,9 @@ namespace {
 
 constexpr double kPeriod = 0.01;
 
-// Drives one machine at 100 Hz with a target that is seen on [seen_from, seen_to) and a team
-// whose robot `silent` stops publishing at `silent_at`.
+// Drives one machine at 100 Hz, logging every transition with its time. Each step is given a
+// target estimate (estimate() below) and a team (team_at(): robot `silent` stops publishing at
+// `silent_at`).
 struct Drive {
   ModeConfig config;
   ModeState state;
