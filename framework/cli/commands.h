@@ -17,7 +17,8 @@ enum Exit : int {
   kBadInput = 2,  ///< bad command line, graph or file
 };
 
-/// Defined by the components library the binary links (components/all_components.cpp); the
+/// Defined by the components library the binary links (generated into the build tree from
+/// components/all_components.cpp.in, for the families that were built); the
 /// framework names it without including components/, so the include direction holds.
 void register_all_components(Registry& r);
 
