@@ -25,9 +25,10 @@ double uniform(std::uint64_t& s) {
 
 Constant::Constant(Builder& b)
     : out_(b.output<msgs::Scalar>("out", "the constant")),
-      value_(b.real("value", 1.0, "", -1e12, 1e12, "value published")),
-      after_(b.real("after", 0.0, "", -1e12, 1e12, "value published from time `at` on (when at > 0)")),
-      at_(b.real("at", 0.0, "s", 0, 1e9, "time of the step to `after`; 0 = never")) {
+      value_(b.real("value").range(-1e12, 1e12).doc("value published").def(1.0)),
+      after_(
+          b.real("after").range(-1e12, 1e12).doc("value published from time `at` on (when at > 0)").def(0.0)),
+      at_(b.real("at").unit("s").range(0, 1e9).doc("time of the step to `after`; 0 = never").def(0.0)) {
   b.doc("Publishes a constant (optionally stepping to another value at a given time)");
   b.feedthrough(false);
 }
@@ -38,7 +39,7 @@ void Constant::step(Context& ctx) const {
 Gain::Gain(Builder& b)
     : in_(b.input<msgs::Scalar>("in", "signal")),
       out_(b.output<msgs::Scalar>("out", "k * in")),
-      k_(b.real("k", 1.0, "", -1e9, 1e9, "gain")) {
+      k_(b.real("k").range(-1e9, 1e9).doc("gain").def(1.0)) {
   b.doc("Multiplies its input by k");
 }
 void Gain::step(Context& ctx) const {
@@ -60,7 +61,8 @@ void Sum::step(Context& ctx) const {
 Integrator::Integrator(Builder& b)
     : in_(b.input<msgs::Scalar>("in", "rate of change [1/s]", Need::Optional)),
       out_(b.output<msgs::Scalar>("out", "integral")),
-      x_(b.state<double>("x", b.real("initial", 0.0, "", -1e12, 1e12, "initial value"), "integral so far")) {
+      x_(b.state<double>("x", b.real("initial").range(-1e12, 1e12).doc("initial value").def(0.0),
+                         "integral so far")) {
   b.doc("Integrates its input with forward Euler at its own period");
   b.feedthrough(false);
 }
@@ -73,8 +75,8 @@ void Integrator::step(Context& ctx) const {
 Noise::Noise(Builder& b)
     : out_(b.output<msgs::Scalar>("out", "a Gaussian sample per step")),
       rng_(b.state<std::uint64_t>("rng", 0, "generator state (0: not yet seeded)")),
-      mean_(b.real("mean", 0.0, "", -1e12, 1e12, "mean")),
-      sigma_(b.real("sigma", 1.0, "", 0, 1e12, "standard deviation")) {
+      mean_(b.real("mean").range(-1e12, 1e12).doc("mean").def(0.0)),
+      sigma_(b.real("sigma").range(0, 1e12).doc("standard deviation").def(1.0)) {
   b.doc("Gaussian noise, seeded from the graph seed and the instance name");
   b.feedthrough(false);
 }

@@ -7,24 +7,48 @@ namespace cohort {
 namespace {
 estimation::TrackerSettings settings_from(Builder& b) {
   estimation::TrackerSettings s;
-  s.mode = b.text("mode", std::string("fused"), {"best_ball", "fused"},
-                  "best_ball: update with the most certain observation (the paper's real robots); fused: "
-                  "with all of them") == "best_ball"
-               ? estimation::Mode::BestBall
-               : estimation::Mode::Fused;
+  s.mode = b.choice<estimation::Mode>("mode")
+               .option("best_ball", estimation::Mode::BestBall)
+               .option("fused", estimation::Mode::Fused)
+               .doc(
+                   "best_ball: update with the most certain observation (the paper's real robots); fused: "
+                   "with all of them")
+               .def(estimation::Mode::Fused);
   s.gate =
-      b.real("gate", 16.0, "", 1.0, 1e6,
-             "an observation whose squared Mahalanobis distance to the prediction exceeds this is ignored");
-  s.accel_noise = b.real("accel_noise", 1.0, "m^2/s^3", 0.0, 1e4, "target acceleration noise density q");
-  s.velocity_decay = b.real("velocity_decay", 0.0, "1/s", 0.0, 100.0,
-                            "assumed decay rate of the target's velocity (-ln(B_FC)/T for a rolling ball)");
-  s.initial_speed_sigma =
-      b.real("initial_speed_sigma", 1.0, "m/s", 0.01, 100.0, "velocity uncertainty at the start");
-  s.min_variance = b.real("min_variance", 1e-6, "m^2", 0.0, 1.0, "added to every observation's variances");
-  s.lost_timeout = b.real("lost_timeout", 1.0, "s", 0.0, 1e6,
-                          "not visible after this long without an accepted observation");
-  s.reinit_after =
-      b.real("reinit_after", 0.5, "s", 0.0, 1e6, "restart after this long of rejected observations only");
+      b.real("gate")
+          .range(1.0, 1e6)
+          .doc("an observation whose squared Mahalanobis distance to the prediction exceeds this is ignored")
+          .def(16.0);
+  s.accel_noise = b.real("accel_noise")
+                      .unit("m^2/s^3")
+                      .range(0.0, 1e4)
+                      .doc("target acceleration noise density q")
+                      .def(1.0);
+  s.velocity_decay = b.real("velocity_decay")
+                         .unit("1/s")
+                         .range(0.0, 100.0)
+                         .doc("assumed decay rate of the target's velocity (-ln(B_FC)/T for a rolling ball)")
+                         .def(0.0);
+  s.initial_speed_sigma = b.real("initial_speed_sigma")
+                              .unit("m/s")
+                              .range(0.01, 100.0)
+                              .doc("velocity uncertainty at the start")
+                              .def(1.0);
+  s.min_variance = b.real("min_variance")
+                       .unit("m^2")
+                       .range(0.0, 1.0)
+                       .doc("added to every observation's variances")
+                       .def(1e-6);
+  s.lost_timeout = b.real("lost_timeout")
+                       .unit("s")
+                       .range(0.0, 1e6)
+                       .doc("not visible after this long without an accepted observation")
+                       .def(1.0);
+  s.reinit_after = b.real("reinit_after")
+                       .unit("s")
+                       .range(0.0, 1e6)
+                       .doc("restart after this long of rejected observations only")
+                       .def(0.5);
   return s;
 }
 }  // namespace
@@ -43,9 +67,10 @@ Estimator::Estimator(Builder& b)
       "observations, modes best_ball and fused, Mahalanobis gating, visible/lost and time since seen.");
   b.rate(25);
   b.feedthrough(true);
-  id_ = static_cast<int>(b.integer("id", std::nullopt, 1, 1000, "robot this estimator is on"));
+  id_ = static_cast<int>(b.integer("id").range(1, 1000).doc("robot this estimator is on").required());
   const estimation::TrackerSettings s = settings_from(b);
-  max_age_ = b.real("max_age", 0.3, "s", 0.0, 1e6, "observations older than this are not used");
+  max_age_ =
+      b.real("max_age").unit("s").range(0.0, 1e6).doc("observations older than this are not used").def(0.3);
   // The tracker's settings live in the initial state: every context starts from them.
   state_ = b.state<EstimatorState>("tracker", EstimatorState{estimation::TargetTracker(s), {}, {}},
                                    "the constant-velocity filter and the last observation used per source");

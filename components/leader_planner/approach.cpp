@@ -21,23 +21,39 @@ Approach::Approach(Builder& b)
       "against discs, boxes and walls), the next waypoint of an OMPL RRT-Connect path round, else none.");
   b.rate(10);  // the NMPFC's rate
   b.feedthrough(true);
-  id_ = static_cast<std::int32_t>(b.integer("id", std::nullopt, 1, 1000, "this robot's id"));
-  const double radius = b.real("footprint", 0.25, "m", 0.0, 5.0, "radius of the robot's disc footprint");
-  const double clearance = b.real("clearance", 0.15, "m", 0.0, 5.0, "extra distance kept from obstacles");
+  id_ = static_cast<std::int32_t>(b.integer("id").range(1, 1000).doc("this robot's id").required());
+  const double radius =
+      b.real("footprint").unit("m").range(0.0, 5.0).doc("radius of the robot's disc footprint").def(0.25);
+  const double clearance =
+      b.real("clearance").unit("m").range(0.0, 5.0).doc("extra distance kept from obstacles").def(0.15);
   footprint_ = radius + clearance;
-  config_.d_val = b.real("d_val", 1.2, "m", 0.0, 100.0,
-                         "D_val: the line is judged up to this distance short of the target");
-  config_.lookahead = b.real("lookahead", 1.0, "m", 0.05, 10.0, "waypoint distance ahead along the path");
-  config_.replan_shift =
-      b.real("replan_shift", 0.5, "m", 0.01, 100.0, "the target moved this far from the planned one: replan");
-  config_.deviation =
-      b.real("deviation", 2.0, "m", 0.05, 100.0, "distance from the path that forces a replan");
-  config_.max_iterations =
-      static_cast<int>(b.integer("max_iterations", 5000, 10, 1000000, "RRT-Connect iterations per plan"));
-  config_.retry_after = b.real("retry_after", 0.5, "s", 0.0, 60.0, "wait after a failed plan");
+  config_.d_val = b.real("d_val")
+                      .unit("m")
+                      .range(0.0, 100.0)
+                      .doc("D_val: the line is judged up to this distance short of the target")
+                      .def(1.2);
+  config_.lookahead =
+      b.real("lookahead").unit("m").range(0.05, 10.0).doc("waypoint distance ahead along the path").def(1.0);
+  config_.replan_shift = b.real("replan_shift")
+                             .unit("m")
+                             .range(0.01, 100.0)
+                             .doc("the target moved this far from the planned one: replan")
+                             .def(0.5);
+  config_.deviation = b.real("deviation")
+                          .unit("m")
+                          .range(0.05, 100.0)
+                          .doc("distance from the path that forces a replan")
+                          .def(2.0);
+  config_.max_iterations = static_cast<int>(
+      b.integer("max_iterations").range(10, 1000000).doc("RRT-Connect iterations per plan").def(5000));
+  config_.retry_after =
+      b.real("retry_after").unit("s").range(0.0, 60.0).doc("wait after a failed plan").def(0.5);
   const std::vector<double> area =
-      b.reals("area", std::vector<double>{-6.0, -4.0, 6.0, 4.0}, "m", -1e3, 1e3,
-              "region the planner samples when there are no walls: [x_min, y_min, x_max, y_max]");
+      b.reals("area")
+          .unit("m")
+          .range(-1e3, 1e3)
+          .doc("region the planner samples when there are no walls: [x_min, y_min, x_max, y_max]")
+          .def(std::vector<double>{-6.0, -4.0, 6.0, 4.0});
   if (area.size() != 4 || !(area[0] < area[2]) || !(area[1] < area[3]))
     b.problem("area", "expected [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
   else

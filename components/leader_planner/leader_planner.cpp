@@ -7,6 +7,11 @@
 
 namespace cohort {
 
+namespace {
+// The search patterns the planner knows (search_pattern.h).
+enum class SearchPattern { Lawnmower };
+}  // namespace
+
 LeaderPlanner::LeaderPlanner(Builder& b)
     : team_(b.input<msgs::TeamStates>("team", "states of the team's robots")),
       mode_(b.input<msgs::Mode>("mode", "this robot's mode and leader")),
@@ -22,36 +27,57 @@ LeaderPlanner::LeaderPlanner(Builder& b)
       "paths around disc and box obstacles (libccd), replanning when blocked or the area changes.");
   b.rate(20);
   b.feedthrough(true);
-  id_ = static_cast<std::int32_t>(b.integer("id", std::nullopt, 1, 1000, "this robot's id"));
-  const std::vector<double> area = b.reals("area", std::vector<double>{-6.0, -4.0, 6.0, 4.0}, "m", -1e3, 1e3,
-                                           "area to search: [x_min, y_min, x_max, y_max]");
+  id_ = static_cast<std::int32_t>(b.integer("id").range(1, 1000).doc("this robot's id").required());
+  const std::vector<double> area = b.reals("area")
+                                       .unit("m")
+                                       .range(-1e3, 1e3)
+                                       .doc("area to search: [x_min, y_min, x_max, y_max]")
+                                       .def(std::vector<double>{-6.0, -4.0, 6.0, 4.0});
   if (area.size() != 4 || !(area[0] < area[2]) || !(area[1] < area[3]))
     b.problem("area", "expected [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
   else
     area_ = {{area[0], area[1]}, {area[2], area[3]}};
-  b.text("pattern", std::string("lawnmower"), {"lawnmower"},
-         "search pattern (lawnmower: lanes along the longer side, see search_pattern.h)");
-  config_.spacing = b.real("spacing", 3.0, "m", 0.1, 100.0, "largest distance between lawnmower lanes");
+  b.choice<SearchPattern>("pattern")
+      .option("lawnmower", SearchPattern::Lawnmower)
+      .doc("search pattern (lawnmower: lanes along the longer side, see search_pattern.h)")
+      .def(SearchPattern::Lawnmower);
+  config_.spacing =
+      b.real("spacing").unit("m").range(0.1, 100.0).doc("largest distance between lawnmower lanes").def(3.0);
   // The default inset keeps followers beside or ahead of the leader inside the area: D_val
   // (1.2 m) plus a robot's radius and some room (the NMPFC keeps off walls, but a follower
   // pressed against one leaves its place: components/nmpfc/README.md, decision 10).
-  const std::vector<double> margin = b.reals("margin", std::vector<double>{1.8, 1.8}, "m", 0.0, 100.0,
-                                             "inset of the lanes from the area's edges: [x, y]");
+  const std::vector<double> margin = b.reals("margin")
+                                         .unit("m")
+                                         .range(0.0, 100.0)
+                                         .doc("inset of the lanes from the area's edges: [x, y]")
+                                         .def(std::vector<double>{1.8, 1.8});
   if (margin.size() != 2)
     b.problem("margin", "expected [x, y]");
   else
     config_.margin = {margin[0], margin[1]};
-  const double radius = b.real("footprint", 0.25, "m", 0.0, 5.0, "radius of the robot's disc footprint");
-  const double clearance = b.real("clearance", 0.15, "m", 0.0, 5.0, "extra distance kept from obstacles");
+  const double radius =
+      b.real("footprint").unit("m").range(0.0, 5.0).doc("radius of the robot's disc footprint").def(0.25);
+  const double clearance =
+      b.real("clearance").unit("m").range(0.0, 5.0).doc("extra distance kept from obstacles").def(0.15);
   footprint_ = radius + clearance;
   robot_radius_ = radius;
-  silent_after_ = b.real("silent_after", 0.5, "s", 0.0, 60.0,
-                         "a mate whose state is silent this long is an obstacle where it may have stopped");
+  silent_after_ = b.real("silent_after")
+                      .unit("s")
+                      .range(0.0, 60.0)
+                      .doc("a mate whose state is silent this long is an obstacle where it may have stopped")
+                      .def(0.5);
   silent_coast_ =
-      b.real("silent_coast", 1.0, "s", 0.0, 60.0,
-             "how long a silent mate may keep moving at its last velocity (watchdog and braking)");
-  const Table boxes = b.table("static_boxes", Table{}, 5, "m, m, m, m, rad", -1e3, 1e3,
-                              "boxes known beforehand, as the plant's: [cx, cy, size_x, size_y, theta]");
+      b.real("silent_coast")
+          .unit("s")
+          .range(0.0, 60.0)
+          .doc("how long a silent mate may keep moving at its last velocity (watchdog and braking)")
+          .def(1.0);
+  const Table boxes = b.table("static_boxes")
+                          .columns(5)
+                          .unit("m, m, m, m, rad")
+                          .range(-1e3, 1e3)
+                          .doc("boxes known beforehand, as the plant's: [cx, cy, size_x, size_y, theta]")
+                          .def(Table{});
   for (const auto& row : boxes) {
     if (row[2] <= 0 || row[3] <= 0) {
       b.problem("static_boxes", "box sizes must be > 0");
@@ -62,21 +88,36 @@ LeaderPlanner::LeaderPlanner(Builder& b)
   // The field's walls (the nmpfc's `walls`): every path, lawnmower point and detour keeps the
   // footprint (radius plus clearance) off them, as off any box.
   for (const auto& w : walls_param(b)) boxes_.push_back(w);
-  config_.brake_accel = b.real("brake_accel", 2.0, "m/s^2", 0.0, 20.0,
-                               "the path follower's braking (its `brake`): a new search first runs on "
-                               "straight to where the robot stops (0: from the robot)");
+  config_.brake_accel = b.real("brake_accel")
+                            .unit("m/s^2")
+                            .range(0.0, 20.0)
+                            .doc(
+                                "the path follower's braking (its `brake`): a new search first runs on "
+                                "straight to where the robot stops (0: from the robot)")
+                            .def(2.0);
   config_.reach_tolerance =
-      b.real("reach_tolerance", 0.4, "m", 0.01, 10.0, "a search point is reached within");
-  config_.horizon = static_cast<int>(b.integer("horizon", 2, 1, 16, "search-pattern legs each path covers"));
-  config_.deviation =
-      b.real("deviation", 1.0, "m", 0.05, 100.0, "distance from the path that forces a replan");
+      b.real("reach_tolerance").unit("m").range(0.01, 10.0).doc("a search point is reached within").def(0.4);
+  config_.horizon =
+      static_cast<int>(b.integer("horizon").range(1, 16).doc("search-pattern legs each path covers").def(2));
+  config_.deviation = b.real("deviation")
+                          .unit("m")
+                          .range(0.05, 100.0)
+                          .doc("distance from the path that forces a replan")
+                          .def(1.0);
   config_.bounds_margin =
-      b.real("bounds_margin", 0.0, "m", 0.0, 100.0,
-             "how far beyond the area the footprint may go around obstacles (0: the area edge is a wall)");
-  config_.max_iterations = static_cast<int>(
-      b.integer("max_iterations", 5000, 10, 1000000, "RRT-Connect iterations per leg before giving up"));
-  config_.range = b.real("range", 0.0, "m", 0.0, 100.0, "RRT-Connect edge length (0: OMPL's default)");
-  config_.retry_after = b.real("retry_after", 0.5, "s", 0.0, 60.0, "wait after a failed replan");
+      b.real("bounds_margin")
+          .unit("m")
+          .range(0.0, 100.0)
+          .doc("how far beyond the area the footprint may go around obstacles (0: the area edge is a wall)")
+          .def(0.0);
+  config_.max_iterations = static_cast<int>(b.integer("max_iterations")
+                                                .range(10, 1000000)
+                                                .doc("RRT-Connect iterations per leg before giving up")
+                                                .def(5000));
+  config_.range =
+      b.real("range").unit("m").range(0.0, 100.0).doc("RRT-Connect edge length (0: OMPL's default)").def(0.0);
+  config_.retry_after =
+      b.real("retry_after").unit("s").range(0.0, 60.0).doc("wait after a failed replan").def(0.5);
 }
 
 void LeaderPlanner::step(Context& ctx) const {

@@ -13,20 +13,34 @@ PathFollower::PathFollower(Builder& b)
       "bounded acceleration; publishes only in Follow mode when leader_id == id.");
   b.rate(50);
   b.feedthrough(true);
-  id_ = static_cast<std::int32_t>(b.integer("id", std::nullopt, 1, 1000, "this robot's id"));
-  config_.speed = b.real("speed", 1.0, "m/s", 0.01, 5.0, "cruise speed (paper: 1 in simulation, 0.5 real)");
-  config_.accel = b.real("accel", 1.0, "m/s^2", 0.01, 20.0, "largest change of the velocity vector");
-  config_.brake = b.real("brake", 2.0, "m/s^2", 0.01, 20.0,
-                         "largest change of the velocity vector while faster than the speed profile allows "
-                         "(the robot's braking: the NMPFC's a_max)");
-  config_.lateral_accel = b.real("lateral_accel", 0.8, "m/s^2", 0.01, 20.0, "centripetal limit in corners");
-  config_.min_corner_speed = b.real("min_corner_speed", 0.1, "m/s", 0.0, 5.0, "floor of the corner speed");
-  config_.lookahead = b.real("lookahead", 0.5, "m", 0.01, 10.0, "carrot distance along the path");
+  id_ = static_cast<std::int32_t>(b.integer("id").range(1, 1000).doc("this robot's id").required());
+  config_.speed = b.real("speed")
+                      .unit("m/s")
+                      .range(0.01, 5.0)
+                      .doc("cruise speed (paper: 1 in simulation, 0.5 real)")
+                      .def(1.0);
+  config_.accel =
+      b.real("accel").unit("m/s^2").range(0.01, 20.0).doc("largest change of the velocity vector").def(1.0);
+  config_.brake = b.real("brake")
+                      .unit("m/s^2")
+                      .range(0.01, 20.0)
+                      .doc(
+                          "largest change of the velocity vector while faster than the speed profile allows "
+                          "(the robot's braking: the NMPFC's a_max)")
+                      .def(2.0);
+  config_.lateral_accel =
+      b.real("lateral_accel").unit("m/s^2").range(0.01, 20.0).doc("centripetal limit in corners").def(0.8);
+  config_.min_corner_speed =
+      b.real("min_corner_speed").unit("m/s").range(0.0, 5.0).doc("floor of the corner speed").def(0.1);
+  config_.lookahead =
+      b.real("lookahead").unit("m").range(0.01, 10.0).doc("carrot distance along the path").def(0.5);
   config_.goal_tolerance =
-      b.real("goal_tolerance", 0.05, "m", 0.001, 5.0, "stop this close to the path's end");
-  config_.turn_rate = b.real("turn_rate", 3.0, "rad/s", 0.0, 50.0, "largest yaw rate");
-  config_.turn_accel = b.real("turn_accel", 8.0, "rad/s^2", 0.01, 500.0, "largest yaw acceleration");
-  config_.heading_gain = b.real("heading_gain", 3.0, "1/s", 0.0, 100.0, "yaw rate per heading error");
+      b.real("goal_tolerance").unit("m").range(0.001, 5.0).doc("stop this close to the path's end").def(0.05);
+  config_.turn_rate = b.real("turn_rate").unit("rad/s").range(0.0, 50.0).doc("largest yaw rate").def(3.0);
+  config_.turn_accel =
+      b.real("turn_accel").unit("rad/s^2").range(0.01, 500.0).doc("largest yaw acceleration").def(8.0);
+  config_.heading_gain =
+      b.real("heading_gain").unit("1/s").range(0.0, 100.0).doc("yaw rate per heading error").def(3.0);
   if (config_.min_corner_speed > config_.speed) b.problem("min_corner_speed", "must not exceed `speed`");
 }
 

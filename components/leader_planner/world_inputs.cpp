@@ -7,8 +7,11 @@ namespace cohort {
 
 std::vector<planner::BoxObstacle> walls_param(Builder& b, std::optional<planner::Rect>* field) {
   const std::vector<double> walls =
-      b.reals("walls", std::vector<double>{}, "m", -1e3, 1e3,
-              "walls around the field to keep off: [x_min, y_min, x_max, y_max]; [] = none");
+      b.reals("walls")
+          .unit("m")
+          .range(-1e3, 1e3)
+          .doc("walls around the field to keep off: [x_min, y_min, x_max, y_max]; [] = none")
+          .def(std::vector<double>{});
   if (walls.empty()) return {};
   if (walls.size() != 4 || !(walls[0] < walls[2]) || !(walls[1] < walls[3])) {
     b.problem("walls",

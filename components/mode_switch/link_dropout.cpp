@@ -22,12 +22,16 @@ TeamDropout::TeamDropout(Builder& b)
       "state).");
   b.rate(100);
   b.feedthrough(true);
-  robot_ =
-      static_cast<std::int32_t>(b.integer("robot", std::nullopt, 1, 1000, "the robot that falls silent"));
-  at_ = b.real("at", std::nullopt, "s", 0.0, kNever, "when it falls silent");
-  until_ = b.real("until", kNever, "s", 0.0, kNever, "when it is heard again (default: never)");
-  freeze_ = b.text("style", std::string("drop"), {"drop", "freeze"},
-                   "drop: leave its entry out; freeze: repeat its last state") == "freeze";
+  robot_ = static_cast<std::int32_t>(
+      b.integer("robot").range(1, 1000).doc("the robot that falls silent").required());
+  at_ = b.real("at").unit("s").range(0.0, kNever).doc("when it falls silent").required();
+  until_ =
+      b.real("until").unit("s").range(0.0, kNever).doc("when it is heard again (default: never)").def(kNever);
+  freeze_ = b.choice<bool>("style")
+                .option("drop", false)
+                .option("freeze", true)
+                .doc("drop: leave its entry out; freeze: repeat its last state")
+                .def(false);
   if (until_ <= at_) b.problem("until", "must be later than `at`");
 }
 
@@ -58,8 +62,8 @@ CmdDropout::CmdDropout(Builder& b)
   b.doc("Relays velocity commands, none on [at, until).");
   b.rate(100);
   b.feedthrough(true);
-  at_ = b.real("at", std::nullopt, "s", 0.0, kNever, "when the commands stop");
-  until_ = b.real("until", kNever, "s", 0.0, kNever, "when they resume (default: never)");
+  at_ = b.real("at").unit("s").range(0.0, kNever).doc("when the commands stop").required();
+  until_ = b.real("until").unit("s").range(0.0, kNever).doc("when they resume (default: never)").def(kNever);
   if (until_ <= at_) b.problem("until", "must be later than `at`");
 }
 

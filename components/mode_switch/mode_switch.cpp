@@ -22,16 +22,23 @@ ModeSwitch::ModeSwitch(Builder& b)
       "after t_found of visibility; the leader is `leader` while live, else the lowest live id.");
   b.rate(100);
   b.feedthrough(true);
-  config_.id = static_cast<std::int32_t>(b.integer("id", std::nullopt, 1, 1000, "this robot's id"));
+  config_.id = static_cast<std::int32_t>(b.integer("id").range(1, 1000).doc("this robot's id").required());
   config_.leader = static_cast<std::int32_t>(
-      b.integer("leader", std::nullopt, 1, 1000, "preferred leader's id when the target is absent"));
-  config_.t_lost = b.real("t_lost", 1.0, "s", 0.0, 60.0, "no sighting for this long leaves Track");
-  config_.t_found = b.real("t_found", 0.5, "s", 0.0, 60.0, "visible this long returns to Track");
-  config_.t_leader =
-      b.real("t_leader", 0.5, "s", 0.001, 60.0, "a robot whose state is silent this long is dead");
-  const std::string initial =
-      b.text("initial", std::string("track"), {"track", "follow"}, "mode before anything is known");
-  config_.initial = initial == "follow" ? modes::Mode::Follow : modes::Mode::Track;
+      b.integer("leader").range(1, 1000).doc("preferred leader's id when the target is absent").required());
+  config_.t_lost =
+      b.real("t_lost").unit("s").range(0.0, 60.0).doc("no sighting for this long leaves Track").def(1.0);
+  config_.t_found =
+      b.real("t_found").unit("s").range(0.0, 60.0).doc("visible this long returns to Track").def(0.5);
+  config_.t_leader = b.real("t_leader")
+                         .unit("s")
+                         .range(0.001, 60.0)
+                         .doc("a robot whose state is silent this long is dead")
+                         .def(0.5);
+  config_.initial = b.choice<modes::Mode>("initial")
+                        .option("track", modes::Mode::Track)
+                        .option("follow", modes::Mode::Follow)
+                        .doc("mode before anything is known")
+                        .def(modes::Mode::Track);
 }
 
 void ModeSwitch::step(Context& ctx) const {

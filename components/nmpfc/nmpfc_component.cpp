@@ -26,11 +26,6 @@ bool finite(const msgs::Vec2& v) {
   return std::isfinite(v.x) && std::isfinite(v.y);
 }
 
-template <class E>
-E choose(const std::string& v, const char* a, E ea, E eb) {
-  return v == a ? ea : eb;
-}
-
 msgs::BodyVelocity to_msg(const BodyCmd& u, std::int32_t id) {
   return msgs::BodyVelocity{id, u.v, u.vn, u.w};
 }
@@ -55,91 +50,162 @@ NmpfcComponent::NmpfcComponent(Builder& b)
   b.rate(10);
   b.feedthrough(true);
 
-  id_ = static_cast<std::int32_t>(b.integer("id", std::nullopt, 0, 1000000, "own robot id"));
-  p_val_ =
-      b.real("p_val", 0.0, "", -1, 1, "P_val of (18d): -1 behind the moving target, 0 beside, 1 in front");
-  p_val_follow_ =
-      b.real("p_val_follow", 1.0, "", -1, 1, "P_val of (19c): 1 behind the leader, 0 beside, -1 ahead of it");
-  use_detour_ = b.flag("detour", true,
-                       "in Track mode, while the `detour` input is active, head for its waypoint (README)");
+  id_ = static_cast<std::int32_t>(b.integer("id").range(0, 1000000).doc("own robot id").required());
+  p_val_ = b.real("p_val")
+               .range(-1, 1)
+               .doc("P_val of (18d): -1 behind the moving target, 0 beside, 1 in front")
+               .def(0.0);
+  p_val_follow_ = b.real("p_val_follow")
+                      .range(-1, 1)
+                      .doc("P_val of (19c): 1 behind the leader, 0 beside, -1 ahead of it")
+                      .def(1.0);
+  use_detour_ = b.flag("detour")
+                    .doc("in Track mode, while the `detour` input is active, head for its waypoint (README)")
+                    .def(true);
 
   CostSettings& c = config_.cost;
   Weights& w = c.w;
-  c.d_val = b.real("d_val", 1.2, "m", 0, 100, "D_val: distance kept to the target or leader");
-  c.d_m = b.real("d_m", 1.5, "m", 1e-3, 100, "D_M: mates closer than this cost (18e)");
-  c.d_o = b.real("d_o", 1.5, "m", 1e-3, 100, "D_O: obstacle edges closer than this cost (18f)");
-  c.d_close =
-      b.real("d_close", 0.8, "m", 1e-3, 100, "mates' centres closer than this cost lambda_close more");
-  c.d_close_o =
-      b.real("d_close_o", 0.55, "m", 1e-3, 100, "obstacle edges closer than this cost lambda_close more");
-  c.d_wall = b.real("d_wall", 0.7, "m", 1e-3, 100, "walls closer than this cost (18f)/(19e) (README)");
-  w.a = b.real("lambda_a", 300, "", 0, 1e12, "(18a) weight, per determinant of the ideal formation (README)");
-  w.l0 = b.real("lambda_0", 505, "1/m", 0, 1e12, "(18b)/(19a) distance, Table 1");
-  w.l1 = b.real("lambda_1", 918, "1/rad", 0, 1e12, "(18c)/(19b) facing, Table 1");
-  w.l2 = b.real("lambda_2", 297, "", 0, 1e12, "(18d)/(19c) position relative to the velocity, Table 1");
-  w.l3 = b.real("lambda_3", 510, "", 0, 1e12, "(18e)/(19d) mates, Table 1");
-  w.l4 = b.real("lambda_4", 500, "", 0, 1e12, "(18f)/(19e) obstacles, Table 1");
-  w.l5 = b.real("lambda_5", 5.0, "s/m", 0, 1e12, "(18g)/(19f) change of control, Table 1");
-  w.rest = b.real("lambda_rest", 20, "s/m", 0, 1e12, "rest term: velocity relative to the target (README)");
-  w.close = b.real("lambda_close", 2000, "", 0, 1e12, "close zone inside d_close / d_close_o (README)");
-  w.spread = b.real("lambda_spread", 300, "", 0, 1e12, "spread term: the team's mean unit bearing (README)");
-  c.n1 = static_cast<int>(b.integer("n1", 1, 1, kMaxHorizon, "N1: first predicted step that costs"));
-  c.np = static_cast<int>(b.integer("np", 7, 1, kMaxHorizon, "Np: prediction horizon [steps]"));
-  c.nc = static_cast<int>(b.integer("nc", 2, 1, kMaxControls, "Nc: control horizon [moves]"));
-  c.T = b.real("T", 0.1, "s", 1e-3, 10, "prediction step");
-  c.k1 = b.real("k1", 0.01, "", 1e-12, 1e6, "K1 of eq. 17 (= Ka)");
-  c.k2 = b.real("k2", 0.0012, "m", 1e-12, 1e6, "K2 of eq. 17 (= Kb + Ka Kb)");
-  c.b_fc = b.real("b_fc", 1.0, "", 0, 1, "ball friction per prediction step, eq. 7 (1 = constant velocity)");
+  c.d_val =
+      b.real("d_val").unit("m").range(0, 100).doc("D_val: distance kept to the target or leader").def(1.2);
+  c.d_m = b.real("d_m").unit("m").range(1e-3, 100).doc("D_M: mates closer than this cost (18e)").def(1.5);
+  c.d_o = b.real("d_o")
+              .unit("m")
+              .range(1e-3, 100)
+              .doc("D_O: obstacle edges closer than this cost (18f)")
+              .def(1.5);
+  c.d_close = b.real("d_close")
+                  .unit("m")
+                  .range(1e-3, 100)
+                  .doc("mates' centres closer than this cost lambda_close more")
+                  .def(0.8);
+  c.d_close_o = b.real("d_close_o")
+                    .unit("m")
+                    .range(1e-3, 100)
+                    .doc("obstacle edges closer than this cost lambda_close more")
+                    .def(0.55);
+  c.d_wall = b.real("d_wall")
+                 .unit("m")
+                 .range(1e-3, 100)
+                 .doc("walls closer than this cost (18f)/(19e) (README)")
+                 .def(0.7);
+  w.a = b.real("lambda_a")
+            .range(0, 1e12)
+            .doc("(18a) weight, per determinant of the ideal formation (README)")
+            .def(300);
+  w.l0 = b.real("lambda_0").unit("1/m").range(0, 1e12).doc("(18b)/(19a) distance, Table 1").def(505);
+  w.l1 = b.real("lambda_1").unit("1/rad").range(0, 1e12).doc("(18c)/(19b) facing, Table 1").def(918);
+  w.l2 = b.real("lambda_2")
+             .range(0, 1e12)
+             .doc("(18d)/(19c) position relative to the velocity, Table 1")
+             .def(297);
+  w.l3 = b.real("lambda_3").range(0, 1e12).doc("(18e)/(19d) mates, Table 1").def(510);
+  w.l4 = b.real("lambda_4").range(0, 1e12).doc("(18f)/(19e) obstacles, Table 1").def(500);
+  w.l5 = b.real("lambda_5").unit("s/m").range(0, 1e12).doc("(18g)/(19f) change of control, Table 1").def(5.0);
+  w.rest = b.real("lambda_rest")
+               .unit("s/m")
+               .range(0, 1e12)
+               .doc("rest term: velocity relative to the target (README)")
+               .def(20);
+  w.close =
+      b.real("lambda_close").range(0, 1e12).doc("close zone inside d_close / d_close_o (README)").def(2000);
+  w.spread = b.real("lambda_spread")
+                 .range(0, 1e12)
+                 .doc("spread term: the team's mean unit bearing (README)")
+                 .def(300);
+  c.n1 = static_cast<int>(
+      b.integer("n1").range(1, kMaxHorizon).doc("N1: first predicted step that costs").def(1));
+  c.np = static_cast<int>(b.integer("np").range(1, kMaxHorizon).doc("Np: prediction horizon [steps]").def(7));
+  c.nc = static_cast<int>(b.integer("nc").range(1, kMaxControls).doc("Nc: control horizon [moves]").def(2));
+  c.T = b.real("T").unit("s").range(1e-3, 10).doc("prediction step").def(0.1);
+  c.k1 = b.real("k1").range(1e-12, 1e6).doc("K1 of eq. 17 (= Ka)").def(0.01);
+  c.k2 = b.real("k2").unit("m").range(1e-12, 1e6).doc("K2 of eq. 17 (= Kb + Ka Kb)").def(0.0012);
+  c.b_fc = b.real("b_fc")
+               .range(0, 1)
+               .doc("ball friction per prediction step, eq. 7 (1 = constant velocity)")
+               .def(1.0);
   c.still_speed =
-      b.real("still_speed", 0.1, "m/s", 0, 100,
-             "target (leader) speed below which it counts as still in (18d)/(19c) and the rest term");
-  c.moving_speed = b.real("moving_speed", 0.3, "m/s", 0, 100,
-                          "target (leader) speed from which (18d)/(19c) and the rest term count it fully");
+      b.real("still_speed")
+          .unit("m/s")
+          .range(0, 100)
+          .doc("target (leader) speed below which it counts as still in (18d)/(19c) and the rest term")
+          .def(0.1);
+  c.moving_speed = b.real("moving_speed")
+                       .unit("m/s")
+                       .range(0, 100)
+                       .doc("target (leader) speed from which (18d)/(19c) and the rest term count it fully")
+                       .def(0.3);
   if (c.moving_speed < c.still_speed) b.problem("moving_speed", "moving_speed must be >= still_speed");
-  c.smoothing = b.real("smoothing", 0, "", 0, 1, "epsilon smoothing every 1-norm (0 = exact)");
-  c.facing = choose(b.text("facing", "predicted", {"predicted", "current"},
-                           "heading in (18c)/(19b): predicted theta(k+i) or the printed theta(k)"),
-                    "current", Facing::Current, Facing::Predicted);
-  c.proximity = choose(b.text("proximity", "one_sided", {"one_sided", "literal"},
-                              "(18e-f): max(1 - d/D, 0) or the printed max(|1 - d/D|, 0)"),
-                       "literal", Proximity::Literal, Proximity::OneSided);
-  c.merge = choose(b.text("merge", "information", {"information", "intersection"},
-                          "(18a) merge: information sum (paper) or covariance intersection"),
-                   "intersection", Merge::Intersection, Merge::Information);
-  {
-    const std::string u = b.text("uncertainty", "outside", {"outside", "ranges", "bearings"},
-                                 "(18a): eq. 17 at the distance but not inside D_val, at the distance "
-                                 "(printed), or at D_val on each line of sight");
-    c.uncertainty = u == "ranges"     ? Uncertainty::Ranges
-                    : u == "bearings" ? Uncertainty::Bearings
-                                      : Uncertainty::Outside;
-  }
+  c.smoothing = b.real("smoothing").range(0, 1).doc("epsilon smoothing every 1-norm (0 = exact)").def(0);
+  c.facing = b.choice<Facing>("facing")
+                 .option("predicted", Facing::Predicted)
+                 .option("current", Facing::Current)
+                 .doc("heading in (18c)/(19b): predicted theta(k+i) or the printed theta(k)")
+                 .def(Facing::Predicted);
+  c.proximity = b.choice<Proximity>("proximity")
+                    .option("one_sided", Proximity::OneSided)
+                    .option("literal", Proximity::Literal)
+                    .doc("(18e-f): max(1 - d/D, 0) or the printed max(|1 - d/D|, 0)")
+                    .def(Proximity::OneSided);
+  c.merge = b.choice<Merge>("merge")
+                .option("information", Merge::Information)
+                .option("intersection", Merge::Intersection)
+                .doc("(18a) merge: information sum (paper) or covariance intersection")
+                .def(Merge::Information);
+  c.uncertainty = b.choice<Uncertainty>("uncertainty")
+                      .option("outside", Uncertainty::Outside)
+                      .option("ranges", Uncertainty::Ranges)
+                      .option("bearings", Uncertainty::Bearings)
+                      .doc(
+                          "(18a): eq. 17 at the distance but not inside D_val, at the distance (printed), or "
+                          "at D_val on each line of sight")
+                      .def(Uncertainty::Outside);
   Limits& l = config_.limits;
-  l.v_max = b.real("v_max", 1.5, "m/s", 1e-3, 100, "speed limit |(v, vn)| (paper: 1.5 simulation, 0.7 real)");
-  l.w_max = b.real("w_max", 3.0, "rad/s", 1e-3, 100, "turn-rate limit");
-  l.a_max = b.real("a_max", 2.0, "m/s^2", 1e-3, 1000, "translational acceleration limit");
-  l.alpha_max = b.real("alpha_max", 12.0, "rad/s^2", 1e-3, 1000, "angular acceleration limit");
+  l.v_max = b.real("v_max")
+                .unit("m/s")
+                .range(1e-3, 100)
+                .doc("speed limit |(v, vn)| (paper: 1.5 simulation, 0.7 real)")
+                .def(1.5);
+  l.w_max = b.real("w_max").unit("rad/s").range(1e-3, 100).doc("turn-rate limit").def(3.0);
+  l.a_max = b.real("a_max").unit("m/s^2").range(1e-3, 1000).doc("translational acceleration limit").def(2.0);
+  l.alpha_max =
+      b.real("alpha_max").unit("rad/s^2").range(1e-3, 1000).doc("angular acceleration limit").def(12.0);
   RpropParams& r = config_.rprop;
-  r.iterations =
-      static_cast<int>(b.integer("iterations", 100, 0, 100000, "most RPROP iterations (paper: 20)"));
-  r.eta_plus = b.real("rprop_eta_plus", 1.2, "", 1.0001, 10, "RPROP step growth");
-  r.eta_minus = b.real("rprop_eta_minus", 0.5, "", 1e-3, 0.9999, "RPROP step shrink");
-  r.step0_v = b.real("rprop_step0_v", 0.1, "m/s", 1e-9, 100, "first step of the speed coordinates");
-  r.step0_w = b.real("rprop_step0_w", 0.2, "rad/s", 1e-9, 100, "first step of the turn-rate coordinate");
-  r.tol = b.real("rprop_tol", 1e-5, "", 0, 1, "stop when every step is below this");
+  r.iterations = static_cast<int>(
+      b.integer("iterations").range(0, 100000).doc("most RPROP iterations (paper: 20)").def(100));
+  r.eta_plus = b.real("rprop_eta_plus").range(1.0001, 10).doc("RPROP step growth").def(1.2);
+  r.eta_minus = b.real("rprop_eta_minus").range(1e-3, 0.9999).doc("RPROP step shrink").def(0.5);
+  r.step0_v = b.real("rprop_step0_v")
+                  .unit("m/s")
+                  .range(1e-9, 100)
+                  .doc("first step of the speed coordinates")
+                  .def(0.1);
+  r.step0_w = b.real("rprop_step0_w")
+                  .unit("rad/s")
+                  .range(1e-9, 100)
+                  .doc("first step of the turn-rate coordinate")
+                  .def(0.2);
+  r.tol = b.real("rprop_tol").range(0, 1).doc("stop when every step is below this").def(1e-5);
   config_.coordinates =
-      choose(b.text("coordinates", "target", {"target", "body"},
-                    "RPROP coordinates: target-centred (radial, tangential, relative turn) or body"),
-             "body", Coordinates::Body, Coordinates::Target);
-  config_.gradient = choose(b.text("gradient", "exact", {"exact", "central"},
-                                   "exact (reverse-mode) gradient or central differences"),
-                            "central", Gradient::CentralDifference, Gradient::Exact);
+      b.choice<Coordinates>("coordinates")
+          .option("target", Coordinates::Target)
+          .option("body", Coordinates::Body)
+          .doc("RPROP coordinates: target-centred (radial, tangential, relative turn) or body")
+          .def(Coordinates::Target);
+  config_.gradient = b.choice<Gradient>("gradient")
+                         .option("exact", Gradient::Exact)
+                         .option("central", Gradient::CentralDifference)
+                         .doc("exact (reverse-mode) gradient or central differences")
+                         .def(Gradient::Exact);
   config_.symmetry_break =
-      b.flag("symmetry_break", true,
-             "a robot blocked by a nearer mate passes it on the left when exactly symmetric");
+      b.flag("symmetry_break")
+          .doc("a robot blocked by a nearer mate passes it on the left when exactly symmetric")
+          .def(true);
   const std::vector<double> walls =
-      b.reals("walls", std::vector<double>{}, "m", -1e3, 1e3,
-              "walls around the field to keep off, as the discs: [x_min, y_min, x_max, y_max]; [] = none");
+      b.reals("walls")
+          .unit("m")
+          .range(-1e3, 1e3)
+          .doc("walls around the field to keep off, as the discs: [x_min, y_min, x_max, y_max]; [] = none")
+          .def(std::vector<double>{});
   if (!walls.empty()) {
     if (walls.size() != 4 || !(walls[0] < walls[2]) || !(walls[1] < walls[3]))
       b.problem("walls",

@@ -53,26 +53,49 @@ OmniPlant::OmniPlant(Builder& b)
   b.rate(100);
   b.feedthrough(false);
   plant::WorldSpec& s = spec_;
-  const Table robots = b.table("robots", std::nullopt, 4, "", -kBig, kBig,
-                               "robots and their poses at t = 0: [[id, x [m], y [m], theta [rad]], ...]");
+  const Table robots = b.table("robots")
+                           .columns(4)
+                           .range(-kBig, kBig)
+                           .doc("robots and their poses at t = 0: [[id, x [m], y [m], theta [rad]], ...]")
+                           .required();
   for (const auto& r : robots)
     if (row_ok(r, 4)) s.robots.push_back({as_id(r[0]), r[1], r[2], r[3]});
-  s.robot_radius = b.real("robot_radius", 0.25, "m", 0.05, 2.0, "robot disc radius");
-  s.robot_mass = b.real("robot_mass", 10.0, "kg", 0.1, 1000.0, "robot mass");
-  s.motor_time_constant = b.real("motor_time_constant", 0.05, "s", 0.001, 5.0,
-                                 "first-order lag from commanded to actual velocity");
-  s.max_acceleration = b.real("max_acceleration", 3.0, "m/s^2", 0.01, 100.0, "linear acceleration limit");
-  s.max_angular_acceleration =
-      b.real("max_angular_acceleration", 20.0, "rad/s^2", 0.01, 1000.0, "angular acceleration limit");
-  s.max_speed = b.real("max_speed", 2.0, "m/s", 0.01, 20.0, "commands are clipped to this linear speed");
-  s.max_turn_rate =
-      b.real("max_turn_rate", 8.0, "rad/s", 0.01, 100.0, "commands are clipped to this turn rate");
+  s.robot_radius = b.real("robot_radius").unit("m").range(0.05, 2.0).doc("robot disc radius").def(0.25);
+  s.robot_mass = b.real("robot_mass").unit("kg").range(0.1, 1000.0).doc("robot mass").def(10.0);
+  s.motor_time_constant = b.real("motor_time_constant")
+                              .unit("s")
+                              .range(0.001, 5.0)
+                              .doc("first-order lag from commanded to actual velocity")
+                              .def(0.05);
+  s.max_acceleration =
+      b.real("max_acceleration").unit("m/s^2").range(0.01, 100.0).doc("linear acceleration limit").def(3.0);
+  s.max_angular_acceleration = b.real("max_angular_acceleration")
+                                   .unit("rad/s^2")
+                                   .range(0.01, 1000.0)
+                                   .doc("angular acceleration limit")
+                                   .def(20.0);
+  s.max_speed = b.real("max_speed")
+                    .unit("m/s")
+                    .range(0.01, 20.0)
+                    .doc("commands are clipped to this linear speed")
+                    .def(2.0);
+  s.max_turn_rate = b.real("max_turn_rate")
+                        .unit("rad/s")
+                        .range(0.01, 100.0)
+                        .doc("commands are clipped to this turn rate")
+                        .def(8.0);
 
-  s.ball_present = b.flag("ball_present", true, "whether the ball is on the field at t = 0");
-  const auto bp =
-      b.reals("ball_position", std::vector<double>{0.0, 0.0}, "m", -kBig, kBig, "[x, y] at t = 0");
-  const auto bv =
-      b.reals("ball_velocity", std::vector<double>{0.0, 0.0}, "m/s", -100, 100, "[vx, vy] at t = 0");
+  s.ball_present = b.flag("ball_present").doc("whether the ball is on the field at t = 0").def(true);
+  const auto bp = b.reals("ball_position")
+                      .unit("m")
+                      .range(-kBig, kBig)
+                      .doc("[x, y] at t = 0")
+                      .def(std::vector<double>{0.0, 0.0});
+  const auto bv = b.reals("ball_velocity")
+                      .unit("m/s")
+                      .range(-100, 100)
+                      .doc("[vx, vy] at t = 0")
+                      .def(std::vector<double>{0.0, 0.0});
   if (bp.size() == 2)
     s.ball_x = bp[0], s.ball_y = bp[1];
   else
@@ -81,27 +104,47 @@ OmniPlant::OmniPlant(Builder& b)
     s.ball_vx = bv[0], s.ball_vy = bv[1];
   else
     b.problem("ball_velocity", "ball_velocity needs 2 numbers [vx, vy], got " + std::to_string(bv.size()));
-  s.ball_radius = b.real("ball_radius", 0.11, "m", 0.01, 1.0, "ball radius");
-  s.ball_mass = b.real("ball_mass", 0.45, "kg", 0.01, 100.0, "ball mass");
+  s.ball_radius = b.real("ball_radius").unit("m").range(0.01, 1.0).doc("ball radius").def(0.11);
+  s.ball_mass = b.real("ball_mass").unit("kg").range(0.01, 100.0).doc("ball mass").def(0.45);
   s.ball_friction =
-      b.real("ball_friction", 0.99, "", 0.01, 1.0,
-             "B_FC of eq. 7: the ball keeps this fraction of its speed every ball_friction_period");
-  s.ball_friction_period =
-      b.real("ball_friction_period", 0.04, "s", 1e-4, 10.0, "the step T that ball_friction refers to");
+      b.real("ball_friction")
+          .range(0.01, 1.0)
+          .doc("B_FC of eq. 7: the ball keeps this fraction of its speed every ball_friction_period")
+          .def(0.99);
+  s.ball_friction_period = b.real("ball_friction_period")
+                               .unit("s")
+                               .range(1e-4, 10.0)
+                               .doc("the step T that ball_friction refers to")
+                               .def(0.04);
 
-  s.field_length =
-      b.real("field_length", 12.0, "m", 0.5, 1000.0, "field size along x, centred on the origin");
-  s.field_width = b.real("field_width", 8.0, "m", 0.5, 1000.0, "field size along y, centred on the origin");
-  s.walls = b.flag("walls", false, "a wall around the field");
-  s.wall_thickness = b.real("wall_thickness", 0.5, "m", 0.01, 10.0, "wall thickness, outside the field");
-  for (const auto& r :
-       b.table("obstacles", Table{}, 3, "m", -kBig, kBig, "static discs [[x, y, radius], ...]")) {
+  s.field_length = b.real("field_length")
+                       .unit("m")
+                       .range(0.5, 1000.0)
+                       .doc("field size along x, centred on the origin")
+                       .def(12.0);
+  s.field_width = b.real("field_width")
+                      .unit("m")
+                      .range(0.5, 1000.0)
+                      .doc("field size along y, centred on the origin")
+                      .def(8.0);
+  s.walls = b.flag("walls").doc("a wall around the field").def(false);
+  s.wall_thickness =
+      b.real("wall_thickness").unit("m").range(0.01, 10.0).doc("wall thickness, outside the field").def(0.5);
+  for (const auto& r : b.table("obstacles")
+                           .columns(3)
+                           .unit("m")
+                           .range(-kBig, kBig)
+                           .doc("static discs [[x, y, radius], ...]")
+                           .def(Table{})) {
     if (!row_ok(r, 3)) continue;
     if (r[2] <= 0) b.problem("obstacles", "obstacle radius must be > 0");
     s.discs.push_back(geom::Shape::disc(r[0], r[1], r[2]));
   }
-  for (const auto& r : b.table("boxes", Table{}, 5, "", -kBig, kBig,
-                               "static boxes [[cx [m], cy [m], size_x [m], size_y [m], theta [rad]], ...]")) {
+  for (const auto& r : b.table("boxes")
+                           .columns(5)
+                           .range(-kBig, kBig)
+                           .doc("static boxes [[cx [m], cy [m], size_x [m], size_y [m], theta [rad]], ...]")
+                           .def(Table{})) {
     if (!row_ok(r, 5)) continue;
     if (r[2] <= 0 || r[3] <= 0) b.problem("boxes", "box sizes must be > 0");
     s.boxes.push_back(geom::Shape::box(r[0], r[1], r[2], r[3], r[4]));
@@ -111,26 +154,43 @@ OmniPlant::OmniPlant(Builder& b)
   if (s.robots.size() > msgs::kMaxRobots)
     b.problem("robots", "at most " + std::to_string(msgs::kMaxRobots) + " robots");
 
-  s.restitution = b.real("restitution", 0.5, "", 0.001, 1.0, "normal restitution of every contact");
-  s.substep = b.real("substep", 0.005, "s", 1e-4, 0.02,
-                     "integrator step (SemiExplicitEuler, fixed); contact stiffness follows from it");
-  command_timeout_ = b.real("command_timeout", 0.5, "s", 0.0, 1e6,
-                            "a robot whose newest command is older than this stops (0: never)");
+  s.restitution = b.real("restitution").range(0.001, 1.0).doc("normal restitution of every contact").def(0.5);
+  s.substep = b.real("substep")
+                  .unit("s")
+                  .range(1e-4, 0.02)
+                  .doc("integrator step (SemiExplicitEuler, fixed); contact stiffness follows from it")
+                  .def(0.005);
+  command_timeout_ = b.real("command_timeout")
+                         .unit("s")
+                         .range(0.0, 1e6)
+                         .doc("a robot whose newest command is older than this stops (0: never)")
+                         .def(0.5);
 
-  for (const auto& r : b.table("kicks", Table{}, 3, "", -kBig, kBig,
-                               "[[t [s], vx [m/s], vy [m/s]]]: add to the ball velocity"))
+  for (const auto& r : b.table("kicks")
+                           .columns(3)
+                           .range(-kBig, kBig)
+                           .doc("[[t [s], vx [m/s], vy [m/s]]]: add to the ball velocity")
+                           .def(Table{}))
     if (row_ok(r, 3)) s.kicks.push_back({r[0], r[1], r[2]});
   for (const auto& r :
-       b.table("pushes", Table{}, 5, "", -kBig, kBig,
-               "[[t_start [s], t_end [s], body (0 ball), fx [N], fy [N]]]: world-frame force"))
+       b.table("pushes")
+           .columns(5)
+           .range(-kBig, kBig)
+           .doc("[[t_start [s], t_end [s], body (0 ball), fx [N], fy [N]]]: world-frame force")
+           .def(Table{}))
     if (row_ok(r, 5)) s.pushes.push_back({r[0], r[1], as_id(r[2]), r[3], r[4]});
-  for (const auto& r : b.table("teleports", Table{}, 5, "", -kBig, kBig,
-                               "[[t [s], body (0 ball), x [m], y [m], theta [rad]]]: place at rest"))
+  for (const auto& r : b.table("teleports")
+                           .columns(5)
+                           .range(-kBig, kBig)
+                           .doc("[[t [s], body (0 ball), x [m], y [m], theta [rad]]]: place at rest")
+                           .def(Table{}))
     if (row_ok(r, 5)) s.teleports.push_back({r[0], as_id(r[1]), r[2], r[3], r[4]});
-  for (const auto& r :
-       b.table("ball_removals", Table{}, 4, "", -kBig, kBig,
-               "[[t_remove [s], t_reinsert [s], x [m], y [m]]]: off the field, back at rest at "
-               "(x, y) (never if t_reinsert <= t_remove)"))
+  for (const auto& r : b.table("ball_removals")
+                           .columns(4)
+                           .range(-kBig, kBig)
+                           .doc("[[t_remove [s], t_reinsert [s], x [m], y [m]]]: off the field, back at rest "
+                                "at (x, y) (never if t_reinsert <= t_remove)")
+                           .def(Table{}))
     if (row_ok(r, 4)) s.ball_removals.push_back({r[0], r[1], r[2], r[3]});
 
   for (const auto& p : s.problems()) b.problem(p.param, p.message);

@@ -22,19 +22,37 @@ Vision::Vision(Builder& b)
       "detections.");
   b.rate(25);
   b.feedthrough(true);
-  id_ = static_cast<int>(b.integer("id", std::nullopt, 1, 1000, "robot this camera is on"));
-  cam_.k1 = b.real("k1", 0.01, "", 0.0, 10.0, "K1 of eq. 17 (= Ka of eq. 16): distance variance K1 d^2");
-  cam_.k2 = b.real("k2", 0.0012, "m", 0.0, 10.0, "K2 of eq. 17 (= Kb + Ka Kb): across-sight variance K2 d");
-  cam_.noise = b.flag("noise", false, "draw [d, phi] from eq. 16 (off: exact, as the paper's simulations)");
-  cam_.max_range = b.real("max_range", 10.0, "m", 0.1, 1000.0, "targets farther away are not seen");
-  cam_.occlusion = b.flag("occlusion", true, "teammates and obstacles hide the target");
-  robot_radius_ = b.real("robot_radius", 0.25, "m", 0.0, 2.0, "teammates' disc radius, for occlusion");
-  cam_.dropout =
-      b.real("dropout", 0.0, "", 0.0, 1.0, "probability that a visible target is missed in a frame");
-  cam_.false_rate = b.real("false_rate", 0.0, "", 0.0, 1.0, "probability of a false detection in a frame");
-  cam_.pose_sigma = b.real("pose_sigma", 0.0, "m", 0.0, 10.0, "own-position localisation error (with noise)");
-  cam_.heading_sigma =
-      b.real("heading_sigma", 0.0, "rad", 0.0, 3.2, "own-heading localisation error (with noise)");
+  id_ = static_cast<int>(b.integer("id").range(1, 1000).doc("robot this camera is on").required());
+  cam_.k1 =
+      b.real("k1").range(0.0, 10.0).doc("K1 of eq. 17 (= Ka of eq. 16): distance variance K1 d^2").def(0.01);
+  cam_.k2 = b.real("k2")
+                .unit("m")
+                .range(0.0, 10.0)
+                .doc("K2 of eq. 17 (= Kb + Ka Kb): across-sight variance K2 d")
+                .def(0.0012);
+  cam_.noise =
+      b.flag("noise").doc("draw [d, phi] from eq. 16 (off: exact, as the paper's simulations)").def(false);
+  cam_.max_range =
+      b.real("max_range").unit("m").range(0.1, 1000.0).doc("targets farther away are not seen").def(10.0);
+  cam_.occlusion = b.flag("occlusion").doc("teammates and obstacles hide the target").def(true);
+  robot_radius_ =
+      b.real("robot_radius").unit("m").range(0.0, 2.0).doc("teammates' disc radius, for occlusion").def(0.25);
+  cam_.dropout = b.real("dropout")
+                     .range(0.0, 1.0)
+                     .doc("probability that a visible target is missed in a frame")
+                     .def(0.0);
+  cam_.false_rate =
+      b.real("false_rate").range(0.0, 1.0).doc("probability of a false detection in a frame").def(0.0);
+  cam_.pose_sigma = b.real("pose_sigma")
+                        .unit("m")
+                        .range(0.0, 10.0)
+                        .doc("own-position localisation error (with noise)")
+                        .def(0.0);
+  cam_.heading_sigma = b.real("heading_sigma")
+                           .unit("rad")
+                           .range(0.0, 3.2)
+                           .doc("own-heading localisation error (with noise)")
+                           .def(0.0);
 }
 
 void Vision::step(Context& ctx) const {

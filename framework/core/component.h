@@ -11,13 +11,16 @@
 //    public:
 //     explicit Gain(Builder& b)
 //         : in_(b.input<Scalar>("in", "signal")), out_(b.output<Scalar>("out", "scaled signal")),
-//           k_(b.real("k", 2.0, "", -10, 10, "gain")) { b.feedthrough(true); }
+//           k_(b.real("k").range(-10, 10).doc("gain").def(2.0)) { b.feedthrough(true); }
 //     void step(Context& ctx) const override {
 //       if (const Scalar* x = ctx.get(in_)) ctx.write(out_).value = k_ * x->value;
 //     }
 //    private:
 //     InputPort<Scalar> in_; OutputPort<Scalar> out_; double k_;
 //   };
+//
+// Names are unique per component type among its inputs, among its outputs and among its
+// parameters; Registry::add rejects a type that declares one twice.
 #pragma once
 
 #include <functional>
@@ -27,6 +30,7 @@
 #include <vector>
 
 #include "framework/core/msg_type.h"
+#include "framework/core/param_decl.h"
 #include "framework/core/params.h"
 
 namespace cohort {
@@ -97,6 +101,11 @@ struct ComponentSchema {
   const ParamSpec* param(const std::string& n) const;
 };
 
+/// Throws std::logic_error naming the type and the name when two inputs, two outputs or two
+/// parameters of `s` share a name. An input and an output may share one: a connection names an
+/// output after `from:` and an input after `to:`, and a relay names both after what it passes on.
+void require_unique_names(const ComponentSchema& s);
+
 /// A parameter problem a component found after reading its values (e.g. two lists of unequal
 /// length); the loader reports it at the parameter's place in the graph file.
 struct ParamProblem {
@@ -127,20 +136,18 @@ class Builder {
     return StateHandle<S>{static_cast<int>(schema_.states.size()) - 1};
   }
 
-  // Parameters: each returns the configured value (or the default). A std::nullopt default
-  // makes the parameter required; while only the schema is read, a required parameter returns
-  // the nearest allowed value to zero.
-  double real(const std::string& name, std::optional<double> def, const std::string& unit, double min,
-              double max, const std::string& doc);
-  std::int64_t integer(const std::string& name, std::optional<std::int64_t> def, std::int64_t min,
-                       std::int64_t max, const std::string& doc);
-  bool flag(const std::string& name, bool def, const std::string& doc);
-  std::string text(const std::string& name, std::optional<std::string> def, std::vector<std::string> choices,
-                   const std::string& doc);
-  std::vector<double> reals(const std::string& name, std::optional<std::vector<double>> def,
-                            const std::string& unit, double min, double max, const std::string& doc);
-  Table table(const std::string& name, std::optional<Table> def, int row_size, const std::string& unit,
-              double min, double max, const std::string& doc);
+  // Parameters: each starts a declaration that names its unit, range, options and doc and ends
+  // with def(value) or required(), which returns the configured value (framework/core/param_decl.h).
+  RealParam real(std::string name) { return RealParam(schema_.params, values_, std::move(name)); }
+  IntParam integer(std::string name) { return IntParam(schema_.params, values_, std::move(name)); }
+  FlagParam flag(std::string name) { return FlagParam(schema_.params, values_, std::move(name)); }
+  RealsParam reals(std::string name) { return RealsParam(schema_.params, values_, std::move(name)); }
+  TableParam table(std::string name) { return TableParam(schema_.params, values_, std::move(name)); }
+  /// One of named options, read as the component's value of type E.
+  template <class E>
+  ChoiceParam<E> choice(std::string name) {
+    return ChoiceParam<E>(schema_.params, values_, std::move(name));
+  }
 
   void doc(std::string d) { schema_.doc = std::move(d); }
   void rate(double hz) { schema_.rate_hz = hz; }
@@ -155,7 +162,6 @@ class Builder {
   const std::vector<ParamProblem>& problems() const { return problems_; }
 
  private:
-  const ParamValue* find(const std::string& name) const;
   ComponentSchema schema_;
   ParamValues values_;
   std::vector<ParamProblem> problems_;

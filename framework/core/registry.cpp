@@ -4,9 +4,26 @@
 
 namespace cohort {
 
+namespace {
+// The schema `f` declares with default parameters (the registration doc when it sets none).
+ComponentSchema read_schema(const std::string& type, const std::string& doc, const Registry::Factory& f) {
+  Builder b(type);
+  try {
+    f(b);
+  } catch (const std::logic_error& e) {
+    throw std::logic_error("component type '" + type + "': " + e.what());
+  }
+  ComponentSchema s = b.take_schema();
+  if (s.doc.empty()) s.doc = doc;
+  require_unique_names(s);
+  return s;
+}
+}  // namespace
+
 void Registry::add(const std::string& type, const std::string& doc, Factory f) {
   if (entries_.count(type)) throw std::logic_error("component type registered twice: " + type);
-  entries_[type] = Entry{doc, std::move(f), nullptr};
+  ComponentSchema schema = read_schema(type, doc, f);
+  entries_[type] = Entry{doc, std::move(f), std::move(schema)};
 }
 
 std::vector<std::string> Registry::types() const {
@@ -16,15 +33,7 @@ std::vector<std::string> Registry::types() const {
 }
 
 const ComponentSchema& Registry::schema(const std::string& type) const {
-  const Entry& e = entries_.at(type);
-  if (!e.schema) {
-    Builder b(type);
-    auto c = e.factory(b);
-    auto s = b.take_schema();
-    if (s.doc.empty()) s.doc = e.doc;
-    e.schema = std::make_unique<ComponentSchema>(std::move(s));
-  }
-  return *e.schema;
+  return entries_.at(type).schema;
 }
 
 Instance Registry::make(const std::string& type, const ParamValues& values) const {

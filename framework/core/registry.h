@@ -22,7 +22,10 @@ class Registry {
  public:
   using Factory = std::function<std::unique_ptr<Component>(Builder&)>;
 
-  /// Registers T, which must be constructible from Builder&. `doc` is a one-line summary.
+  /// Registers T, which must be constructible from Builder&. `doc` is a one-line summary. Reads
+  /// the type's schema by constructing it with default parameters; throws std::logic_error,
+  /// naming the type, when the type is registered already, declares a name twice
+  /// (require_unique_names) or misdeclares a parameter.
   template <class T>
   void add(const std::string& type, const std::string& doc) {
     add(type, doc, [](Builder& b) { return std::make_unique<T>(b); });
@@ -32,7 +35,7 @@ class Registry {
   bool has(const std::string& type) const { return entries_.count(type) != 0; }
   /// Type names, sorted.
   std::vector<std::string> types() const;
-  /// The schema of a type, read by constructing it with default parameters.
+  /// The schema of a type, as read when it was registered.
   const ComponentSchema& schema(const std::string& type) const;
   /// Constructs a component with validated parameter values.
   Instance make(const std::string& type, const ParamValues& values) const;
@@ -41,7 +44,7 @@ class Registry {
   struct Entry {
     std::string doc;
     Factory factory;
-    mutable std::unique_ptr<ComponentSchema> schema;  // filled on first use
+    ComponentSchema schema;
   };
   std::map<std::string, Entry> entries_;
 };

@@ -10,6 +10,7 @@ Harness::Harness(const Registry::Factory& f, const std::string& type, const Para
   inst_.component = f(b);
   inst_.problems = b.problems();
   inst_.schema = b.take_schema();
+  require_unique_names(inst_.schema);
   for (const auto& p : inst_.schema.params) {
     auto it = values.find(p.name);
     if (it != values.end()) {

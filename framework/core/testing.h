@@ -19,7 +19,8 @@ namespace cohort {
 
 class Harness {
  public:
-  /// Builds T with the given parameters; throws if a parameter is invalid.
+  /// Builds T with the given parameters; throws std::invalid_argument if a parameter is invalid,
+  /// std::logic_error if T declares a name twice (require_unique_names).
   template <class T>
   static Harness of(const ParamValues& values = {}, std::uint64_t seed = 1) {
     return Harness(Registry::Factory([](Builder& b) { return std::make_unique<T>(b); }), "test", values,

@@ -11,17 +11,24 @@ void register_basic(Registry& r);
 
 namespace testing_components {
 
+enum class Pace { Fast, Slow };
+
 /// A component with one parameter of every kind and a cross-parameter rule.
 class Widget : public Component {
  public:
   explicit Widget(Builder& b)
       : in_(b.input<msgs::Pose2>("pose_in", "a pose", Need::Optional)),
         out_(b.output<msgs::Pose2>("pose", "the first pose")),
-        count_(b.integer("count", std::nullopt, 1, 10, "number of poses")),
-        speed_(b.real("speed", 1.0, "m/s", 0, 5, "speed limit")) {
-    b.text("mode", std::string("fast"), {"fast", "slow"}, "how to go");
-    b.flag("verbose", false, "say more");
-    poses_ = b.table("poses", Table{}, 3, "x m, y m, theta rad", -100, 100, "poses");
+        count_(b.integer("count").range(1, 10).doc("number of poses").required()),
+        speed_(b.real("speed").unit("m/s").range(0, 5).doc("speed limit").def(1.0)) {
+    b.choice<Pace>("mode")
+        .option("fast", Pace::Fast)
+        .option("slow", Pace::Slow)
+        .doc("how to go")
+        .def(Pace::Fast);
+    b.flag("verbose").doc("say more").def(false);
+    poses_ =
+        b.table("poses").columns(3).unit("x m, y m, theta rad").range(-100, 100).doc("poses").def(Table{});
     if (!poses_.empty() && static_cast<std::int64_t>(poses_.size()) != count_)
       b.problem("poses",
                 "has " + std::to_string(poses_.size()) + " rows but count is " + std::to_string(count_));
