@@ -9,6 +9,11 @@ cohort_test(graph_bad_test SOURCES framework/graph_bad_test.cpp DEPS cohort_grap
 cohort_test(exec_test SOURCES framework/exec_test.cpp DEPS cohort_graph cohort_exec cohort_basic)
 cohort_test(cli_test SOURCES framework/cli_test.cpp DEPS cohort_core cohort_test_support LABELS "e2e")
 add_dependencies(cli_test cohort)
+cohort_test(param_decl_test SOURCES framework/param_decl_test.cpp DEPS cohort_core cohort_msgs)
+# Misdeclared parameters do not compile: each case of framework/param_decl_misuse.cpp is compiled.
+add_test(NAME param_decl_misuse COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/framework/param_decl_misuse_check.sh
+                                        ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR})
+set_tests_properties(param_decl_misuse PROPERTIES LABELS "unit")
 
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(layering PROPERTIES LABELS "unit")
