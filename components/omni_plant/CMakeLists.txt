@@ -2,10 +2,6 @@
 # see ../../shared notes: Debian's SimTKcommon is built without NDEBUG).
 find_package(Simbody REQUIRED)
 
-# Contact geometry is the shared algorithm library cohort_geometry (components/geometry/).
-# cohort_shapes is its old name, kept for tests/omni_plant/CMakeLists.txt.
-add_library(cohort_shapes ALIAS cohort_geometry)
-
 # The world: configuration and Simbody physics; knows nothing of the framework.
 cohort_library(cohort_omni_plant_algo SOURCES world_spec.cpp simbody_world.cpp
                DEPS cohort_geometry PRIVATE_DEPS SimTKsimbody SimTKmath SimTKcommon)

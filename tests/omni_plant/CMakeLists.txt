@@ -1,3 +1,2 @@
-cohort_test(shapes_test SOURCES shapes_test.cpp DEPS cohort_shapes)
 cohort_test(simbody_world_test SOURCES simbody_world_test.cpp DEPS cohort_omni_plant_algo)
 cohort_test(omni_plant_test SOURCES omni_plant_test.cpp DEPS cohort_omni_plant cohort_omni_plant_algo)

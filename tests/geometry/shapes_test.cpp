@@ -1,5 +1,5 @@
 // Contact queries against hand-computed geometry.
-#include "components/omni_plant/shapes.h"
+#include "components/geometry/shapes.h"
 
 #include <gtest/gtest.h>
 
