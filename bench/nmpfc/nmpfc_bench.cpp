@@ -44,8 +44,8 @@ Problem field(int robots, bool crowd = false) {
       const double a = 2.399963 * j, r = 0.6 + 1.8 * std::sqrt((j + 0.5) / p.n_mates);
       p.mates[j].position = p.pose.position() + r * Vec2(std::cos(a), std::sin(a));
     }
-  p.obstacles[p.n_obstacles++] = DiscObstacle{Vec2(-1.5, 1.5), 0.3};
-  p.obstacles[p.n_obstacles++] = DiscObstacle{Vec2(3, -2), 0.5};
+  p.obstacles[p.n_obstacles++] = DiscObstacle{{-1.5, 1.5}, 0.3};
+  p.obstacles[p.n_obstacles++] = DiscObstacle{{3, -2}, 0.5};
   return p;
 }
 

@@ -16,7 +16,7 @@ endforeach()
 cohort_library(cohort_leader_planner_algo
                SOURCES obstacle_map.cpp search_pattern.cpp ompl_planner.cpp search_planner.cpp path_tracker.cpp
                        silent_robots.cpp approach_planner.cpp
-               PRIVATE_DEPS ${cohort_ompl_libs} ccd Eigen3::Eigen)
+               DEPS cohort_geometry PRIVATE_DEPS ${cohort_ompl_libs} ccd Eigen3::Eigen)
 target_include_directories(cohort_leader_planner_algo SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
 
 cohort_library(cohort_leader_planner SOURCES leader_planner.cpp path_follower.cpp approach.cpp world_inputs.cpp register.cpp

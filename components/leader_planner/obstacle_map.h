@@ -11,23 +11,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "components/geometry/obstacles.h"
 #include "components/leader_planner/plane.h"
 
 namespace cohort::planner {
 
-/// A disc obstacle.
-struct DiscObstacle {
-  P2 center;          ///< [m]
-  double radius = 0;  ///< [m]
-};
-
-/// A rectangle obstacle, rotated by yaw about its centre.
-struct BoxObstacle {
-  P2 center;          ///< [m]
-  double half_x = 0;  ///< half length along its own x axis [m]
-  double half_y = 0;  ///< half length along its own y axis [m]
-  double yaw = 0;     ///< rotation of its x axis from the world x axis [rad]
-};
+/// The obstacles the footprint keeps off: the shared shapes.
+using DiscObstacle = geom::Disc;
+using BoxObstacle = geom::Box;
 
 /// The walls around a field, as four boxes `thickness` [m] thick just outside `field` (their
 /// inner faces on its edges), so the footprint keeps off them as off any other box.

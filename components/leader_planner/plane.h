@@ -1,39 +1,21 @@
-// Planar points and small vector helpers for the planner's algorithm code (no framework types,
-// so the algorithm library stays testable and benchmarkable alone).
+// Planar helpers for the planner's algorithm code: the shared point of components/geometry,
+// polylines and rectangles (no framework types, so the algorithm library stays testable and
+// benchmarkable alone).
 #pragma once
 
 #include <cmath>
 #include <vector>
 
+#include "components/geometry/point.h"
+
 namespace cohort::planner {
 
-/// A point or vector in the world plane [m].
-struct P2 {
-  double x = 0;
-  double y = 0;
-};
-
-inline P2 operator+(P2 a, P2 b) {
-  return {a.x + b.x, a.y + b.y};
-}
-inline P2 operator-(P2 a, P2 b) {
-  return {a.x - b.x, a.y - b.y};
-}
-inline P2 operator*(double k, P2 a) {
-  return {k * a.x, k * a.y};
-}
-inline double dot(P2 a, P2 b) {
-  return a.x * b.x + a.y * b.y;
-}
-inline double cross(P2 a, P2 b) {
-  return a.x * b.y - a.y * b.x;
-}
-inline double norm(P2 a) {
-  return std::hypot(a.x, a.y);
-}
-inline double dist(P2 a, P2 b) {
-  return norm(a - b);
-}
+/// A point or vector in the world plane [m]: the shared geom::Point, with its arithmetic.
+using P2 = geom::Point;
+using geom::cross;
+using geom::dist;
+using geom::dot;
+using geom::norm;
 
 /// A polyline [m].
 using Polyline = std::vector<P2>;

@@ -172,7 +172,7 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
       proximity(e, e.norm(), w.l3, inv_dm, inv_close, t.mates);
     }
     for (int l = 0; l < s.n_obstacles; ++l) {
-      const Vec2 e = p - s.obstacle[l].center;  // eq. 14
+      const Vec2 e = p - vec(s.obstacle[l].center);  // eq. 14
       proximity(e, e.norm() - s.obstacle[l].radius, w.l4, inv_do, inv_close_o, t.obstacles);
     }
     // Boxes and walls the same way, by the distance to their edge (boundary.h).

@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "components/geometry/point.h"
+
 namespace cohort::nmpfc {
 
 using Vec2 = Eigen::Vector2d;
@@ -46,6 +48,11 @@ inline double cross(const Vec2& a, const Vec2& b) {
 /// Determinant of a 2x2 matrix (without pulling in Eigen's LU module).
 inline double det2(const Mat2& m) {
   return m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+}
+
+/// A point of components/geometry as a vector [m].
+inline Vec2 vec(const geom::Point& p) {
+  return Vec2(p.x, p.y);
 }
 
 inline bool finite(const Vec2& v) {

@@ -259,7 +259,7 @@ void NmpfcComponent::step(Context& ctx) const {
         return stop(ctx, mem, previous, msgs::kNmpfcObstacleNotFinite,
                     "nmpfc: obstacle not finite or negative radius");
       if (p.n_obstacles < kMaxObstacles)
-        p.obstacles[p.n_obstacles++] = DiscObstacle{Vec2(d.center.x, d.center.y), d.radius};
+        p.obstacles[p.n_obstacles++] = DiscObstacle{{d.center.x, d.center.y}, d.radius};
     }
   }
   if (const msgs::Boxes* boxes = ctx.get(boxes_)) {

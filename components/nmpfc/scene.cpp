@@ -69,7 +69,7 @@ void prepare(const Config& c, const Problem& p, Scene& s) {
   s.n_obstacles = 0;
   for (int l = 0; l < p.n_obstacles && l < kMaxObstacles; ++l) {
     const DiscObstacle& o = p.obstacles[l];
-    const double edge = (o.center - p0).norm() - o.radius;
+    const double edge = (vec(o.center) - p0).norm() - o.radius;
     const bool keep = !(c.cull && one_sided) || edge - (c.limits.v_max * T * np + kCullMargin) < reach_o;
     if (keep) s.obstacle[s.n_obstacles++] = o;
   }

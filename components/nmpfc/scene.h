@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 
+#include "components/geometry/obstacles.h"
 #include "components/nmpfc/boundary.h"
 #include "components/nmpfc/geometry.h"
 #include "components/nmpfc/models.h"
@@ -24,11 +25,8 @@ struct Mate {
   Vec2 velocity = Vec2::Zero();  ///< world frame [m/s]
 };
 
-/// A static disc obstacle.
-struct DiscObstacle {
-  Vec2 center = Vec2::Zero();  ///< [m]
-  double radius = 0;           ///< [m]
-};
+/// A static disc obstacle: the shared shape.
+using DiscObstacle = geom::Disc;
 
 /// det of the merged covariance of n robots spread evenly at distance d (n >= 2: the lines of
 /// sight balanced, sum u u^T = n/2 I; n = 1: a lone robot) [m^4].

@@ -78,7 +78,7 @@ Problem team_problem(int robots, CostMode mode) {
   p.center = TargetState{Vec2(0, 0), Vec2(0.3, 0.1)};
   for (int j = 0; j + 1 < robots; ++j)
     p.mates[p.n_mates++] = Mate{Vec2(-3 + 0.7 * (j % 6), -2 + 0.8 * (j / 6)), Vec2(0.1, 0)};
-  p.obstacles[p.n_obstacles++] = DiscObstacle{Vec2(-2, 1), 0.4};
+  p.obstacles[p.n_obstacles++] = DiscObstacle{{-2, 1}, 0.4};
   return p;
 }
 }  // namespace

@@ -195,7 +195,7 @@ TEST(NmpfcCost, MatesAndObstaclesWithTheCloseZone) {
   o.cost.w.close = 2000;
   Problem q = at_origin(0, Vec2(3, 3));
   q.n_obstacles = 1;
-  q.obstacles[0] = DiscObstacle{Vec2(0, 1), 0.5};
+  q.obstacles[0] = DiscObstacle{{0, 1}, 0.5};
   EXPECT_NEAR(eval(o, q, Controls::Zero()), 500 * (1 - 0.5 / 1.5) + 2000 * (1 - 0.5 / 0.55), 1e-9);
 }
 
@@ -363,8 +363,10 @@ TEST(NmpfcCost, ExactGradientMatchesCentralDifferences) {
       for (int j = 0; j < 3; ++j)
         p.mates[j] = Mate{p.pose.position() + 1.2 * Vec2(u(gen), u(gen)), Vec2(0.5 * u(gen), 0.5 * u(gen))};
       p.n_obstacles = 2;
-      for (int l = 0; l < 2; ++l)
-        p.obstacles[l] = DiscObstacle{p.pose.position() + Vec2(u(gen), u(gen)), 0.3};
+      for (int l = 0; l < 2; ++l) {
+        const Vec2 c = p.pose.position() + Vec2(u(gen), u(gen));
+        p.obstacles[l] = DiscObstacle{{c.x(), c.y()}, 0.3};
+      }
       Scene s;
       prepare(c, p, s);
       Controls x = Controls::Zero();

@@ -25,8 +25,10 @@ Problem random_problem(std::mt19937& gen, CostMode mode) {
   for (int j = 0; j < p.n_mates; ++j)
     p.mates[j] = Mate{p.pose.position() + 2 * Vec2(u(gen), u(gen)), Vec2(0.5 * u(gen), 0.5 * u(gen))};
   p.n_obstacles = static_cast<int>(gen() % 3);
-  for (int l = 0; l < p.n_obstacles; ++l)
-    p.obstacles[l] = DiscObstacle{p.pose.position() + 2 * Vec2(u(gen), u(gen)), 0.3};
+  for (int l = 0; l < p.n_obstacles; ++l) {
+    const Vec2 c = p.pose.position() + 2 * Vec2(u(gen), u(gen));
+    p.obstacles[l] = DiscObstacle{{c.x(), c.y()}, 0.3};
+  }
   return p;
 }
 
