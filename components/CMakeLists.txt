@@ -1,6 +1,6 @@
 # components/: robotics. Each folder is one component family: an algorithm library that knows
 # Eigen (and its own outside library) but not the framework, and a thin wrapper component.
-cohort_library(cohort_msgs DEPS cohort_core)
+cohort_library(cohort_msgs SOURCES msgs/world_reading.cpp DEPS cohort_core)
 
 # Every component family folder that exists is built. A family that registers components defines
 # cohort_<name> with a function register_<name>(Registry&) and appends cohort_<name> to

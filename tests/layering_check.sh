@@ -2,7 +2,7 @@
 # Enforces the include direction of README "Architecture":
 #   framework/core        -> the standard library only
 #   framework/*           -> never components/ or tests/
-#   components/msgs       -> only framework/core/msg.h and other messages
+#   components/msgs       -> other messages and framework/core (world_reading.h reads parameters and inputs)
 #   components/<family>/  -> its own family, components/msgs, framework/core; never another family
 #                            (components/geometry, the shared algorithm library, is open to all)
 #   algorithm files (each family lists them in ALGORITHM_FILES) -> never framework/ or msgs
@@ -24,7 +24,7 @@ grep -HoE '^\s*#\s*include\s*"[^"]+"' $files | sed -E 's/:\s*#\s*include\s*"/:/;
       if (f ~ /^tools\//) { if (inc ~ /^tests\//) msg = "tools include tests: " inc }
       else if (f ~ /^framework\/core\//) { if (inc !~ /^framework\/core\//) msg = "core includes " inc }
       else if (f ~ /^framework\//) { if (inc ~ /^(components|tests)\//) msg = "framework includes " inc }
-      else if (f ~ /^components\/msgs\//) { if (inc !~ /^components\/msgs\// && inc != "framework/core/msg.h") msg = "messages include " inc }
+      else if (f ~ /^components\/msgs\//) { if (inc !~ /^components\/msgs\// && inc !~ /^framework\/core\//) msg = "messages include " inc }
       else if (f ~ /^components\//) {
         if (inc ~ /^tests\//) msg = "includes tests: " inc
         else if (inc ~ /^framework\// && inc !~ /^framework\/core\//) msg = "component includes " inc " (only framework/core is allowed)"

@@ -52,13 +52,7 @@ LeaderPlanner::LeaderPlanner(Builder& b)
              "how long a silent mate may keep moving at its last velocity (watchdog and braking)");
   const Table boxes = b.table("static_boxes", Table{}, 5, "m, m, m, m, rad", -1e3, 1e3,
                               "boxes known beforehand, as the plant's: [cx, cy, size_x, size_y, theta]");
-  for (const auto& row : boxes) {
-    if (row[2] <= 0 || row[3] <= 0) {
-      b.problem("static_boxes", "box sizes must be > 0");
-      break;
-    }
-    boxes_.push_back({{row[0], row[1]}, 0.5 * row[2], 0.5 * row[3], row[4]});
-  }
+  for (const msgs::Box& x : msgs::box_rows(b, "static_boxes", boxes)) boxes_.push_back(box_obstacle(x));
   // The field's walls (the nmpfc's `walls`): every path, lawnmower point and detour keeps the
   // footprint (radius plus clearance) off them, as off any box.
   for (const auto& w : walls_param(b)) boxes_.push_back(w);

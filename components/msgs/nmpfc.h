@@ -45,7 +45,7 @@ enum NmpfcWarning : std::uint32_t {
   kNmpfcLeaderMissing = 1u << 6,       ///< Follow mode, leader id not in the team
   kNmpfcLeaderNotFinite = 1u << 7,     ///< leader pose or velocity NaN/inf
   kNmpfcMateNotFinite = 1u << 8,       ///< a mate's pose or velocity NaN/inf
-  kNmpfcObstacleNotFinite = 1u << 9,   ///< an obstacle NaN/inf, or its radius < 0
+  kNmpfcObstacleNotFinite = 1u << 9,   ///< an obstacle NaN/inf or of negative size was left out (solved)
   kNmpfcSolutionNotFinite = 1u << 10,  ///< the optimizer produced NaN (should never happen)
 };
 

@@ -137,16 +137,8 @@ NmpfcComponent::NmpfcComponent(Builder& b)
   config_.symmetry_break =
       b.flag("symmetry_break", true,
              "a robot blocked by a nearer mate passes it on the left when exactly symmetric");
-  const std::vector<double> walls =
-      b.reals("walls", std::vector<double>{}, "m", -1e3, 1e3,
-              "walls around the field to keep off, as the discs: [x_min, y_min, x_max, y_max]; [] = none");
-  if (!walls.empty()) {
-    if (walls.size() != 4 || !(walls[0] < walls[2]) || !(walls[1] < walls[3]))
-      b.problem("walls",
-                "walls must be [] or [x_min, y_min, x_max, y_max] with x_min < x_max and y_min < y_max");
-    else
-      walls_ = field_walls(walls[0], walls[1], walls[2], walls[3]), n_walls_ = 4;
-  }
+  if (const std::optional<msgs::Field> f = msgs::walls_param(b))
+    walls_ = field_walls(f->x_min, f->y_min, f->x_max, f->y_max), n_walls_ = 4;
   if (c.n1 > c.np) b.problem("n1", "n1 must not exceed np");
   if (c.nc > c.np) b.problem("nc", "nc must not exceed np");
   const std::string err = validate(config_);
@@ -245,7 +237,7 @@ void NmpfcComponent::step(Context& ctx) const {
   if ((p.center.position - p.pose.position()).norm() < kZeroDistance)
     return stop(ctx, mem, previous, msgs::kNmpfcTargetAtRobot, "nmpfc: target at zero distance");
 
-  // A mate or an obstacle we cannot place is one we might hit: stop, as for any bad input.
+  // A mate we cannot place is one we might hit: stop, as for any bad input.
   for (const msgs::RobotState& r : team->robots) {
     if (r.id == id_) continue;
     if (!finite(r))
@@ -253,25 +245,16 @@ void NmpfcComponent::step(Context& ctx) const {
     if (p.n_mates < kMaxMates)
       p.mates[p.n_mates++] = Mate{Vec2(r.pose.x, r.pose.y), Vec2(r.velocity.vx, r.velocity.vy)};
   }
-  if (const msgs::Obstacles* obs = ctx.get(obstacles_)) {
-    for (const msgs::Disc& d : obs->discs) {
-      if (!finite(d.center) || !std::isfinite(d.radius) || d.radius < 0)
-        return stop(ctx, mem, previous, msgs::kNmpfcObstacleNotFinite,
-                    "nmpfc: obstacle not finite or negative radius");
-      if (p.n_obstacles < kMaxObstacles)
-        p.obstacles[p.n_obstacles++] = DiscObstacle{{d.center.x, d.center.y}, d.radius};
-    }
-  }
-  if (const msgs::Boxes* boxes = ctx.get(boxes_)) {
-    for (const msgs::Box& bx : boxes->boxes) {
-      if (!finite(bx.center) || !std::isfinite(bx.theta) || !std::isfinite(bx.size_x) ||
-          !std::isfinite(bx.size_y) || bx.size_x < 0 || bx.size_y < 0)
-        return stop(ctx, mem, previous, msgs::kNmpfcObstacleNotFinite,
-                    "nmpfc: box not finite or negative size");
-      if (p.n_boxes < kMaxObstacles)
-        p.boxes[p.n_boxes++] = make_box(Vec2(bx.center.x, bx.center.y), bx.size_x, bx.size_y, bx.theta);
-    }
-  }
+  // An obstacle we cannot place is left out with a warning, as by every family (world_reading.h).
+  const msgs::UsableObstacles world =
+      msgs::usable_obstacles(ctx.get(obstacles_), ctx.get(boxes_), ctx,
+                             "nmpfc: an obstacle with a non-finite value or a negative size was ignored");
+  for (const msgs::Disc& d : world.discs)
+    if (p.n_obstacles < kMaxObstacles)
+      p.obstacles[p.n_obstacles++] = DiscObstacle{{d.center.x, d.center.y}, d.radius};
+  for (const msgs::Box& bx : world.boxes)
+    if (p.n_boxes < kMaxObstacles)
+      p.boxes[p.n_boxes++] = make_box(Vec2(bx.center.x, bx.center.y), bx.size_x, bx.size_y, bx.theta);
   p.n_walls = n_walls_;
   p.walls = walls_;
 
@@ -315,7 +298,7 @@ void NmpfcComponent::step(Context& ctx) const {
   plan.iterations = sol.stats.iterations;
   plan.accepted = sol.stats.accepted;
   plan.evaluations = sol.stats.evaluations;
-  plan.warnings = 0;
+  plan.warnings = world.left_out ? std::uint32_t{msgs::kNmpfcObstacleNotFinite} : 0u;
 }
 
 }  // namespace cohort::nmpfc

@@ -5,8 +5,10 @@
 // the robot heads for its waypoint instead of the target; README decision 12). Outputs: cmd (body-frame
 // velocity with id), plan (trajectory, cost terms, iterations, warnings). In Follow mode the
 // leader (mode.leader_id == id) publishes no cmd: its path follower drives it. A bad or missing
-// input (NaN/inf anywhere, own state or leader missing, no target, target at zero distance)
-// gives a braking command within the limits and a counted warning, never NaN.
+// input (NaN/inf in a robot state or the target, own state or leader missing, no target, target
+// at zero distance) gives a braking command within the limits and a counted warning, never NaN;
+// an obstacle with a NaN/inf value or a negative size is left out with a counted warning, as by
+// every family (components/msgs/world_reading.h).
 #pragma once
 
 #include "components/msgs/boxes.h"
@@ -16,6 +18,7 @@
 #include "components/msgs/robot.h"
 #include "components/msgs/target.h"
 #include "components/msgs/world.h"
+#include "components/msgs/world_reading.h"
 #include "components/nmpfc/controller.h"
 #include "framework/core/component.h"
 #include "framework/core/context.h"

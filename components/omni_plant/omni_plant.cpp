@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "components/msgs/world_reading.h"
 #include "components/omni_plant/simbody_world.h"
 
 namespace cohort {
@@ -94,18 +95,14 @@ OmniPlant::OmniPlant(Builder& b)
   s.field_width = b.real("field_width", 8.0, "m", 0.5, 1000.0, "field size along y, centred on the origin");
   s.walls = b.flag("walls", false, "a wall around the field");
   s.wall_thickness = b.real("wall_thickness", 0.5, "m", 0.01, 10.0, "wall thickness, outside the field");
-  for (const auto& r :
-       b.table("obstacles", Table{}, 3, "m", -kBig, kBig, "static discs [[x, y, radius], ...]")) {
-    if (!row_ok(r, 3)) continue;
-    if (r[2] <= 0) b.problem("obstacles", "obstacle radius must be > 0");
-    s.discs.push_back(geom::Shape::disc(r[0], r[1], r[2]));
-  }
-  for (const auto& r : b.table("boxes", Table{}, 5, "", -kBig, kBig,
-                               "static boxes [[cx [m], cy [m], size_x [m], size_y [m], theta [rad]], ...]")) {
-    if (!row_ok(r, 5)) continue;
-    if (r[2] <= 0 || r[3] <= 0) b.problem("boxes", "box sizes must be > 0");
-    s.boxes.push_back(geom::Shape::box(r[0], r[1], r[2], r[3], r[4]));
-  }
+  const Table discs =
+      b.table("obstacles", Table{}, 3, "m", -kBig, kBig, "static discs [[x, y, radius], ...]");
+  for (const msgs::Disc& d : msgs::disc_rows(b, "obstacles", discs))
+    s.discs.push_back(geom::Shape::disc(d.center.x, d.center.y, d.radius));
+  const Table boxes = b.table("boxes", Table{}, 5, "", -kBig, kBig,
+                              "static boxes [[cx [m], cy [m], size_x [m], size_y [m], theta [rad]], ...]");
+  for (const msgs::Box& x : msgs::box_rows(b, "boxes", boxes))
+    s.boxes.push_back(geom::Shape::box(x.center.x, x.center.y, x.size_x, x.size_y, x.theta));
   if (s.discs.size() > msgs::kMaxObstacles || s.boxes.size() > msgs::kMaxObstacles)
     b.problem("obstacles", "at most " + std::to_string(msgs::kMaxObstacles) + " discs and as many boxes");
   if (s.robots.size() > msgs::kMaxRobots)

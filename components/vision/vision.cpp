@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "components/msgs/world_reading.h"
+
 namespace cohort {
 
 Vision::Vision(Builder& b)
@@ -59,12 +61,13 @@ void Vision::step(Context& ctx) const {
   if (cam_.occlusion) {
     for (const auto& r : team->robots)
       if (r.id != id_) blockers.push_back(vision::Blocker::disc(r.pose.x, r.pose.y, robot_radius_));
-    if (const msgs::Obstacles* obs = ctx.get(obstacles_))
-      for (const auto& d : obs->discs)
-        blockers.push_back(vision::Blocker::disc(d.center.x, d.center.y, d.radius));
-    if (const msgs::Boxes* bx = ctx.get(boxes_))
-      for (const auto& k : bx->boxes)
-        blockers.push_back(vision::Blocker::rect(k.center.x, k.center.y, k.size_x, k.size_y, k.theta));
+    const msgs::UsableObstacles world =
+        msgs::usable_obstacles(ctx.get(obstacles_), ctx.get(boxes_), ctx,
+                               "vision: an obstacle with a non-finite value or a negative size was ignored");
+    for (const auto& d : world.discs)
+      blockers.push_back(vision::Blocker::disc(d.center.x, d.center.y, d.radius));
+    for (const auto& k : world.boxes)
+      blockers.push_back(vision::Blocker::rect(k.center.x, k.center.y, k.size_x, k.size_y, k.theta));
   }
   const vision::Pose self{me->pose.x, me->pose.y, me->pose.theta};
   const bool present = ball && ball->present;

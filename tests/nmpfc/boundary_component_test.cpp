@@ -1,6 +1,6 @@
 // The nmpfc component's boxes input and walls parameter through the Harness: a box or a wall
-// near the robot is charged in (18f), a malformed `walls` is refused by name, a box with NaN
-// stops the robot like any obstacle it cannot place.
+// near the robot is charged in (18f), a malformed `walls` is refused by name, a box with NaN or a
+// negative size is left out with a counted warning, like any obstacle it cannot place.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,15 +78,18 @@ TEST(NmpfcBoundaryComponent, TheWallsParameterNamesTheField) {
   }
 }
 
-TEST(NmpfcBoundaryComponent, ABoxThatCannotBePlacedStopsTheRobot) {
+TEST(NmpfcBoundaryComponent, ABoxThatCannotBePlacedIsLeftOut) {
+  const char* what = "nmpfc: an obstacle with a non-finite value or a negative size was ignored";
   Harness h = Harness::of<NmpfcComponent>({{"id", std::int64_t{1}}});
   h.set("team", alone(0, 0));
   h.set("target", ball(4, 0));
   h.step();
-  h.set("boxes", one_box(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.4, 2.0));
-  h.step();
-  const auto* plan = h.out<msgs::NmpfcPlan>("plan");
-  EXPECT_EQ(plan->status, msgs::NmpfcStatus::Stopped);
-  EXPECT_TRUE(plan->warnings & msgs::kNmpfcObstacleNotFinite);
-  EXPECT_EQ(h.warnings("nmpfc: box not finite or negative size"), 1u);
+  std::size_t count = 0;
+  for (const msgs::Boxes& bad :
+       {one_box(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.4, 2.0), one_box(1.0, 0.0, -0.4, 2.0)}) {
+    h.set("boxes", bad);
+    EXPECT_EQ(obstacle_term(h), 0) << "the box is not there";
+    EXPECT_EQ(h.out<msgs::NmpfcPlan>("plan")->warnings, std::uint32_t{msgs::kNmpfcObstacleNotFinite});
+    EXPECT_EQ(h.warnings(what), ++count);
+  }
 }

@@ -286,16 +286,46 @@ TEST(NmpfcComponent, BadInputsStopSafelyWithACountedWarning) {
         h.set("team", t);
       },
       "nmpfc: mate state not finite", msgs::kNmpfcMateNotFinite);
+}
+
+// An obstacle that cannot be placed is left out with a counted warning, the rule of every family
+// that reads obstacles: the step solves exactly as without it, and its plan carries the bit.
+TEST(NmpfcComponent, ABadObstacleIsLeftOutWithACountedWarning) {
+  const char* what = "nmpfc: an obstacle with a non-finite value or a negative size was ignored";
+  msgs::Obstacles good;
+  good.discs.push_back(msgs::Disc{{2.5, -1.0}, 0.3});
+  Harness clean = make(1);
+  clean.set("team", team3());
+  clean.set("target", ball());
+  clean.set("obstacles", good);
+  clean.step(0.0);
+  const msgs::NmpfcPlan expected = *clean.out<msgs::NmpfcPlan>("plan");
   for (const msgs::Disc& bad :
        {msgs::Disc{{kNaN, 0}, 0.3}, msgs::Disc{{1, 1}, kInf}, msgs::Disc{{1, 1}, -1}}) {
-    expect_stop(
-        [&](Harness& h) {
-          msgs::Obstacles obs;
-          obs.discs.push_back(msgs::Disc{{2.5, -1.0}, 0.3});
-          obs.discs.push_back(bad);
-          h.set("obstacles", obs);
-        },
-        "nmpfc: obstacle not finite or negative radius", msgs::kNmpfcObstacleNotFinite);
+    Harness h = make(1);
+    h.set("team", team3());
+    h.set("target", ball());
+    msgs::Obstacles obs = good;
+    obs.discs.push_back(bad);
+    h.set("obstacles", obs);
+    h.step(0.0);
+    const auto* plan = h.out<msgs::NmpfcPlan>("plan");
+    ASSERT_TRUE(plan);
+    EXPECT_EQ(plan->status, msgs::NmpfcStatus::Solved);
+    EXPECT_EQ(plan->warnings, std::uint32_t{msgs::kNmpfcObstacleNotFinite});
+    EXPECT_EQ(h.warnings(what), 1u);
+    const auto* cmd = h.out<msgs::BodyVelocity>("cmd");
+    ASSERT_TRUE(cmd);
+    EXPECT_EQ(cmd->v, expected.command.v);
+    EXPECT_EQ(cmd->vn, expected.command.vn);
+    EXPECT_EQ(cmd->w, expected.command.w);
+    EXPECT_EQ(plan->trajectory, expected.trajectory);
+    EXPECT_EQ(plan->terms.obstacles, expected.terms.obstacles);
+
+    h.set("obstacles", good);
+    h.step();
+    EXPECT_EQ(h.out<msgs::NmpfcPlan>("plan")->warnings, 0u) << "good input sets no bit";
+    EXPECT_EQ(h.warnings(what), 1u) << "good input counts no further warning";
   }
 }
 

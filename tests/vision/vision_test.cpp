@@ -70,6 +70,29 @@ TEST(Vision, ObstacleInTheWayHidesTheBall) {
   EXPECT_FALSE(h.out<msgs::Observation>("observation")->visible);
 }
 
+// An obstacle that cannot be placed hides nothing: left out with a counted warning, as by every
+// family that reads obstacles; the good ones still hide the ball.
+TEST(Vision, ABadObstacleIsLeftOutWithACountedWarning) {
+  const char* what = "vision: an obstacle with a non-finite value or a negative size was ignored";
+  auto h = Harness::of<Vision>({{"id", std::int64_t{1}}});
+  h.set("states", team({robot(1, -3, 0, 0)}));
+  h.set("ball", ball(0, 0));
+  msgs::Obstacles obs;
+  obs.discs.push_back({{-1.5, 0.0}, std::nan("")});
+  h.set("obstacles", obs);
+  msgs::Boxes boxes;
+  boxes.boxes.push_back({{-1.5, 0.0}, -0.5, 0.5, 0.0});
+  h.set("boxes", boxes);
+  h.step(0.0);
+  EXPECT_TRUE(h.out<msgs::Observation>("observation")->visible);
+  EXPECT_EQ(h.warnings(what), 1u);
+  boxes.boxes.push_back({{-1.5, 0.0}, 0.5, 0.5, 0.0});
+  h.set("boxes", boxes);
+  h.step();
+  EXPECT_FALSE(h.out<msgs::Observation>("observation")->visible) << "the good box hides the ball";
+  EXPECT_EQ(h.warnings(what), 2u);
+}
+
 TEST(Vision, NothingToSeeWithoutABallOrItsOwnState) {
   auto h = Harness::of<Vision>({{"id", std::int64_t{3}}});
   h.set("states", team({robot(1, -3, 0, 0)}));
