@@ -1,9 +1,11 @@
 #include "components/nmpfc/nmpfc_component.h"
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "components/msgs/world_reading.h"
 #include "components/nmpfc/limits.h"
 
 namespace cohort::nmpfc {
@@ -24,6 +26,9 @@ bool finite(const msgs::RobotState& r) {
 }
 bool finite(const msgs::Vec2& v) {
   return std::isfinite(v.x) && std::isfinite(v.y);
+}
+bool finite(const BodyCmd& u) {
+  return std::isfinite(u.v) && std::isfinite(u.vn) && std::isfinite(u.w);
 }
 
 template <class E>
@@ -146,109 +151,106 @@ NmpfcComponent::NmpfcComponent(Builder& b)
   b.problem("np", err);
 }
 
-void NmpfcComponent::stop(Context& ctx, Memory& mem, const BodyCmd& previous, std::uint32_t bits,
-                          const char* what) const {
-  ctx.warn(what);
-  const BodyCmd u = stop_command(previous, ctx.period(), config_.limits);
-  ctx.publish(cmd_, to_msg(u, id_));
-  mem.sent_last = true;
-  mem.last = u;
-  mem.has_solution = false;
-  msgs::NmpfcPlan& plan = ctx.write(plan_);
-  plan = msgs::NmpfcPlan{};
-  plan.robot_id = id_;
-  plan.status = msgs::NmpfcStatus::Stopped;
-  plan.command = to_msg(u, id_);
-  plan.warnings = bits;
-  plan.stamp = ctx.time();
-}
-
 void NmpfcComponent::step(Context& ctx) const {
   Memory& mem = ctx.state(memory_);
   const bool sent_before = mem.sent_last;
   mem.sent_last = false;
-  // Until we know better, braking starts from the last command we sent (or rest).
-  BodyCmd previous = sent_before ? mem.last : BodyCmd{};
-
   // The leader in Follow mode is driven by its path follower: publish no cmd at all.
   const msgs::Mode* mode = ctx.get(mode_);
-  const bool follow = mode && mode->mode == msgs::FormationMode::Follow;
-  if (follow && mode->leader_id == id_) {
-    msgs::NmpfcPlan& plan = ctx.write(plan_);
-    plan = msgs::NmpfcPlan{};
-    plan.robot_id = id_;
-    plan.mode = msgs::FormationMode::Follow;
-    plan.leader_id = id_;
-    plan.status = msgs::NmpfcStatus::Leader;
-    plan.stamp = ctx.time();
-    mem.has_solution = false;
-    return;
-  }
+  if (mode && mode->mode == msgs::FormationMode::Follow && mode->leader_id == id_) return lead(ctx, mem);
 
+  StepInput in;
+  // Until we know better, braking starts from the last command we sent (or rest).
+  in.previous = sent_before ? mem.last : BodyCmd{};
+  if (const std::optional<StopReason> why = read(ctx, mode, sent_before, in))
+    return stop(ctx, mem, in.previous, *why);
+  const Config c = config_for(in);
+  const Controls start = mem.has_solution ? shift(mem.u, c.cost.nc) : hold(in.previous, c.cost.nc);
+  const Solution sol = solve(c, in.problem, start);
+  if (!finite(sol.command))
+    return stop(ctx, mem, in.previous, {msgs::kNmpfcSolutionNotFinite, "nmpfc: solution not finite"});
+  publish(ctx, mem, in, c, sol);
+}
+
+std::optional<StopReason> NmpfcComponent::read(Context& ctx, const msgs::Mode* mode, bool sent_before,
+                                               StepInput& in) const {
   const msgs::TeamStates* team = ctx.get(team_);
-  if (!team) return stop(ctx, mem, previous, msgs::kNmpfcNoTeam, "nmpfc: no team states");
+  if (!team) return StopReason{msgs::kNmpfcNoTeam, "nmpfc: no team states"};
   const msgs::RobotState* own = team->find(id_);
-  if (!own) return stop(ctx, mem, previous, msgs::kNmpfcOwnMissing, "nmpfc: own id missing from the team");
-  if (!finite(*own)) return stop(ctx, mem, previous, msgs::kNmpfcOwnNotFinite, "nmpfc: own state not finite");
+  if (!own) return StopReason{msgs::kNmpfcOwnMissing, "nmpfc: own id missing from the team"};
+  if (!finite(*own)) return StopReason{msgs::kNmpfcOwnNotFinite, "nmpfc: own state not finite"};
 
   // U(k-1): what we sent last step, or else what the robot does (another driver, or a start).
   if (!sent_before) {
-    previous =
+    in.previous =
         clamp_speed(body_command(Vec2(own->velocity.vx, own->velocity.vy), own->velocity.w, own->pose.theta),
                     config_.limits);
   }
-
-  Problem p;
-  p.mode = follow ? CostMode::Follow : CostMode::Track;
+  Problem& p = in.problem;
+  in.follow = mode && mode->mode == msgs::FormationMode::Follow;
+  in.leader_id = in.follow ? mode->leader_id : 0;
+  p.mode = in.follow ? CostMode::Follow : CostMode::Track;
   p.pose = Pose{own->pose.x, own->pose.y, own->pose.theta};
-  p.previous = previous;
+  p.previous = in.previous;
   p.dt = ctx.period();
-  if (follow) {
-    const msgs::RobotState* leader = team->find(mode->leader_id);
-    if (!leader)
-      return stop(ctx, mem, previous, msgs::kNmpfcLeaderMissing, "nmpfc: leader missing from the team");
-    if (!finite(*leader))
-      return stop(ctx, mem, previous, msgs::kNmpfcLeaderNotFinite, "nmpfc: leader state not finite");
+  if (const std::optional<StopReason> why = read_center(ctx, *team, in)) return why;
+  if ((p.center.position - p.pose.position()).norm() < kZeroDistance)
+    return StopReason{msgs::kNmpfcTargetAtRobot, "nmpfc: target at zero distance"};
+  if (const std::optional<StopReason> why = read_mates(*team, p)) return why;
+  read_obstacles(ctx, in);
+  return std::nullopt;
+}
+
+std::optional<StopReason> NmpfcComponent::read_center(Context& ctx, const msgs::TeamStates& team,
+                                                      StepInput& in) const {
+  Problem& p = in.problem;
+  if (in.follow) {
+    const msgs::RobotState* leader = team.find(in.leader_id);
+    if (!leader) return StopReason{msgs::kNmpfcLeaderMissing, "nmpfc: leader missing from the team"};
+    if (!finite(*leader)) return StopReason{msgs::kNmpfcLeaderNotFinite, "nmpfc: leader state not finite"};
     p.center.position = Vec2(leader->pose.x, leader->pose.y);
     p.center.velocity = Vec2(leader->velocity.vx, leader->velocity.vy);
-  } else {
-    const msgs::TargetEstimate* target = ctx.get(target_);
-    if (!target) return stop(ctx, mem, previous, msgs::kNmpfcNoTarget, "nmpfc: no target estimate");
-    if (!finite(target->position) || !finite(target->velocity))
-      return stop(ctx, mem, previous, msgs::kNmpfcTargetNotFinite, "nmpfc: target estimate not finite");
-    p.center.position = Vec2(target->position.x, target->position.y);
-    p.center.velocity = Vec2(target->velocity.x, target->velocity.y);
+    return std::nullopt;
   }
+  const msgs::TargetEstimate* target = ctx.get(target_);
+  if (!target) return StopReason{msgs::kNmpfcNoTarget, "nmpfc: no target estimate"};
+  if (!finite(target->position) || !finite(target->velocity))
+    return StopReason{msgs::kNmpfcTargetNotFinite, "nmpfc: target estimate not finite"};
+  p.center.position = Vec2(target->position.x, target->position.y);
+  p.center.velocity = Vec2(target->velocity.x, target->velocity.y);
   // A detour (decision 12): the straight line to the target is blocked, and the paper's cost
   // would hold the robot in front of the obstacle. Head for the waypoint instead: (19a) with
   // D = 0 toward a still point, facing it, mates and obstacles as always; no (18a), spread or
   // rest term (there is no formation to form round a waypoint, and the rest term would brake).
-  bool detouring = false;
-  if (!follow && use_detour_) {
-    const msgs::Detour* d = ctx.get(detour_);
-    if (d && d->active && d->robot_id == id_ && finite(d->waypoint) &&
-        (Vec2(d->waypoint.x, d->waypoint.y) - p.pose.position()).norm() >= kZeroDistance) {
-      detouring = true;
-      p.mode = CostMode::Follow;
-      p.center.position = Vec2(d->waypoint.x, d->waypoint.y);
-      p.center.velocity = Vec2::Zero();
-    }
+  const msgs::Detour* d = use_detour_ ? ctx.get(detour_) : nullptr;
+  if (d && d->active && d->robot_id == id_ && finite(d->waypoint) &&
+      (Vec2(d->waypoint.x, d->waypoint.y) - p.pose.position()).norm() >= kZeroDistance) {
+    in.detouring = true;
+    p.mode = CostMode::Follow;
+    p.center.position = Vec2(d->waypoint.x, d->waypoint.y);
+    p.center.velocity = Vec2::Zero();
   }
-  if ((p.center.position - p.pose.position()).norm() < kZeroDistance)
-    return stop(ctx, mem, previous, msgs::kNmpfcTargetAtRobot, "nmpfc: target at zero distance");
+  return std::nullopt;
+}
 
+std::optional<StopReason> NmpfcComponent::read_mates(const msgs::TeamStates& team, Problem& p) const {
   // A mate we cannot place is one we might hit: stop, as for any bad input.
-  for (const msgs::RobotState& r : team->robots) {
+  for (const msgs::RobotState& r : team.robots) {
     if (r.id == id_) continue;
-    if (!finite(r))
-      return stop(ctx, mem, previous, msgs::kNmpfcMateNotFinite, "nmpfc: mate state not finite");
+    if (!finite(r)) return StopReason{msgs::kNmpfcMateNotFinite, "nmpfc: mate state not finite"};
     if (p.n_mates < kMaxMates)
       p.mates[p.n_mates++] = Mate{Vec2(r.pose.x, r.pose.y), Vec2(r.velocity.vx, r.velocity.vy)};
   }
+  return std::nullopt;
+}
+
+void NmpfcComponent::read_obstacles(Context& ctx, StepInput& in) const {
   // An obstacle we cannot place is left out with a warning, as by every family (world_reading.h).
   const msgs::UsableObstacles world =
       msgs::usable_obstacles(ctx.get(obstacles_), ctx.get(boxes_), ctx,
                              "nmpfc: an obstacle with a non-finite value or a negative size was ignored");
+  if (world.left_out) in.warnings |= msgs::kNmpfcObstacleNotFinite;
+  Problem& p = in.problem;
   for (const msgs::Disc& d : world.discs)
     if (p.n_obstacles < kMaxObstacles)
       p.obstacles[p.n_obstacles++] = DiscObstacle{{d.center.x, d.center.y}, d.radius};
@@ -257,19 +259,21 @@ void NmpfcComponent::step(Context& ctx) const {
       p.boxes[p.n_boxes++] = make_box(Vec2(bx.center.x, bx.center.y), bx.size_x, bx.size_y, bx.theta);
   p.n_walls = n_walls_;
   p.walls = walls_;
+}
 
+Config NmpfcComponent::config_for(const StepInput& in) const {
   Config c = config_;
-  c.cost.p_val = follow ? p_val_follow_ : p_val_;
-  if (detouring) {
+  c.cost.p_val = in.follow ? p_val_follow_ : p_val_;
+  if (in.detouring) {
     c.cost.d_val = 0;
     c.cost.w.rest = 0;
   }
-  const Controls start = mem.has_solution ? shift(mem.u, c.cost.nc) : hold(previous, c.cost.nc);
-  const Solution sol = solve(c, p, start);
-  const BodyCmd u = sol.command;
-  if (!std::isfinite(u.v) || !std::isfinite(u.vn) || !std::isfinite(u.w))
-    return stop(ctx, mem, previous, msgs::kNmpfcSolutionNotFinite, "nmpfc: solution not finite");
+  return c;
+}
 
+void NmpfcComponent::publish(Context& ctx, Memory& mem, const StepInput& in, const Config& c,
+                             const Solution& sol) const {
+  const BodyCmd u = sol.command;
   ctx.publish(cmd_, to_msg(u, id_));
   mem.sent_last = true;
   mem.last = u;
@@ -279,8 +283,8 @@ void NmpfcComponent::step(Context& ctx) const {
   msgs::NmpfcPlan& plan = ctx.write(plan_);
   plan = msgs::NmpfcPlan{};
   plan.robot_id = id_;
-  plan.mode = follow ? msgs::FormationMode::Follow : msgs::FormationMode::Track;
-  plan.leader_id = follow ? mode->leader_id : 0;
+  plan.mode = in.follow ? msgs::FormationMode::Follow : msgs::FormationMode::Track;
+  plan.leader_id = in.leader_id;
   plan.stamp = ctx.time();
   plan.status = msgs::NmpfcStatus::Solved;
   plan.command = to_msg(u, id_);
@@ -298,7 +302,34 @@ void NmpfcComponent::step(Context& ctx) const {
   plan.iterations = sol.stats.iterations;
   plan.accepted = sol.stats.accepted;
   plan.evaluations = sol.stats.evaluations;
-  plan.warnings = world.left_out ? std::uint32_t{msgs::kNmpfcObstacleNotFinite} : 0u;
+  plan.warnings = in.warnings;
+}
+
+void NmpfcComponent::lead(Context& ctx, Memory& mem) const {
+  msgs::NmpfcPlan& plan = ctx.write(plan_);
+  plan = msgs::NmpfcPlan{};
+  plan.robot_id = id_;
+  plan.mode = msgs::FormationMode::Follow;
+  plan.leader_id = id_;
+  plan.status = msgs::NmpfcStatus::Leader;
+  plan.stamp = ctx.time();
+  mem.has_solution = false;
+}
+
+void NmpfcComponent::stop(Context& ctx, Memory& mem, const BodyCmd& previous, const StopReason& why) const {
+  ctx.warn(why.what);
+  const BodyCmd u = stop_command(previous, ctx.period(), config_.limits);
+  ctx.publish(cmd_, to_msg(u, id_));
+  mem.sent_last = true;
+  mem.last = u;
+  mem.has_solution = false;
+  msgs::NmpfcPlan& plan = ctx.write(plan_);
+  plan = msgs::NmpfcPlan{};
+  plan.robot_id = id_;
+  plan.status = msgs::NmpfcStatus::Stopped;
+  plan.command = to_msg(u, id_);
+  plan.warnings = why.bit;
+  plan.stamp = ctx.time();
 }
 
 }  // namespace cohort::nmpfc

@@ -11,6 +11,9 @@
 // every family (components/msgs/world_reading.h).
 #pragma once
 
+#include <cstdint>
+#include <optional>
+
 #include "components/msgs/boxes.h"
 #include "components/msgs/mode.h"
 #include "components/msgs/nmpfc.h"
@@ -18,7 +21,6 @@
 #include "components/msgs/robot.h"
 #include "components/msgs/target.h"
 #include "components/msgs/world.h"
-#include "components/msgs/world_reading.h"
 #include "components/nmpfc/controller.h"
 #include "framework/core/component.h"
 #include "framework/core/context.h"
@@ -33,14 +35,48 @@ struct Memory {
   BodyCmd last;                   ///< that cmd
 };
 
+/// Why a step brakes instead of solving.
+struct StopReason {
+  std::uint32_t bit = 0;  ///< the plan's warning bit (msgs::NmpfcWarning)
+  const char* what = "";  ///< the warning counted (a string literal)
+};
+
+/// One step's inputs read into the problem to solve.
+struct StepInput {
+  Problem problem;
+  BodyCmd previous;            ///< U(k-1): the last cmd sent, else the robot's velocity; braking starts here
+  bool follow = false;         ///< Follow mode: problem.center is the leader
+  std::int32_t leader_id = 0;  ///< the leader followed (Follow mode)
+  bool detouring = false;      ///< Track mode, heading for the detour's waypoint
+  std::uint32_t warnings = 0;  ///< msgs::NmpfcWarning bits of conditions that do not stop the solve
+};
+
 class NmpfcComponent : public Component {
  public:
   explicit NmpfcComponent(Builder& b);
   void step(Context& ctx) const override;
 
  private:
-  /// Brakes (within the limits), counts `what`, publishes cmd and a Stopped plan.
-  void stop(Context& ctx, Memory& mem, const BodyCmd& previous, std::uint32_t bits, const char* what) const;
+  // A step: read the inputs into a problem (or a reason to stop), solve, publish cmd and plan.
+
+  /// Reads own state, the target or leader, the detour, the mates and the obstacles into `in`
+  /// (in.previous holds the last cmd, or rest); returns why it cannot solve instead.
+  /// sent_before: a cmd was published at the previous step.
+  std::optional<StopReason> read(Context& ctx, const msgs::Mode* mode, bool sent_before, StepInput& in) const;
+  /// The leader (Follow) or the target, or an active detour's waypoint (Track), as the centre.
+  std::optional<StopReason> read_center(Context& ctx, const msgs::TeamStates& team, StepInput& in) const;
+  /// Every robot of the team but this one.
+  std::optional<StopReason> read_mates(const msgs::TeamStates& team, Problem& p) const;
+  /// The usable discs and boxes of the inputs, and the walls.
+  void read_obstacles(Context& ctx, StepInput& in) const;
+  /// The configuration of this solve: p_val by mode; D_val = 0 and no rest term on a detour.
+  Config config_for(const StepInput& in) const;
+  /// Publishes cmd and the Solved plan, and keeps the solution for the next warm start.
+  void publish(Context& ctx, Memory& mem, const StepInput& in, const Config& c, const Solution& sol) const;
+  /// Publishes the leader's plan and no cmd.
+  void lead(Context& ctx, Memory& mem) const;
+  /// Brakes (within the limits), counts why.what, publishes cmd and a Stopped plan.
+  void stop(Context& ctx, Memory& mem, const BodyCmd& previous, const StopReason& why) const;
 
   InputPort<msgs::TeamStates> team_;
   InputPort<msgs::TargetEstimate> target_;
