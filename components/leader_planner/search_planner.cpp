@@ -80,36 +80,10 @@ SearchStep& fail(SearchState& s, const SearchConfig& c, double now, SearchStep& 
   return out;
 }
 
-}  // namespace
-
-std::size_t nearest_segment(const Polyline& path, P2 p, double& distance) {
-  distance = std::numeric_limits<double>::infinity();
-  if (path.empty()) return 0;
-  if (path.size() == 1) {
-    distance = dist(path[0], p);
-    return 0;
-  }
-  std::size_t best = 0;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const double d = segment_distance(p, path[i], path[i + 1]);
-    if (d < distance) {
-      distance = d;
-      best = i;
-    }
-  }
-  return best;
-}
-
-void reset_search(SearchState& s) {
-  s.pattern.clear();
-  s.path.clear();
-  s.next = 0;
-}
-
-SearchStep search_step(SearchState& s, const SearchConfig& c, const ObstacleMap& map, const Rect& area,
-                       P2 robot, double now, std::uint64_t seed, P2 velocity) {
-  SearchStep out;
-  const bool fresh = s.pattern.empty();
+// Starts a pattern when there is none (`fresh`) or the area changed, moves past the points within
+// reach, and says whether this step plans a new path; out.reason says why.
+bool wants_path(SearchState& s, const SearchConfig& c, const ObstacleMap& map, const Rect& area, P2 robot,
+                double now, bool fresh, SearchStep& out) {
   if (fresh) {
     new_pattern(s, c, area, robot);
     out.reason = "new search";
@@ -117,54 +91,65 @@ SearchStep search_step(SearchState& s, const SearchConfig& c, const ObstacleMap&
     new_pattern(s, c, area, robot);
     out.reason = "area changed";
   }
-  if (s.pattern.empty()) return out;  // nothing to search (empty area)
+  if (s.pattern.empty()) return false;  // nothing to search (empty area)
   if (advance_reached(s, c, robot) && !out.reason) out.reason = "waypoint reached";
+  if (out.reason) return true;
+  if (now < s.retry_at) return false;  // the last attempt failed: wait a little
+  double off;
+  nearest_segment(s.path, robot, off);
+  if (s.path.empty())
+    out.reason = "no path";
+  else if (off > c.deviation)
+    out.reason = "off path";
+  else if (!path_ahead_free(s, map, robot))
+    out.reason = "path blocked";
+  return out.reason != nullptr;
+}
 
-  if (!out.reason && now < s.retry_at) return out;  // the last attempt failed: wait a little
-  if (!out.reason) {
-    double off;
-    nearest_segment(s.path, robot, off);
-    if (s.path.empty())
-      out.reason = "no path";
-    else if (off > c.deviation)
-      out.reason = "off path";
-    else if (!path_ahead_free(s, map, robot))
-      out.reason = "path blocked";
-    else
-      return out;
+// Where a robot at `robot` moving at `velocity` [m/s] can stop braking at c.brake_accel, or as far
+// along that line as is free; the robot itself when that is within 5 cm.
+P2 run_on(const SearchConfig& c, const ObstacleMap& map, P2 robot, P2 velocity) {
+  const double v = norm(velocity);
+  const P2 stop = robot + (v / (2 * c.brake_accel)) * velocity;
+  if (dist(stop, robot) <= 0.05) return robot;
+  double lo = 0;
+  if (map.segment_free(robot, stop)) {
+    lo = 1;
+  } else {
+    double hi = 1;
+    for (int i = 0; i < 16; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (map.segment_free(robot, robot + mid * (stop - robot)) ? lo : hi) = mid;
+    }
   }
+  return robot + lo * (stop - robot);
+}
 
-  // A footprint touching an obstacle first steps out to the nearest free point.
-  Polyline path{robot};
-  P2 from = robot;
+// The start of a new path (`path` holds the robot): a footprint touching an obstacle first steps
+// out to the nearest free point; a new search (`fresh`) first runs on to where the robot stops.
+// Returns false when no free point is near.
+bool path_start(const SearchConfig& c, const ObstacleMap& map, P2 robot, P2 velocity, bool fresh,
+                Polyline& path, P2& from) {
   if (!map.point_free(robot)) {
     P2 free;
-    if (!map.nearest_free(robot, 0.05, c.escape_radius, free)) return fail(s, c, now, out);
+    if (!map.nearest_free(robot, 0.05, c.escape_radius, free)) return false;
     path.push_back(free);
     from = free;
   } else if (fresh && c.brake_accel > 0) {
-    // Run on to where the robot can stop, or as far along that line as is free.
-    const double v = norm(velocity);
-    const P2 stop = robot + (v / (2 * c.brake_accel)) * velocity;
-    if (dist(stop, robot) > 0.05) {
-      double lo = 0;
-      if (map.segment_free(robot, stop)) {
-        lo = 1;
-      } else {
-        double hi = 1;
-        for (int i = 0; i < 16; ++i) {
-          const double mid = 0.5 * (lo + hi);
-          (map.segment_free(robot, robot + mid * (stop - robot)) ? lo : hi) = mid;
-        }
-      }
-      const P2 q = robot + lo * (stop - robot);
-      if (dist(q, robot) > 0.05) {
-        path.push_back(q);
-        from = q;
-      }
+    const P2 q = run_on(c, map, robot, velocity);
+    if (dist(q, robot) > 0.05) {
+      path.push_back(q);
+      from = q;
     }
   }
+  return true;
+}
 
+// Plans legs from `from` through the next pattern points (up to c.horizon legs in c.max_attempts
+// tries) and appends them to `path`; an unreachable first point is given up. Returns the legs
+// planned.
+int plan_legs(SearchState& s, const SearchConfig& c, const ObstacleMap& map, std::uint64_t seed, P2 robot,
+              P2 from, Polyline& path, SearchStep& out) {
   // The area's edge is a boundary (the field's walls): the footprint stays inside it.
   const Rect bounds = grown(s.area, c.bounds_margin - map.footprint());
   int legs = 0, attempts = 0;
@@ -203,6 +188,44 @@ SearchStep search_step(SearchState& s, const SearchConfig& c, const ObstacleMap&
     ++legs;
     if (++idx >= s.pattern.size()) break;  // the path ends with the pattern
   }
+  return legs;
+}
+
+}  // namespace
+
+std::size_t nearest_segment(const Polyline& path, P2 p, double& distance) {
+  distance = std::numeric_limits<double>::infinity();
+  if (path.empty()) return 0;
+  if (path.size() == 1) {
+    distance = dist(path[0], p);
+    return 0;
+  }
+  std::size_t best = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double d = segment_distance(p, path[i], path[i + 1]);
+    if (d < distance) {
+      distance = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+void reset_search(SearchState& s) {
+  s.pattern.clear();
+  s.path.clear();
+  s.next = 0;
+}
+
+SearchStep search_step(SearchState& s, const SearchConfig& c, const ObstacleMap& map, const Rect& area,
+                       P2 robot, double now, std::uint64_t seed, P2 velocity) {
+  SearchStep out;
+  const bool fresh = s.pattern.empty();
+  if (!wants_path(s, c, map, area, robot, now, fresh, out)) return out;
+  Polyline path{robot};
+  P2 from = robot;
+  if (!path_start(c, map, robot, velocity, fresh, path, from)) return fail(s, c, now, out);
+  const int legs = plan_legs(s, c, map, seed, robot, from, path, out);
   s.ompl_plans += static_cast<std::uint64_t>(out.ompl_plans);
   if (legs == 0) return fail(s, c, now, out);
   s.path = std::move(path);
