@@ -67,6 +67,14 @@ class TargetTracker {
 
  private:
   void restart(const Measurement& m);
+  /// Gates `fresh` against the prediction (the seed always passes): the indices accepted; the
+  /// rest go to rejected_.
+  std::vector<std::size_t> gate(const std::vector<Measurement>& fresh, std::size_t seed);
+  /// Updates the filter with the accepted observations (BestBall: the most certain one) at t [s].
+  void fuse(double t, const std::vector<Measurement>& fresh, const std::vector<std::size_t>& accepted,
+            std::size_t seed);
+  /// Only rejected observations: after reinit_after [s] of them, restarts from the most certain.
+  void recover(double t);
   TrackerSettings s_;
   CvFilter f_;
   TrackerOutput out_;
