@@ -1,6 +1,7 @@
 // The static obstacles the robots keep off, one definition for every algorithm library that plans
 // or optimises around them (nmpfc, leader_planner): discs and rotated boxes, as the plant has them
-// and publishes them (msgs::Obstacles, msgs::Boxes). components/msgs/world_inputs.h reads them.
+// and publishes them (msgs::Obstacles, msgs::Boxes); components/msgs/world_reading.h reads those.
+// In components/geometry, not components/msgs: the algorithm libraries include no messages.
 #pragma once
 
 #include "components/geometry/point.h"
