@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "framework/cli/commands.h"
+#include "framework/cli/live_run.h"
 #include "framework/cli/load.h"
 #include "framework/cli/run_support.h"
 #include "framework/exec/executor.h"
@@ -25,6 +26,7 @@ struct RunArgs {
   std::string trace;
   std::string record;  ///< MCAP file to write
   std::string topics;  ///< comma-separated globs of topics to record
+  LiveArgs live;       ///< --live
 };
 
 void print_profile(const Executor& ex) {
@@ -86,6 +88,9 @@ int run(const RunArgs& a, const Registry& reg) {
   RunOptions ro;
   ro.rate = a.realtime ? 1.0 : a.rate;
   ro.stop = signals.flag();
+  std::unique_ptr<LiveRun> live;
+  int live_failed = kOk;
+  if (a.live.on() && !(live = start_live(a.live, ex, ro, a.quiet, live_failed))) return live_failed;
   RunDisplay display;
   display.progress = !a.quiet && simulated;
   display.quiet = a.quiet;
@@ -128,6 +133,7 @@ void add_run_command(CLI::App& app, const Registry& reg, int& exit_code) {
                   "record the run to FILE.mcap (CDR messages, omgidl schemas, lz4 chunks)");
   cmd->add_option("--topics", a->topics,
                   "with --record: comma-separated globs of topics to record (default all)");
+  add_live_options(cmd, a->live);
   cmd->callback([a, &reg, &exit_code] { exit_code = run(*a, reg); });
 }
 

@@ -344,19 +344,33 @@ RunResult Executor::run(const RunOptions& o) {
   using clock = std::chrono::steady_clock;
   const std::uint64_t last = end_tick(o);
   const bool wall = spec_.clock.mode == ClockMode::Wall;
-  const double rate = wall ? 1.0 : o.rate;
+  double rate = wall ? 1.0 : o.rate;
   const double step_s = static_cast<double>(step_ns_) * 1e-9;
   RunResult r;
   r.start_s = static_cast<double>(now_ns()) * 1e-9;
-  const Pacer pacer(rate > 0 ? rate : 1.0);
-  const std::uint64_t first_tick = tick_;
-  auto next_progress = pacer.start();
+  const Pacer whole(1.0);  // wall time of the run
+  Pacer pacer(rate > 0 ? rate : 1.0);
+  std::uint64_t first_tick = tick_;
+  auto next_progress = whole.start();
   const auto progress_step =
       std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(o.progress_period_s));
   while (tick_ < last) {
     if (o.stop && o.stop->load(std::memory_order_relaxed)) {
       r.stopped = true;
       break;
+    }
+    if (o.gate) {
+      double asked = rate;
+      const bool repace = o.gate(asked);
+      if (!wall) rate = asked;
+      if (repace) {
+        pacer = Pacer(rate > 0 ? rate : 1.0);
+        first_tick = tick_;
+      }
+      if (o.stop && o.stop->load(std::memory_order_relaxed)) {
+        r.stopped = true;
+        break;
+      }
     }
     if (rate > 0) {
       const double late_s = pacer.wait(static_cast<double>(tick_ - first_tick) * step_s);
@@ -373,14 +387,14 @@ RunResult Executor::run(const RunOptions& o) {
     if (o.progress && (rate > 0 || (r.ticks & 63) == 0)) {  // reading the clock every tick costs
       const auto now = clock::now();
       if (now >= next_progress) {
-        o.progress(static_cast<double>(now_ns()) * 1e-9, pacer.elapsed_s());
+        o.progress(static_cast<double>(now_ns()) * 1e-9, whole.elapsed_s());
         next_progress = now + progress_step;
       }
     }
   }
   r.sim_s = tick_ > 0 ? static_cast<double>((tick_ - 1) * static_cast<std::uint64_t>(step_ns_)) * 1e-9 : 0;
   if (r.ticks == 0) r.sim_s = r.start_s;
-  r.wall_s = pacer.elapsed_s();
+  r.wall_s = whole.elapsed_s();
   return r;
 }
 

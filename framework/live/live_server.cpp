@@ -1,0 +1,544 @@
+#include "framework/live/live_server.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <websocketpp/config/asio_no_tls.hpp>
+#include <websocketpp/server.hpp>
+
+#include "framework/live/client_queue.h"
+#include "framework/live/static_files.h"
+
+namespace cohort::live {
+namespace {
+
+using WsServer = websocketpp::server<websocketpp::config::asio>;
+using Hdl = websocketpp::connection_hdl;
+using Opcode = websocketpp::frame::opcode::value;
+
+constexpr long kTimerMs = 20;                      // time frames and held samples, at most this often [ms]
+constexpr std::uint64_t kMaxStep = 1000000000ULL;  // ticks in one step request
+
+std::vector<ServiceInfo> run_services() {
+  const std::string state =
+      R"({"type":"object","properties":{"paused":{"type":"boolean"},"rate":{"type":"number"},)"
+      R"("time_ns":{"type":"integer"}}})";
+  return {
+      {1, "pause", "cohort/Pause", R"({"type":"object"})", state},
+      {2, "resume", "cohort/Resume", R"({"type":"object"})", state},
+      {3, "step", "cohort/Step",
+       R"({"type":"object","properties":{"ticks":{"type":"integer","minimum":1,"default":1}}})", state},
+      {4, "rate", "cohort/Rate",
+       R"({"type":"object","properties":{"rate":{"type":"number","minimum":0}},"required":["rate"]})", state},
+  };
+}
+
+/// A short, printable rendering of what a client sent, for status messages.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (char c : s.substr(0, 64)) out += (c >= 0x20 && c < 0x7F) ? c : '?';
+  return out;
+}
+
+std::string state_json(const RunControl::State& s) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "{\"paused\":" << (s.paused ? "true" : "false") << ",\"rate\":" << s.rate
+    << ",\"time_ns\":" << s.time_ns << "}";
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<TopicEdges> topic_edges(const GraphSpec& spec, const std::vector<FeedTopic>& topics) {
+  std::vector<TopicEdges> out;
+  for (const FeedTopic& t : topics) {
+    if (t.name.empty()) continue;
+    TopicEdges e;
+    e.topic = t.name;
+    e.publishers.push_back(t.name.substr(0, t.name.find('.')));
+    std::set<std::string> readers;
+    for (const ConnectionSpec& c : spec.connections)
+      if (c.from_component + "." + c.from_port == t.name) readers.insert(c.to_component);
+    e.subscribers.assign(readers.begin(), readers.end());
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+struct LiveServer::Impl {
+  struct Client {
+    WsServer::connection_ptr con;
+    ClientQueue queue;
+    bool open = false;
+  };
+
+  LiveFeed& feed;
+  RunControl& control;
+  std::vector<TopicEdges> graph;
+  LiveOptions opt;
+  std::vector<ServiceInfo> services = run_services();
+  std::string hello_info, hello_channels, hello_services, graph_update;
+
+  WsServer ws;
+  std::thread thread;
+  std::map<Hdl, Client, std::owner_less<Hdl>> clients;  // server thread only
+  FeedBatch batch;                                      // server thread only
+  std::string frame;                                    // server thread only: scratch
+  std::int64_t time_sent = -1;                          // server thread only
+  std::chrono::steady_clock::time_point time_sent_at{};
+  std::uint16_t bound_port = 0;
+  std::atomic<bool> stopping{false};
+  std::atomic<std::uint64_t> connections{0}, refused{0}, dropped_by_clients{0};
+  bool stopped = false;
+
+  Impl(LiveFeed& f, RunControl& c, std::vector<TopicEdges> g, LiveOptions o)
+      : feed(f), control(c), graph(std::move(g)), opt(std::move(o)) {}
+
+  // --- sending -------------------------------------------------------------------------------
+  bool slow(const Client& c) const { return c.con->get_buffered_amount() >= opt.client_queue_bytes; }
+
+  /// Control messages (replies, status): small, sent unless the client is already slow (a
+  /// client that never reads cannot make the server buffer replies without bound).
+  void send_control(Client& c, const std::string& payload, Opcode op) {
+    if (slow(c)) return;
+    websocketpp::lib::error_code ec;
+    (void)c.con->send(payload, op);
+  }
+  void status(Client& c, int level, const std::string& message) {
+    send_control(c, status_json(level, message), websocketpp::frame::opcode::text);
+  }
+
+  void send_data(Client& c, const std::string& f) {
+    websocketpp::lib::error_code ec;
+    (void)c.con->send(f.data(), f.size(), websocketpp::frame::opcode::binary);
+  }
+
+  void deliver(Client& c, const FeedSample& s) {
+    const std::int64_t sub = c.queue.subscription(s.topic);
+    if (sub < 0) return;
+    frame.resize(kMessageDataHeader + s.size);
+    put_message_data_header(static_cast<std::uint32_t>(sub),
+                            static_cast<std::uint64_t>(std::max<std::int64_t>(s.stamp_ns, 0)), &frame[0]);
+    if (s.size) std::memcpy(&frame[kMessageDataHeader], batch.bytes.data() + s.offset, s.size);
+    if (c.queue.holding(s.topic) || slow(c)) {
+      c.queue.hold(s.topic, frame);
+    } else {
+      send_data(c, frame);
+    }
+  }
+
+  void release_held(Client& c) {
+    if (!c.queue.holding_any()) return;
+    c.queue.release([&](std::string_view f) {
+      if (slow(c)) return false;
+      websocketpp::lib::error_code ec;
+      (void)c.con->send(f.data(), f.size(), websocketpp::frame::opcode::binary);
+      return true;
+    });
+  }
+
+  void send_time(bool force) {
+    const std::int64_t now = control.now_ns();
+    const auto wall = std::chrono::steady_clock::now();
+    if (now == time_sent || (!force && wall - time_sent_at < std::chrono::milliseconds(kTimerMs))) return;
+    time_sent = now;
+    time_sent_at = wall;
+    const std::string t = time_frame(static_cast<std::uint64_t>(std::max<std::int64_t>(now, 0)));
+    for (auto& [h, c] : clients)
+      if (c.open) send_control(c, t, websocketpp::frame::opcode::binary);
+  }
+
+  // --- the feed ------------------------------------------------------------------------------
+  void on_batch() {
+    feed.take(batch);
+    send_time(false);
+    for (const FeedSample& s : batch.samples)
+      for (auto& [h, c] : clients)
+        if (c.open) deliver(c, s);
+    for (auto& [h, c] : clients)
+      if (c.open) release_held(c);
+  }
+
+  void on_timer() {
+    if (stopping.load()) return;
+    send_time(false);
+    for (auto& [h, c] : clients)
+      if (c.open) release_held(c);
+    arm_timer();
+  }
+  void arm_timer() {
+    ws.set_timer(kTimerMs, [this](const websocketpp::lib::error_code& ec) {
+      if (!ec) on_timer();
+    });
+  }
+
+  // --- connections ---------------------------------------------------------------------------
+  bool on_validate(Hdl h) {
+    WsServer::connection_ptr con = ws.get_con_from_hdl(h);
+    const auto& offered = con->get_requested_subprotocols();
+    if (stopping.load() || clients.size() >= opt.max_clients) {
+      con->set_status(websocketpp::http::status_code::service_unavailable);
+      con->set_body("too many clients\n");
+      ++refused;
+      return false;
+    }
+    if (std::find(offered.begin(), offered.end(), kSubprotocol) == offered.end()) {
+      con->set_status(websocketpp::http::status_code::bad_request);
+      con->set_body(std::string("this server speaks the WebSocket subprotocol ") + kSubprotocol + "\n");
+      ++refused;
+      return false;
+    }
+    con->select_subprotocol(kSubprotocol);
+    clients.emplace(h, Client{con, ClientQueue(feed.topics().size())});
+    return true;
+  }
+
+  void on_open(Hdl h) {
+    auto it = clients.find(h);
+    if (it == clients.end()) return;
+    Client& c = it->second;
+    c.open = true;
+    ++connections;
+    websocketpp::lib::error_code ec;
+    (void)c.con->send(hello_info, websocketpp::frame::opcode::text);
+    (void)c.con->send(hello_channels, websocketpp::frame::opcode::text);
+    (void)c.con->send(hello_services, websocketpp::frame::opcode::text);
+    (void)c.con->send(time_frame(static_cast<std::uint64_t>(std::max<std::int64_t>(control.now_ns(), 0))),
+                      websocketpp::frame::opcode::binary);
+  }
+
+  void on_gone(Hdl h) {
+    auto it = clients.find(h);
+    if (it == clients.end()) return;
+    for (int t : it->second.queue.subscribed_topics()) feed.want(t, -1);
+    dropped_by_clients += it->second.queue.dropped();
+    clients.erase(it);
+    if (stopping.load() && clients.empty()) ws.stop();  // the last one has gone: done
+  }
+
+  void on_http(Hdl h) {
+    WsServer::connection_ptr con = ws.get_con_from_hdl(h);
+    con->append_header("X-Content-Type-Options", "nosniff");
+    if (con->get_request().get_method() != "GET") {
+      con->set_status(websocketpp::http::status_code::method_not_allowed);
+      con->set_body("only GET\n");
+      return;
+    }
+    const StaticFile f = resolve_static(opt.static_dir, con->get_resource());
+    if (f.status == 200) {
+      std::ifstream in(f.path, std::ios::binary);
+      std::ostringstream body;
+      body << in.rdbuf();
+      if (in) {
+        con->append_header("Content-Type", f.content_type);
+        con->set_body(body.str());
+        con->set_status(websocketpp::http::status_code::ok);
+        return;
+      }
+    }
+    const int code = f.status == 200 ? 404 : f.status;
+    con->set_status(static_cast<websocketpp::http::status_code::value>(code));
+    con->set_body(code == 403 ? "forbidden\n" : code == 400 ? "bad request\n" : "not found\n");
+  }
+
+  // --- what clients send ---------------------------------------------------------------------
+  void on_message(Hdl h, WsServer::message_ptr msg) {
+    auto it = clients.find(h);
+    if (it == clients.end() || !it->second.open) return;
+    Client& c = it->second;
+    const std::string& payload = msg->get_payload();
+    if (payload.size() > opt.max_text_bytes) {
+      status(c, 2,
+             "message of " + std::to_string(payload.size()) + " bytes ignored (at most " +
+                 std::to_string(opt.max_text_bytes) + ")");
+      return;
+    }
+    if (msg->get_opcode() == websocketpp::frame::opcode::text)
+      on_text(c, payload);
+    else
+      on_binary(c, payload);
+  }
+
+  void on_text(Client& c, const std::string& text) {
+    JsonValue v;
+    std::string error;
+    if (!parse_json(text, v, error)) return status(c, 2, "malformed JSON ignored: " + error);
+    const JsonValue* op = v.get("op");
+    if (op == nullptr || !op->is_string()) return status(c, 2, "message without a string \"op\" ignored");
+    if (op->text == "subscribe") return on_subscribe(c, v);
+    if (op->text == "unsubscribe") return on_unsubscribe(c, v);
+    if (op->text == "subscribeConnectionGraph")
+      return send_control(c, graph_update, websocketpp::frame::opcode::text);
+    if (op->text == "unsubscribeConnectionGraph") return;  // the graph does not change during a run
+    status(c, 1, "op \"" + printable(op->text) + "\" is not supported; ignored");
+  }
+
+  void on_subscribe(Client& c, const JsonValue& v) {
+    std::vector<Subscription> subs;
+    std::string error;
+    if (!parse_subscribe(v, subs, error)) return status(c, 2, error);
+    const auto& topics = feed.topics();
+    for (const Subscription& s : subs) {
+      const std::int64_t topic = static_cast<std::int64_t>(s.channel) - 1;
+      if (topic < 0 || topic >= static_cast<std::int64_t>(topics.size()) ||
+          topics[static_cast<std::size_t>(topic)].name.empty()) {
+        status(c, 2, "subscribe: no channel " + std::to_string(s.channel));
+        continue;
+      }
+      if (!c.queue.subscribe(s.id, static_cast<int>(topic), error)) {
+        status(c, 2, error);
+        continue;
+      }
+      feed.want(static_cast<int>(topic), +1);
+    }
+  }
+
+  void on_unsubscribe(Client& c, const JsonValue& v) {
+    std::vector<std::uint32_t> ids;
+    std::string error;
+    if (!parse_unsubscribe(v, ids, error)) return status(c, 2, error);
+    for (std::uint32_t id : ids) {
+      const int topic = c.queue.unsubscribe(id);
+      if (topic < 0)
+        status(c, 1, "unsubscribe: no subscription " + std::to_string(id));
+      else
+        feed.want(topic, -1);
+    }
+  }
+
+  void on_binary(Client& c, const std::string& data) {
+    if (data.empty()) return status(c, 2, "empty binary message ignored");
+    const auto op = static_cast<std::uint8_t>(data[0]);
+    if (op == kServiceCallRequest) return on_service_call(c, data);
+    if (op == kClientMessageData)
+      return status(c, 2, "this server does not take client publishing (clientPublish)");
+    status(c, 2, "unknown binary opcode " + std::to_string(op) + " ignored");
+  }
+
+  void on_service_call(Client& c, const std::string& data) {
+    ServiceCallRequest req;
+    if (!parse_service_call_request(data, req)) return status(c, 2, "malformed service call request ignored");
+    auto fail = [&](const std::string& why) {
+      send_control(c, service_call_failure_json(req.service, req.call, why),
+                   websocketpp::frame::opcode::text);
+    };
+    const ServiceInfo* service = nullptr;
+    for (const ServiceInfo& s : services)
+      if (s.id == req.service) service = &s;
+    if (service == nullptr) return fail("no service " + std::to_string(req.service));
+    if (req.encoding != "json") return fail("requests are JSON (encoding \"json\")");
+    JsonValue args;
+    std::string error;
+    if (req.payload.empty()) {
+      args.kind = JsonValue::Kind::Object;
+    } else if (!parse_json(req.payload, args, error) || !args.is_object()) {
+      return fail("the request must be a JSON object" + (error.empty() ? std::string() : ": " + error));
+    }
+    if (!call(*service, args, error)) return fail(error);
+    send_control(c, service_call_response(req.service, req.call, "json", state_json(control.state())),
+                 websocketpp::frame::opcode::binary);
+  }
+
+  bool call(const ServiceInfo& s, const JsonValue& args, std::string& error) {
+    if (s.name == "pause") {
+      control.pause();
+    } else if (s.name == "resume") {
+      control.resume();
+    } else if (s.name == "step") {
+      const JsonValue* t = args.get("ticks");
+      double ticks = 1;
+      if (t != nullptr) {
+        if (!t->is_number() || std::floor(t->number) != t->number || t->number < 1 ||
+            t->number > static_cast<double>(kMaxStep)) {
+          error = "step: \"ticks\" must be a whole number from 1 to " + std::to_string(kMaxStep);
+          return false;
+        }
+        ticks = t->number;
+      }
+      control.step(static_cast<std::uint64_t>(ticks));
+    } else if (s.name == "rate") {
+      const JsonValue* r = args.get("rate");
+      if (r == nullptr || !r->is_number()) {
+        error = "rate: \"rate\" must be a number >= 0";
+        return false;
+      }
+      return control.set_rate(r->number, error);
+    }
+    return true;
+  }
+
+  // --- lifetime ------------------------------------------------------------------------------
+  void configure() {
+    ws.clear_access_channels(websocketpp::log::alevel::all);
+    ws.clear_error_channels(websocketpp::log::elevel::all);
+    ws.init_asio();
+    ws.set_reuse_addr(true);
+    ws.set_max_message_size(opt.max_frame_bytes);
+    ws.set_max_http_body_size(64u << 10);
+    ws.set_open_handshake_timeout(5000);
+    ws.set_close_handshake_timeout(1000);
+    ws.set_validate_handler([this](Hdl h) { return guarded([&] { return on_validate(h); }); });
+    ws.set_open_handler([this](Hdl h) {
+      guarded([&] {
+        on_open(h);
+        return true;
+      });
+    });
+    ws.set_close_handler([this](Hdl h) {
+      guarded([&] {
+        on_gone(h);
+        return true;
+      });
+    });
+    ws.set_fail_handler([this](Hdl h) {
+      guarded([&] {
+        on_gone(h);
+        return true;
+      });
+    });
+    ws.set_http_handler([this](Hdl h) {
+      guarded([&] {
+        on_http(h);
+        return true;
+      });
+    });
+    ws.set_message_handler([this](Hdl h, WsServer::message_ptr m) {
+      guarded([&] {
+        on_message(h, m);
+        return true;
+      });
+    });
+  }
+
+  /// A handler that throws (a closed connection, no memory) loses its one request, not the server.
+  template <class F>
+  bool guarded(F&& f) {
+    try {
+      return f();
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+
+  void build_hello() {
+    const auto& topics = feed.topics();
+    std::vector<ChannelInfo> channels;
+    for (std::size_t k = 0; k < topics.size(); ++k)
+      if (!topics[k].name.empty())
+        channels.push_back({static_cast<std::uint32_t>(k + 1), topics[k].name, topics[k].type->name,
+                            topics[k].type->idl ? topics[k].type->idl() : std::string()});
+    const auto session = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                             std::chrono::system_clock::now().time_since_epoch())
+                             .count();
+    hello_info = server_info_json(opt.name, std::to_string(session), opt.metadata);
+    hello_channels = advertise_json(channels);
+    hello_services = advertise_services_json(services);
+    graph_update = connection_graph_json(graph, services, opt.name);
+  }
+
+  void listen() {
+    websocketpp::lib::asio::error_code aec;
+    const auto addr = websocketpp::lib::asio::ip::make_address(opt.address, aec);
+    if (aec) throw std::runtime_error("live: \"" + opt.address + "\" is not an IP address");
+    websocketpp::lib::error_code ec;
+    ws.listen(websocketpp::lib::asio::ip::tcp::endpoint(addr, opt.port), ec);
+    if (ec)
+      throw std::runtime_error("live: cannot listen on " + opt.address + ":" + std::to_string(opt.port) +
+                               ": " + ec.message());
+    bound_port = ws.get_local_endpoint(aec).port();
+    ws.start_accept(ec);
+    if (ec) throw std::runtime_error("live: cannot accept connections: " + ec.message());
+  }
+
+  void run() {
+    for (;;) {
+      try {
+        ws.run();
+        return;
+      } catch (const std::exception&) {
+        if (stopping.load()) return;  // else keep serving
+      }
+    }
+  }
+
+  /// Closes every connection; a second later the io loop ends whatever is left.
+  void close_all() {
+    websocketpp::lib::error_code ec;
+    ws.stop_listening(ec);
+    for (auto& [h, c] : clients) c.con->close(websocketpp::close::status::going_away, "the run ended", ec);
+    if (clients.empty()) return ws.stop();
+    ws.set_timer(1000, [this](const websocketpp::lib::error_code&) { ws.stop(); });
+  }
+};
+
+LiveServer::LiveServer(LiveFeed& feed, RunControl& control, std::vector<TopicEdges> graph,
+                       LiveOptions options)
+    : impl_(std::make_unique<Impl>(feed, control, std::move(graph), std::move(options))) {}
+
+LiveServer::~LiveServer() {
+  stop();
+}
+
+void LiveServer::start() {
+  Impl& m = *impl_;
+  m.configure();
+  m.build_hello();
+  m.listen();
+  m.feed.set_wake([&m] {
+    websocketpp::lib::asio::post(m.ws.get_io_service(), [&m] {
+      m.guarded([&] {
+        m.on_batch();
+        return true;
+      });
+    });
+  });
+  m.arm_timer();
+  m.thread = std::thread([&m] { m.run(); });
+}
+
+std::uint16_t LiveServer::port() const {
+  return impl_->bound_port;
+}
+
+std::string LiveServer::url() const {
+  const std::string& a = impl_->opt.address;
+  const std::string host = a.find(':') != std::string::npos ? "[" + a + "]" : a;
+  return "ws://" + host + ":" + std::to_string(impl_->bound_port);
+}
+
+void LiveServer::stop() {
+  Impl& m = *impl_;
+  if (m.stopped) return;
+  m.stopped = true;
+  m.control.release();
+  if (!m.thread.joinable()) return;
+  m.stopping.store(true);
+  websocketpp::lib::asio::post(m.ws.get_io_service(), [&m] {
+    m.guarded([&] {
+      m.close_all();
+      return true;
+    });
+  });
+  m.thread.join();
+  m.feed.set_wake(nullptr);
+}
+
+LiveServer::Counts LiveServer::counts() const {
+  Counts c;
+  c.connections = impl_->connections.load();
+  c.refused = impl_->refused.load();
+  c.dropped = impl_->dropped_by_clients.load() + impl_->feed.dropped();
+  return c;
+}
+
+}  // namespace cohort::live
