@@ -50,15 +50,17 @@ std::vector<int> ClientQueue::subscribed_topics() const {
   return out;
 }
 
-void ClientQueue::hold(int topic, std::string_view frame) {
+bool ClientQueue::hold(int topic, std::string_view frame) {
   Held& h = held_[static_cast<std::size_t>(topic)];
-  if (h.held) {
+  const bool replaced = h.held;
+  if (replaced) {
     ++dropped_;
   } else {
     h.held = true;
     order_.push_back(topic);
   }
   h.frame.assign(frame.data(), frame.size());
+  return replaced;
 }
 
 }  // namespace cohort::live

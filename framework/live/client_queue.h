@@ -29,8 +29,8 @@ class ClientQueue {
   std::vector<int> subscribed_topics() const;
 
   /// Keeps `frame` (a whole Message Data frame) as the one held for `topic`, replacing (and
-  /// counting as dropped) any held before.
-  void hold(int topic, std::string_view frame);
+  /// counting as dropped) any held before; returns true when it replaced one.
+  bool hold(int topic, std::string_view frame);
   bool holding(int topic) const { return held_[static_cast<std::size_t>(topic)].held; }
   bool holding_any() const { return !order_.empty(); }
   /// Passes held frames, oldest held first, to send(frame) while it returns true, releasing each

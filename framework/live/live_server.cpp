@@ -131,7 +131,7 @@ struct LiveServer::Impl {
                             static_cast<std::uint64_t>(std::max<std::int64_t>(s.stamp_ns, 0)), &frame[0]);
     if (s.size) std::memcpy(&frame[kMessageDataHeader], batch.bytes.data() + s.offset, s.size);
     if (c.queue.holding(s.topic) || slow(c)) {
-      c.queue.hold(s.topic, frame);
+      if (c.queue.hold(s.topic, frame)) ++dropped_by_clients;
     } else {
       send_data(c, frame);
     }
@@ -221,7 +221,6 @@ struct LiveServer::Impl {
     auto it = clients.find(h);
     if (it == clients.end()) return;
     for (int t : it->second.queue.subscribed_topics()) feed.want(t, -1);
-    dropped_by_clients += it->second.queue.dropped();
     clients.erase(it);
     if (stopping.load() && clients.empty()) ws.stop();  // the last one has gone: done
   }

@@ -1,0 +1,20 @@
+# Live-server tests. live_test: the parts alone (JSON reader, protocol frames, static files,
+# client queue, run control) and a LiveServer with a real WebSocket client in process.
+# live_protocol and live_robust: Node clients built on Foxglove's own packages (pinned in
+# client/) against `cohort run --live`; they need node and npm.
+cohort_test(live_test SOURCES live_parts_test.cpp DEPS cohort_live)
+
+find_program(NODE_EXECUTABLE node)
+find_program(NPM_EXECUTABLE npm)
+set(live_work ${CMAKE_CURRENT_BINARY_DIR}/client)
+foreach(f package.json package-lock.json lib.mjs protocol.mjs robust.mjs)
+  configure_file(client/${f} ${live_work}/${f} COPYONLY)
+endforeach()
+foreach(script protocol robust)
+  # Without node or npm the driver fails with a message saying so (never a silent skip).
+  add_test(NAME live_${script}
+           COMMAND ${CMAKE_COMMAND} -DWORK=${live_work} -DSCRIPT=${script}.mjs -DCOHORT=$<TARGET_FILE:cohort>
+                   -DREPO=${PROJECT_SOURCE_DIR} -DNODE=${NODE_EXECUTABLE} -DNPM=${NPM_EXECUTABLE}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_live_test.cmake)
+  set_tests_properties(live_${script} PROPERTIES LABELS "no-sanitize;e2e" TIMEOUT 400 RESOURCE_LOCK live_npm)
+endforeach()
