@@ -20,29 +20,23 @@ void LiveFeed::want(int topic, int delta) {
 void LiveFeed::on_sample(const Topic& topic, const Slot& sample) {
   const auto k = static_cast<std::size_t>(topic.index);
   if (wanted_[k].load(std::memory_order_relaxed) <= 0) return;
-  bool wake = false;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (batch_.bytes.size() < max_batch_bytes_) {
-      const std::size_t offset = batch_.bytes.size();
-      topic.type->encode_cdr(sample.data, batch_.bytes);
-      batch_.samples.push_back({topic.index, sample.stamp_ns, offset, batch_.bytes.size() - offset});
-    } else {
-      Overflow& o = overflow_[k];
-      if (o.held) {
-        dropped_.fetch_add(1, std::memory_order_relaxed);
-      } else {
-        overflow_held_.push_back(topic.index);
-      }
-      o.held = true;
-      o.stamp_ns = sample.stamp_ns;
-      o.bytes.clear();
-      topic.type->encode_cdr(sample.data, o.bytes);
-    }
-    wake = !woken_;
-    woken_ = true;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (batch_.bytes.size() < max_batch_bytes_) {
+    const std::size_t offset = batch_.bytes.size();
+    topic.type->encode_cdr(sample.data, batch_.bytes);
+    batch_.samples.push_back({topic.index, sample.stamp_ns, offset, batch_.bytes.size() - offset});
+    return;
   }
-  if (wake && wake_) wake_();
+  Overflow& o = overflow_[k];
+  if (o.held) {
+    dropped_.fetch_add(1, std::memory_order_relaxed);
+  } else {
+    overflow_held_.push_back(topic.index);
+  }
+  o.held = true;
+  o.stamp_ns = sample.stamp_ns;
+  o.bytes.clear();
+  topic.type->encode_cdr(sample.data, o.bytes);
 }
 
 void LiveFeed::take(FeedBatch& out) {
@@ -57,7 +51,6 @@ void LiveFeed::take(FeedBatch& out) {
     o.held = false;
   }
   overflow_held_.clear();
-  woken_ = false;
 }
 
 }  // namespace cohort::live

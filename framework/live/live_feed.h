@@ -1,7 +1,9 @@
 // The live server's sink: on the loop thread it encodes each sample of a topic some client
 // subscribed to (the same CDR bytes, encapsulation header included, that the recorder writes)
-// into a batch under a short mutex, and wakes the server thread, which takes the batch whole.
-// Topics no client subscribed to cost one relaxed atomic load per publish.
+// into a batch under a short mutex; the server thread takes the batch whole every few
+// milliseconds. The loop makes no system call for it (waking the server per sample cost a
+// Sim 1 run a third of its speed). Topics no client subscribed to cost one relaxed atomic load
+// per publish.
 //
 // The batch is bounded: when the server thread falls behind by more than max_batch_bytes, a
 // topic's further samples replace each other in a one-sample slot per topic (the latest is what
@@ -11,7 +13,6 @@
 #include <atomic>
 #include <cstdint>
 #include <deque>
-#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -59,9 +60,6 @@ class LiveFeed final : public Sink {
   const std::vector<FeedTopic>& topics() const { return topics_; }
   /// Server thread: `delta` more (or fewer) clients want `topic`.
   void want(int topic, int delta);
-  /// Server thread, before the run: called (on the loop thread) when a sample lands in an empty
-  /// batch, so the server can be woken once per batch.
-  void set_wake(std::function<void()> wake) { wake_ = std::move(wake); }
   /// Server thread: swaps the pending samples into `out` (cleared first), the latest per topic
   /// kept through an overflow appended last.
   void take(FeedBatch& out);
@@ -77,12 +75,10 @@ class LiveFeed final : public Sink {
   std::size_t max_batch_bytes_;
   std::vector<FeedTopic> topics_;
   std::deque<std::atomic<int>> wanted_;  // clients subscribed, by topic index
-  std::function<void()> wake_;
   std::mutex mutex_;
   FeedBatch batch_;                 // guarded by mutex_
   std::vector<Overflow> overflow_;  // guarded by mutex_, by topic index
   std::vector<int> overflow_held_;  // guarded by mutex_: topics with a held sample
-  bool woken_ = false;              // guarded by mutex_: a wake is outstanding
   std::atomic<std::uint64_t> dropped_{0};
 };
 

@@ -25,7 +25,8 @@ using WsServer = websocketpp::server<websocketpp::config::asio>;
 using Hdl = websocketpp::connection_hdl;
 using Opcode = websocketpp::frame::opcode::value;
 
-constexpr long kTimerMs = 20;                      // time frames and held samples, at most this often [ms]
+constexpr long kPollMs = 5;                        // the server takes the feed's batch this often [ms]
+constexpr long kTimeMs = 20;                       // time frames at most this often [ms]
 constexpr std::uint64_t kMaxStep = 1000000000ULL;  // ticks in one step request
 
 std::vector<ServiceInfo> run_services() {
@@ -141,16 +142,15 @@ struct LiveServer::Impl {
     if (!c.queue.holding_any()) return;
     c.queue.release([&](std::string_view f) {
       if (slow(c)) return false;
-      websocketpp::lib::error_code ec;
       (void)c.con->send(f.data(), f.size(), websocketpp::frame::opcode::binary);
       return true;
     });
   }
 
-  void send_time(bool force) {
+  void send_time() {
     const std::int64_t now = control.now_ns();
     const auto wall = std::chrono::steady_clock::now();
-    if (now == time_sent || (!force && wall - time_sent_at < std::chrono::milliseconds(kTimerMs))) return;
+    if (now == time_sent || wall - time_sent_at < std::chrono::milliseconds(kTimeMs)) return;
     time_sent = now;
     time_sent_at = wall;
     const std::string t = time_frame(static_cast<std::uint64_t>(std::max<std::int64_t>(now, 0)));
@@ -161,7 +161,7 @@ struct LiveServer::Impl {
   // --- the feed ------------------------------------------------------------------------------
   void on_batch() {
     feed.take(batch);
-    send_time(false);
+    send_time();
     for (const FeedSample& s : batch.samples)
       for (auto& [h, c] : clients)
         if (c.open) deliver(c, s);
@@ -171,14 +171,16 @@ struct LiveServer::Impl {
 
   void on_timer() {
     if (stopping.load()) return;
-    send_time(false);
-    for (auto& [h, c] : clients)
-      if (c.open) release_held(c);
-    arm_timer();
+    arm_timer();  // first, so that a batch that throws does not end the polling
+    on_batch();
   }
   void arm_timer() {
-    ws.set_timer(kTimerMs, [this](const websocketpp::lib::error_code& ec) {
-      if (!ec) on_timer();
+    ws.set_timer(kPollMs, [this](const websocketpp::lib::error_code& ec) {
+      if (!ec)
+        guarded([&] {
+          on_timer();
+          return true;
+        });
     });
   }
 
@@ -493,14 +495,6 @@ void LiveServer::start() {
   m.configure();
   m.build_hello();
   m.listen();
-  m.feed.set_wake([&m] {
-    websocketpp::lib::asio::post(m.ws.get_io_service(), [&m] {
-      m.guarded([&] {
-        m.on_batch();
-        return true;
-      });
-    });
-  });
   m.arm_timer();
   m.thread = std::thread([&m] { m.run(); });
 }
@@ -529,7 +523,6 @@ void LiveServer::stop() {
     });
   });
   m.thread.join();
-  m.feed.set_wake(nullptr);
 }
 
 LiveServer::Counts LiveServer::counts() const {

@@ -1,0 +1,190 @@
+// live_bench: what the live server costs a run. Simulation 1 (graphs/paper/sim1_convergence.yaml,
+// its full 20 s) as fast as possible (rate 0), alone and with the live server as `cohort run
+// --live` wires it (a LiveFeed subscribed to every topic, the RunControl gate consulted every
+// tick) and two WebSocket clients subscribed to every channel, each reading everything on a
+// thread of its own (plain sockets: the handshake, one subscribe, then read until closed).
+//
+// BM_Sim1/0 is the plain run, BM_Sim1/1 the live one. After them it prints the slowdown from
+// runs that alternate between the two (medians of seven pairs) against its budget, at most 5%
+// slower; with --live_bench_check it exits 1 when the budget is missed.
+#include <arpa/inet.h>
+#include <benchmark/benchmark.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "components/all_components.h"
+#include "framework/exec/executor.h"
+#include "framework/graph/loader.h"
+#include "framework/live/live_server.h"
+
+namespace {
+
+using namespace cohort;
+
+const Registry& registry() {
+  static const Registry reg = [] {
+    Registry r;
+    register_all_components(r);
+    return r;
+  }();
+  return reg;
+}
+
+const GraphSpec& sim1() {
+  static const GraphSpec g = [] {
+    Diagnostics diag;
+    auto s = load_graph(std::string(COHORT_SOURCE_DIR) + "/graphs/paper/sim1_convergence.yaml", registry(),
+                        {}, diag);
+    if (!s) {
+      diag.print(std::cerr);
+      std::exit(2);
+    }
+    return *s;
+  }();
+  return g;
+}
+
+/// A client that subscribes to channels 1..n and reads everything until the server closes.
+class ReadingClient {
+ public:
+  ReadingClient(std::uint16_t port, std::size_t channels) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(port);
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) throw std::runtime_error("connect");
+    send_all(
+        "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+        "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
+        "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n");
+    std::string json = R"({"op":"subscribe","subscriptions":[)";
+    for (std::size_t k = 1; k <= channels; ++k)
+      json += (k > 1 ? "," : "") + std::string(R"({"id":)") + std::to_string(k) + R"(,"channelId":)" +
+              std::to_string(k) + "}";
+    json += "]}";
+    std::string f = {static_cast<char>(0x81), static_cast<char>(0x80 | 126),
+                     static_cast<char>(json.size() >> 8), static_cast<char>(json.size() & 0xFF)};
+    f += std::string(4, '\0');  // mask 0: the payload as is
+    send_all(f + json);
+    reader_ = std::thread([this] {
+      std::vector<char> buf(1 << 16);
+      for (ssize_t n; (n = ::read(fd_, buf.data(), buf.size())) > 0;) bytes_ += static_cast<std::size_t>(n);
+    });
+  }
+  ~ReadingClient() {
+    ::shutdown(fd_, SHUT_RDWR);
+    reader_.join();
+    ::close(fd_);
+  }
+  std::size_t bytes() const { return bytes_.load(); }
+
+ private:
+  void send_all(const std::string& s) {
+    if (::write(fd_, s.data(), s.size()) != static_cast<ssize_t>(s.size())) throw std::runtime_error("write");
+  }
+  int fd_ = -1;
+  std::thread reader_;
+  std::atomic<std::size_t> bytes_{0};
+};
+
+struct Timing {
+  double wall = 0;        // [s] of the run loop
+  std::size_t bytes = 0;  // received by the first client
+};
+
+/// One full Sim 1 run at rate 0, with or without the live server and two clients [s].
+Timing run_once(bool live) {
+  Executor ex(sim1(), registry());
+  RunOptions ro;
+  ro.rate = 0;
+  live::LiveFeed feed;
+  std::unique_ptr<live::RunControl> control;
+  std::unique_ptr<live::LiveServer> server;
+  std::vector<std::unique_ptr<ReadingClient>> clients;
+  if (live) {
+    ex.subscribe(feed, [](const Topic&) { return true; });
+    control = std::make_unique<live::RunControl>(0.0, false, nullptr);
+    live::LiveOptions o;
+    o.port = 0;
+    server =
+        std::make_unique<live::LiveServer>(feed, *control, live::topic_edges(ex.spec(), feed.topics()), o);
+    server->start();
+    for (int i = 0; i < 2; ++i)
+      clients.push_back(std::make_unique<ReadingClient>(server->port(), ex.topics().size()));
+    while (server->counts().connections < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the subscriptions land
+    live::RunControl* c = control.get();
+    ro.gate = [c, &ex](double& rate) { return c->before_tick(ex.now_ns(), rate); };
+  }
+  const RunResult r = ex.run(ro);
+  Timing t{r.wall_s, 0};
+  if (live) {
+    server->stop();
+    t.bytes = clients[0]->bytes();
+  }
+  return t;
+}
+
+void BM_Sim1(benchmark::State& state) {
+  const bool live = state.range(0) != 0;
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const Timing t = run_once(live);
+    state.SetIterationTime(t.wall);
+    bytes = t.bytes;
+  }
+  state.counters["client_MB"] = static_cast<double>(bytes) / 1e6;
+}
+BENCHMARK(BM_Sim1)->Arg(0)->Arg(1)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool check = false;
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--live_bench_check") == 0) {
+      check = true;
+      for (int j = i; j + 1 < argc; ++j) argv[j] = argv[j + 1];
+      --argc;
+      break;
+    }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();  // --benchmark_filter=NONE: only the budget below
+  benchmark::Shutdown();
+  // Alternating runs, so that both see the same load of a shared machine; medians of 7 pairs.
+  std::vector<double> plain, live;
+  std::size_t bytes = 0;
+  for (int k = 0; k < 7; ++k) {
+    plain.push_back(run_once(false).wall);
+    const Timing t = run_once(true);
+    live.push_back(t.wall);
+    bytes = t.bytes;
+  }
+  const double ratio = median(live) / median(plain);
+  const bool ok = ratio <= 1.05;
+  std::printf(
+      "\nlive_bench (alternating runs, medians of 7): Sim 1 at rate 0 plain %.3f s, with --live and two "
+      "clients %.3f s (each client read %.1f MB)\n",
+      median(plain), median(live), static_cast<double>(bytes) / 1e6);
+  std::printf("live_bench: budget <= 5%% slower: %s (x%.3f, %+.1f%%)\n", ok ? "met" : "MISSED", ratio,
+              100 * (ratio - 1));
+  return check && !ok ? 1 : 0;
+}
