@@ -1,8 +1,10 @@
-#cohort_live : the live server(HTTP + WebSocket, foxglove.websocket.v1).The only folder that
-#includes websocketpp and asio; asio is used standalone(without ASIO_STANDALONE websocketpp
-#silently takes Boost.Asio, whose headers are on the machine too).websocketpp needs C++ 17.
+# cohort_live: the live server (HTTP + WebSocket, foxglove.websocket.v1). The only folder that
+# includes websocketpp and asio; asio is used standalone (without ASIO_STANDALONE websocketpp
+# silently takes Boost.Asio, whose headers are on the machine too). websocketpp needs C++17.
 find_package(websocketpp REQUIRED)
-    cohort_library(cohort_live SOURCES json_value.cpp protocol.cpp run_control.cpp live_feed.cpp static_files
-                       .cpp client_queue.cpp live_server.cpp DEPS cohort_core Threads::Threads PRIVATE_DEPS
-                           websocketpp::websocketpp)
-        target_compile_definitions(cohort_live PRIVATE ASIO_STANDALONE)
+cohort_library(cohort_live
+               SOURCES json_value.cpp protocol.cpp run_control.cpp live_feed.cpp static_files.cpp client_queue.cpp
+                       live_server.cpp
+               DEPS cohort_core Threads::Threads
+               PRIVATE_DEPS websocketpp::websocketpp)
+target_compile_definitions(cohort_live PRIVATE ASIO_STANDALONE)

@@ -472,8 +472,10 @@ struct LiveServer::Impl {
     }
   }
 
-  /// Closes every connection; a second later the io loop ends whatever is left.
+  /// Sends what the feed holds, then closes every connection; a second later the io loop ends
+  /// whatever is left.
   void close_all() {
+    on_batch();  // what the run published last goes out before the close
     websocketpp::lib::error_code ec;
     ws.stop_listening(ec);
     for (auto& [h, c] : clients) c.con->close(websocketpp::close::status::going_away, "the run ended", ec);
