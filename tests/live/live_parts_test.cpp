@@ -224,7 +224,9 @@ TEST(LiveServerTest, AClientThatNeverReadsCostsTheFeedNothing) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ::close(fd);
   server.stop();
-  EXPECT_LT(s / n, 20e-6) << "a publish took " << s / n * 1e6 << " us";  // encode + copy, never a wait
+  // Encoding and copying 4 kB is a few microseconds (more under sanitizers); waiting on the
+  // network would be milliseconds.
+  EXPECT_LT(s / n, 200e-6) << "a publish took " << s / n * 1e6 << " us";
   EXPECT_GT(server.counts().dropped, static_cast<std::uint64_t>(n / 2))
       << "the slow client's samples were held";
   EXPECT_EQ(server.counts().connections, 1u);
