@@ -18,53 +18,72 @@ namespace cohort {
 // CDR
 // ---------------------------------------------------------------------------------------------
 
-/// Appends XCDR1 little-endian bytes; alignment is relative to the end of the encapsulation header.
-class CdrWriter {
- public:
-  explicit CdrWriter(std::vector<std::uint8_t>& out) : out_(out) {
-    const std::uint8_t header[4] = {0x00, 0x01, 0x00, 0x00};  // CDR_LE, no options
-    out_.insert(out_.end(), header, header + 4);
-    origin_ = out_.size();
-  }
+namespace detail {
 
-  template <class T>
-  void value(const T& v) {
-    if constexpr (std::is_enum_v<T>) {
-      value(static_cast<std::underlying_type_t<T>>(v));
-    } else if constexpr (std::is_same_v<T, bool>) {
-      out_.push_back(v ? 1 : 0);
-    } else if constexpr (std::is_arithmetic_v<T>) {
-      align(sizeof(T));
-      const std::size_t at = out_.size();
-      out_.resize(at + sizeof(T));
-      std::memcpy(out_.data() + at, &v, sizeof(T));
-    } else if constexpr (detail::is_std_array<T>::value) {
-      for (const auto& e : v) value(e);
-    } else if constexpr (detail::is_bounded<T>::value) {
-      value(static_cast<std::uint32_t>(v.count));
-      for (std::uint32_t i = 0; i < v.count; ++i) value(v.items[i]);
-    } else if constexpr (detail::is_fixed_string<T>::value) {
-      const auto s = v.view();
-      value(static_cast<std::uint32_t>(s.size() + 1));
-      out_.insert(out_.end(), s.begin(), s.end());
-      out_.push_back(0);
-    } else {
-      static_assert(is_message_v<T>, "field type has no CDR encoding");
-      v.visit([this](const char*, const auto& f) { value(f); });
-    }
-  }
-
- private:
-  void align(std::size_t n) {
-    const std::size_t pos = out_.size() - origin_;
-    const std::size_t pad = (n - pos % n) % n;
-    out_.insert(out_.end(), pad, 0);
-  }
-  std::vector<std::uint8_t>& out_;
-  std::size_t origin_ = 0;
+/// Counts the bytes of an encoding: the first pass of encode_cdr.
+struct CdrCounter {
+  std::size_t pos = 0;  ///< bytes so far, after the encapsulation header
+  void bytes(const void*, std::size_t n) { pos += n; }
+  void pad(std::size_t n) { pos += n; }
 };
 
-/// Reads what CdrWriter wrote; every read is bounds-checked and failure is sticky.
+/// Copies an encoding into a buffer sized by CdrCounter whose padding is already zero.
+struct CdrFiller {
+  std::uint8_t* base;   ///< the first byte after the encapsulation header
+  std::size_t pos = 0;  ///< bytes so far
+  void bytes(const void* p, std::size_t n) {
+    std::memcpy(base + pos, p, n);
+    pos += n;
+  }
+  void pad(std::size_t n) { pos += n; }
+};
+
+/// Walks v in XCDR1 order (little endian; alignment relative to the end of the encapsulation
+/// header), handing each primitive's bytes and each padding run to `out`.
+template <class Out, class T>
+void cdr_walk(Out& out, const T& v) {
+  if constexpr (std::is_enum_v<T>) {
+    cdr_walk(out, static_cast<std::underlying_type_t<T>>(v));
+  } else if constexpr (std::is_same_v<T, bool>) {
+    const std::uint8_t b = v ? 1 : 0;
+    out.bytes(&b, 1);
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    out.pad((sizeof(T) - out.pos % sizeof(T)) % sizeof(T));
+    out.bytes(&v, sizeof(T));
+  } else if constexpr (detail::is_std_array<T>::value) {
+    using E = std::decay_t<decltype(v[0])>;
+    if constexpr (std::is_arithmetic_v<E> && !std::is_same_v<E, bool>) {
+      // Once the first element is aligned every later one is: the elements as they lie in memory.
+      out.pad((sizeof(E) - out.pos % sizeof(E)) % sizeof(E));
+      out.bytes(v.data(), sizeof(E) * v.size());
+    } else {
+      for (const auto& e : v) cdr_walk(out, e);
+    }
+  } else if constexpr (detail::is_bounded<T>::value) {
+    cdr_walk(out, static_cast<std::uint32_t>(v.count));
+    for (std::uint32_t i = 0; i < v.count; ++i) cdr_walk(out, v.items[i]);
+  } else if constexpr (detail::is_fixed_string<T>::value) {
+    const auto s = v.view();
+    cdr_walk(out, static_cast<std::uint32_t>(s.size() + 1));
+    out.bytes(s.data(), s.size());
+    out.pad(1);  // the terminating NUL
+  } else {
+    static_assert(is_message_v<T>, "field type has no CDR encoding");
+    v.visit([&out](const char*, const auto& f) { cdr_walk(out, f); });
+  }
+}
+
+}  // namespace detail
+
+/// Bytes of msg's CDR encoding, the 4-byte encapsulation header included [bytes].
+template <class T>
+std::size_t cdr_size(const T& msg) {
+  detail::CdrCounter c;
+  detail::cdr_walk(c, msg);
+  return 4 + c.pos;
+}
+
+/// Reads what encode_cdr wrote; every read is bounds-checked and failure is sticky.
 class CdrReader {
  public:
   CdrReader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {
@@ -129,11 +148,15 @@ class CdrReader {
   bool ok_ = true;
 };
 
-/// Appends the CDR encoding of msg (with encapsulation header) to out.
+/// Appends the CDR encoding of msg (with encapsulation header) to out. Sizes the encoding
+/// first and grows `out` once: growing it field by field cost more than the copying.
 template <class T>
 void encode_cdr(const T& msg, std::vector<std::uint8_t>& out) {
-  CdrWriter w(out);
-  w.value(msg);
+  const std::size_t at = out.size();
+  out.resize(at + cdr_size(msg));  // zero-filled: padding, NULs and the header's options
+  out[at + 1] = 0x01;              // CDR_LE
+  detail::CdrFiller f{out.data() + at + 4};
+  detail::cdr_walk(f, msg);
 }
 
 /// Decodes msg from CDR bytes; false if the bytes are short or malformed.

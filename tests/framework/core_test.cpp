@@ -67,6 +67,65 @@ TEST(Cdr, RejectsTruncatedAndOversizedInput) {
   EXPECT_FALSE(decode_cdr(bytes.data(), bytes.size(), back));
 }
 
+namespace {
+// Every kind of field after an odd offset: arrays of doubles, bools and int16s, a string and a
+// sequence of float arrays.
+struct Mixed {
+  std::uint8_t tag = 0;
+  std::array<double, 2> xy{};
+  std::array<bool, 3> flags{};
+  std::array<std::int16_t, 2> pair{};
+  FixedString<7> name;
+  Bounded<std::array<float, 2>, 4> points;
+  COHORT_MESSAGE("cohort::test::Mixed", tag, xy, flags, pair, name, points)
+};
+}  // namespace
+
+TEST(Cdr, LayoutOfArraysStringsAndSequencesComputedByHand) {
+  Mixed m;
+  m.tag = 7;
+  m.xy = {1.5, -2.0};
+  m.flags = {true, false, true};
+  m.pair = {-3, 4};
+  m.name = "ab";
+  m.points.push_back({0.5f, 1.0f});
+  m.points.push_back({2.0f, 4.0f});
+  std::vector<std::uint8_t> b;
+  encode_cdr(m, b);
+  // header 4 | uint8 @0 | pad 7 | 2 doubles @8 | 3 bools @24 | pad 1 | 2 int16 @28 | string length
+  // @32, "ab\0" @36 | pad 1 | count @40 | 2 x 2 floats @44..60
+  ASSERT_EQ(b.size(), 4u + 60u);
+  EXPECT_EQ(cdr_size(m), b.size());
+  auto at = [&](std::size_t rel, auto v) {
+    std::memcpy(&v, b.data() + 4 + rel, sizeof v);
+    return v;
+  };
+  EXPECT_EQ(b[4], 7);
+  for (std::size_t i = 1; i < 8; ++i) EXPECT_EQ(b[4 + i], 0) << "padding " << i;
+  EXPECT_EQ(at(8, 0.0), 1.5);
+  EXPECT_EQ(at(16, 0.0), -2.0);
+  EXPECT_EQ(b[4 + 24], 1);
+  EXPECT_EQ(b[4 + 25], 0);
+  EXPECT_EQ(b[4 + 26], 1);
+  EXPECT_EQ(at(28, std::int16_t{}), -3);
+  EXPECT_EQ(at(30, std::int16_t{}), 4);
+  EXPECT_EQ(at(32, std::uint32_t{}), 3u);
+  EXPECT_EQ(std::string(reinterpret_cast<const char*>(b.data() + 4 + 36), 3), std::string("ab\0", 3));
+  EXPECT_EQ(at(40, std::uint32_t{}), 2u);
+  EXPECT_EQ(at(44, 0.0f), 0.5f);
+  EXPECT_EQ(at(56, 0.0f), 4.0f);
+  Mixed back;
+  ASSERT_TRUE(decode_cdr(b.data(), b.size(), back));
+  EXPECT_EQ(back.name.view(), "ab");
+  EXPECT_EQ(back.points, m.points);
+  EXPECT_EQ(back.flags, m.flags);
+
+  // Appended after other bytes: the same encoding, aligned from its own header.
+  std::vector<std::uint8_t> after = {9, 9, 9};
+  encode_cdr(m, after);
+  EXPECT_EQ(std::vector<std::uint8_t>(after.begin() + 3, after.end()), b);
+}
+
 TEST(Idl, DefinesDependenciesFirstInModules) {
   const std::string idl = idl_schema<msgs::TeamStates>();
   const auto vec = idl.find("struct Pose2"), team = idl.find("struct TeamStates");
