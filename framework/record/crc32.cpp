@@ -6,6 +6,7 @@
 #endif
 
 #include <array>
+#include <cstdio>
 #include <cstring>
 
 namespace cohort::record {
@@ -121,6 +122,12 @@ std::uint32_t crc32(const void* data, std::size_t n) {
   Crc32 c;
   c.update(data, n);
   return c.value();
+}
+
+std::string crc_text(std::uint32_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%08X", v);
+  return buf;
 }
 
 }  // namespace cohort::record

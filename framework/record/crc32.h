@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace cohort::record {
 
@@ -22,5 +23,7 @@ class Crc32 {
 std::uint32_t crc32(const void* data, std::size_t n);
 /// The same, always through the portable tables (the reference the fast path is tested against).
 std::uint32_t crc32_tables(const void* data, std::size_t n);
+/// A checksum as people read it: "0x1A2B3C4D".
+std::string crc_text(std::uint32_t v);
 
 }  // namespace cohort::record

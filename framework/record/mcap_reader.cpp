@@ -8,12 +8,6 @@
 namespace cohort::record {
 namespace {
 
-std::string hex32(std::uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08X", v);
-  return buf;
-}
-
 std::string hex_bytes(const std::uint8_t* p, std::size_t n) {
   std::string s;
   char buf[4];
@@ -138,13 +132,30 @@ bool McapReader::start(std::unique_ptr<Source> src, const std::string& name, Rea
   chunks_.clear();
   metadata_.clear();
   std::vector<Issue> found;
-  scan(true, found);
+  recover(found);
   for (auto& i : found) issues_.push_back(std::move(i));
   return true;
 }
 
 bool McapReader::read_summary(std::string& why) {
   why.clear();
+  Footer f;
+  ByteBuffer buf;
+  if (!read_footer(f, why) || !load_summary(f, buf, why)) return false;
+  std::vector<MetadataIndex> meta_index;
+  bool has_stats = false;
+  if (!parse_summary(f, buf, meta_index, has_stats, why)) return false;
+  if (!has_stats) return false;                                   // count messages by scanning
+  if (chunks_.empty() && stats_.message_count > 0) return false;  // messages outside chunks: scan
+  std::sort(chunks_.begin(), chunks_.end(), [](const ChunkIndex& a, const ChunkIndex& b) {
+    return a.chunk_start_offset < b.chunk_start_offset;
+  });
+  read_header_record();
+  read_indexed_metadata(meta_index);
+  return true;
+}
+
+bool McapReader::read_footer(Footer& f, std::string& why) {
   if (size_ < kMagicSize + kFooterAndMagic) return false;  // the scan reports the truncation
   std::uint8_t tail[kFooterAndMagic];
   const std::uint64_t footer_at = size_ - kFooterAndMagic;
@@ -154,7 +165,6 @@ bool McapReader::read_summary(std::string& why) {
     why = "the record before the trailing magic is not a Footer";
     return false;
   }
-  Footer f;
   parse_footer(tail + kRecordPrefix, 20, f);
   if (f.summary_start == 0) return false;  // a file without summary is read by scanning
   if (f.summary_start < kMagicSize || f.summary_start > footer_at) {
@@ -167,13 +177,16 @@ bool McapReader::read_summary(std::string& why) {
           " is outside the summary";
     return false;
   }
-  const std::uint64_t summary_len = footer_at - f.summary_start;
+  return true;
+}
+
+bool McapReader::load_summary(const Footer& f, ByteBuffer& buf, std::string& why) {
+  const std::uint64_t summary_len = size_ - kFooterAndMagic - f.summary_start;
   if (summary_len > options_.max_chunk_bytes) {
     why = "the summary is " + std::to_string(summary_len) + " bytes, above the reader's limit";
     return false;
   }
   // The summary CRC runs up to and including the footer's summary_offset_start field.
-  ByteBuffer buf;
   buf.resize(summary_len + kRecordPrefix + 16);
   if (!src_->read(f.summary_start, buf.size(), buf.data())) {
     why = "cannot read the summary";
@@ -182,64 +195,70 @@ bool McapReader::read_summary(std::string& why) {
   if (options_.check_crcs && f.summary_crc != 0) {
     const std::uint32_t got = crc32(buf.data(), buf.size());
     if (got != f.summary_crc) {
-      why =
-          "summary CRC mismatch: the footer says " + hex32(f.summary_crc) + ", the bytes give " + hex32(got);
+      why = "summary CRC mismatch: the footer says " + crc_text(f.summary_crc) + ", the bytes give " +
+            crc_text(got);
       return false;
     }
   }
-  bool has_stats = false;
-  std::vector<MetadataIndex> meta_index;
-  const std::uint64_t data_end = f.summary_start;  // data-section records lie before the summary
-  std::string bad;
-  const bool whole = for_each_record(
-      buf.data(), static_cast<std::size_t>(summary_len),
-      [&](std::uint8_t op, const std::uint8_t* p, std::size_t n, std::size_t at) {
-        const std::uint64_t where = f.summary_start + at;
-        bool ok = true;
-        switch (static_cast<Op>(op)) {
-          case Op::Schema: {
-            Schema s;
-            ok = parse_schema(p, n, s);
-            if (ok && s.id != 0) schemas_[s.id] = std::move(s);
-            break;
-          }
-          case Op::Channel: {
-            Channel c;
-            ok = parse_channel(p, n, c);
-            if (ok) channels_[c.id] = std::move(c);
-            break;
-          }
-          case Op::ChunkIndex: {
-            ChunkIndex c;
-            ok = parse_chunk_index(p, n, c) && c.chunk_start_offset >= kMagicSize &&
-                 c.chunk_length >= kRecordPrefix && c.chunk_start_offset <= data_end &&
-                 c.chunk_length <= data_end - c.chunk_start_offset;
-            if (ok) chunks_.push_back(std::move(c));
-            break;
-          }
-          case Op::Statistics: ok = parse_statistics(p, n, stats_), has_stats = ok; break;
-          case Op::MetadataIndex: {
-            MetadataIndex m;
-            ok = parse_metadata_index(p, n, m) && m.offset >= kMagicSize && m.offset <= data_end &&
-                 m.length <= data_end - m.offset;
-            if (ok) meta_index.push_back(std::move(m));
-            break;
-          }
-          default: break;  // summary offsets, attachment indexes, records we do not use
-        }
-        if (!ok) bad = "the " + op_name(op) + " record at offset " + std::to_string(where) + " is malformed";
-        return ok;
-      });
-  if (!whole) {
-    why = bad.empty() ? "the summary does not split into whole records" : bad;
-    return false;
-  }
-  if (!has_stats) return false;                                   // count messages by scanning
-  if (chunks_.empty() && stats_.message_count > 0) return false;  // messages outside chunks: scan
-  std::sort(chunks_.begin(), chunks_.end(), [](const ChunkIndex& a, const ChunkIndex& b) {
-    return a.chunk_start_offset < b.chunk_start_offset;
-  });
+  return true;
+}
 
+bool McapReader::parse_summary(const Footer& f, const ByteBuffer& buf, std::vector<MetadataIndex>& meta_index,
+                               bool& has_stats, std::string& why) {
+  const std::uint64_t summary_len = size_ - kFooterAndMagic - f.summary_start;
+  std::string bad;
+  const bool whole =
+      for_each_record(buf.data(), static_cast<std::size_t>(summary_len),
+                      [&](std::uint8_t op, const std::uint8_t* p, std::size_t n, std::size_t at) {
+                        // Data-section records lie before the summary.
+                        const bool ok = summary_record(op, p, n, f.summary_start, meta_index, has_stats);
+                        if (!ok)
+                          bad = "the " + op_name(op) + " record at offset " +
+                                std::to_string(f.summary_start + at) + " is malformed";
+                        return ok;
+                      });
+  if (!whole) why = bad.empty() ? "the summary does not split into whole records" : bad;
+  return whole;
+}
+
+bool McapReader::summary_record(std::uint8_t op, const std::uint8_t* p, std::size_t n, std::uint64_t data_end,
+                                std::vector<MetadataIndex>& meta_index, bool& has_stats) {
+  switch (static_cast<Op>(op)) {
+    case Op::Schema: {
+      Schema s;
+      if (!parse_schema(p, n, s)) return false;
+      if (s.id != 0) schemas_[s.id] = std::move(s);
+      return true;
+    }
+    case Op::Channel: {
+      Channel c;
+      if (!parse_channel(p, n, c)) return false;
+      channels_[c.id] = std::move(c);
+      return true;
+    }
+    case Op::ChunkIndex: {
+      ChunkIndex c;
+      if (!parse_chunk_index(p, n, c) || c.chunk_start_offset < kMagicSize ||
+          c.chunk_length < kRecordPrefix || c.chunk_start_offset > data_end ||
+          c.chunk_length > data_end - c.chunk_start_offset)
+        return false;
+      chunks_.push_back(std::move(c));
+      return true;
+    }
+    case Op::Statistics: return has_stats = parse_statistics(p, n, stats_);
+    case Op::MetadataIndex: {
+      MetadataIndex m;
+      if (!parse_metadata_index(p, n, m) || m.offset < kMagicSize || m.offset > data_end ||
+          m.length > data_end - m.offset)
+        return false;
+      meta_index.push_back(std::move(m));
+      return true;
+    }
+    default: return true;  // summary offsets, attachment indexes, records we do not use
+  }
+}
+
+void McapReader::read_header_record() {
   ByteBuffer rec;
   std::string err;
   if (read_record(*src_, kMagicSize, options_.max_chunk_bytes, rec, err) &&
@@ -249,6 +268,11 @@ bool McapReader::read_summary(std::string& why) {
   } else {
     issues_.push_back({IssueKind::BadRecord, kMagicSize, "the file does not start with a Header record"});
   }
+}
+
+void McapReader::read_indexed_metadata(const std::vector<MetadataIndex>& meta_index) {
+  ByteBuffer rec;
+  std::string err;
   for (const auto& m : meta_index) {
     Metadata md;
     if (read_record(*src_, m.offset, options_.max_chunk_bytes, rec, err) && rec.size() == m.length &&
@@ -261,7 +285,6 @@ bool McapReader::read_summary(std::string& why) {
                              std::to_string(m.offset) + " is missing or malformed"});
     }
   }
-  return true;
 }
 
 bool McapReader::load_chunk(std::uint64_t offset, std::uint64_t length, ByteBuffer& out, ChunkHeader& header,
@@ -302,8 +325,8 @@ bool McapReader::decode_chunk(const std::uint8_t* content, std::size_t n, ByteBu
   if (options_.check_crcs && header.uncompressed_crc != 0) {
     const std::uint32_t got = crc32(out.data(), out.size());
     if (got != header.uncompressed_crc) {
-      why = "CRC mismatch: the chunk says " + hex32(header.uncompressed_crc) + ", its records give " +
-            hex32(got);
+      why = "CRC mismatch: the chunk says " + crc_text(header.uncompressed_crc) + ", its records give " +
+            crc_text(got);
       return false;
     }
   }
@@ -318,246 +341,13 @@ void McapReader::report_bad_chunk(std::uint64_t offset, std::uint32_t ordinal, c
                          why + "; its messages are skipped"});
 }
 
-void McapReader::scan(bool collect, std::vector<Issue>& found) {
-  Crc32 crc;
-  bool crc_known = true;
-  std::uint8_t magic[kMagicSize];
-  if (src_->read(0, kMagicSize, magic)) crc.update(magic, kMagicSize);
-  std::uint64_t pos = kMagicSize;
-  bool in_data = true;
-  std::uint32_t ordinal = 0;
-  std::uint32_t good_chunks = 0;
-  std::uint64_t kept_messages = 0;
-  std::string truncation;  // what was cut off, if anything
-  Statistics st;
-  ByteBuffer rec, records;
-  auto count_message = [&](std::uint16_t channel, std::uint64_t t) {
-    if (st.message_count == 0 || t < st.message_start_time) st.message_start_time = t;
-    if (st.message_count == 0 || t > st.message_end_time) st.message_end_time = t;
-    ++st.message_count;
-    ++st.channel_message_counts[channel];
-  };
-  auto bad = [&](IssueKind kind, std::uint64_t at, std::string text) {
-    found.push_back({kind, at, std::move(text)});
-  };
-
-  for (;;) {
-    if (pos == size_) {
-      truncation = in_data
-                       ? "it ends at byte " + std::to_string(pos) +
-                             " with no Data End, summary or footer (the recorder did not finish, or the "
-                             "file was cut short)"
-                       : "it ends at byte " + std::to_string(pos) + " inside the summary, before the footer";
-      break;
-    }
-    if (size_ - pos < kRecordPrefix) {
-      truncation = "it ends at byte " + std::to_string(size_) + " inside the header of a record at offset " +
-                   std::to_string(pos);
-      break;
-    }
-    std::uint8_t prefix[kRecordPrefix];
-    if (!src_->read(pos, kRecordPrefix, prefix)) {
-      truncation = "it cannot be read past offset " + std::to_string(pos);
-      break;
-    }
-    const std::uint8_t op = prefix[0];
-    const std::uint64_t len = read_u64(prefix + 1);
-    const std::uint64_t left = size_ - pos - kRecordPrefix;
-    if (len > left) {
-      if (len > size_)
-        truncation = "a " + op_name(op) + " record at offset " + std::to_string(pos) + " declares " +
-                     std::to_string(len) + " bytes, more than the whole file (" + std::to_string(size_) +
-                     " bytes): its length is corrupt, so nothing after it can be read";
-      else
-        truncation = "it ends at byte " + std::to_string(size_) + " inside a " + op_name(op) +
-                     " record at offset " + std::to_string(pos) + " that declares " + std::to_string(len) +
-                     " bytes (" + std::to_string(left) + " present)";
-      if (!in_data) truncation += "; this is in the summary, the data section is complete";
-      break;
-    }
-    const std::uint64_t next = pos + kRecordPrefix + len;
-    if (len > options_.max_chunk_bytes) {
-      bad(IssueKind::BadRecord, pos,
-          "the " + op_name(op) + " record at offset " + std::to_string(pos) + " is " + std::to_string(len) +
-              " bytes, above the reader's limit; skipped");
-      if (in_data) crc_known = false;
-      pos = next;
-      continue;
-    }
-    rec.resize(static_cast<std::size_t>(kRecordPrefix + len));
-    if (!src_->read(pos, rec.size(), rec.data())) {
-      truncation = "it cannot be read past offset " + std::to_string(pos);
-      break;
-    }
-    if (in_data && op != static_cast<std::uint8_t>(Op::DataEnd)) crc.update(rec.data(), rec.size());
-    const std::uint8_t* p = rec.data() + kRecordPrefix;
-    const std::size_t n = static_cast<std::size_t>(len);
-    auto malformed = [&] {
-      bad(IssueKind::BadRecord, pos,
-          "the " + op_name(op) + " record at offset " + std::to_string(pos) + " is malformed; skipped");
-    };
-    bool stop = false;
-    switch (static_cast<Op>(op)) {
-      case Op::Header:
-        if (collect && !parse_header(p, n, header_)) malformed();
-        break;
-      case Op::Schema:
-        if (in_data && collect) {
-          Schema s;
-          if (!parse_schema(p, n, s))
-            malformed();
-          else if (s.id != 0)
-            schemas_.emplace(s.id, std::move(s));
-        }
-        break;
-      case Op::Channel:
-        if (in_data && collect) {
-          Channel c;
-          if (!parse_channel(p, n, c))
-            malformed();
-          else
-            channels_.emplace(c.id, std::move(c));
-        }
-        break;
-      case Op::Message:
-        if (in_data && collect) {
-          Message m;
-          if (!parse_message(p, n, m)) {
-            malformed();
-          } else {
-            loose_.push_back({false, pos, kRecordPrefix + len, m.log_time, m.log_time, 0});
-            count_message(m.channel_id, m.log_time);
-            ++kept_messages;
-          }
-        }
-        break;
-      case Op::Chunk: {
-        if (!in_data) break;
-        ++ordinal;
-        ChunkHeader h;
-        std::string why;
-        ByteBuffer& out = records;
-        bool ok = decode_chunk(p, n, out, h, why);
-        std::vector<std::pair<std::uint16_t, std::uint64_t>> msgs;
-        if (ok && collect) {
-          std::vector<Schema> new_schemas;
-          std::vector<Channel> new_channels;
-          ok = for_each_record(out.data(), out.size(),
-                               [&](std::uint8_t iop, const std::uint8_t* ip, std::size_t in, std::size_t) {
-                                 if (iop == static_cast<std::uint8_t>(Op::Message)) {
-                                   Message m;
-                                   if (!parse_message(ip, in, m)) return false;
-                                   msgs.emplace_back(m.channel_id, m.log_time);
-                                 } else if (iop == static_cast<std::uint8_t>(Op::Schema)) {
-                                   Schema s;
-                                   if (!parse_schema(ip, in, s)) return false;
-                                   new_schemas.push_back(std::move(s));
-                                 } else if (iop == static_cast<std::uint8_t>(Op::Channel)) {
-                                   Channel c;
-                                   if (!parse_channel(ip, in, c)) return false;
-                                   new_channels.push_back(std::move(c));
-                                 }
-                                 return true;
-                               });
-          if (!ok) why = "the records inside do not parse";
-          if (ok) {
-            for (auto& s : new_schemas)
-              if (s.id != 0) schemas_.emplace(s.id, std::move(s));
-            for (auto& c : new_channels) channels_.emplace(c.id, std::move(c));
-          }
-        }
-        if (!ok) {
-          if (collect) reported_chunks_.insert(pos);  // cursors need not report it again
-          bad(IssueKind::BadChunk, pos,
-              "chunk " + std::to_string(ordinal) + " at offset " + std::to_string(pos) + ": " + why +
-                  "; its messages are skipped");
-          break;
-        }
-        ++good_chunks;
-        if (collect) {
-          for (const auto& [c, t] : msgs) count_message(c, t);
-          kept_messages += msgs.size();
-          ChunkIndex ci;
-          // The time range the messages really span: the cursor orders and seeks by it.
-          ci.message_start_time = msgs.empty() ? h.message_start_time : msgs.front().second;
-          ci.message_end_time = msgs.empty() ? h.message_end_time : msgs.front().second;
-          for (const auto& [c, t] : msgs) {
-            ci.message_start_time = std::min(ci.message_start_time, t);
-            ci.message_end_time = std::max(ci.message_end_time, t);
-          }
-          ci.chunk_start_offset = pos;
-          ci.chunk_length = rec.size();
-          ci.compression = h.compression;
-          ci.compressed_size = h.records_size;
-          ci.uncompressed_size = h.uncompressed_size;
-          chunks_.push_back(std::move(ci));
-        }
-        break;
-      }
-      case Op::Metadata:
-        if (in_data && collect) {
-          Metadata m;
-          if (!parse_metadata(p, n, m))
-            malformed();
-          else
-            metadata_.push_back(std::move(m)), ++st.metadata_count;
-        }
-        break;
-      case Op::Attachment:
-        if (in_data) ++st.attachment_count;
-        break;
-      case Op::DataEnd: {
-        if (!in_data) break;
-        std::uint32_t stored = 0;
-        if (!parse_data_end(p, n, stored)) {
-          malformed();
-        } else if (stored != 0 && crc_known && options_.check_crcs && stored != crc.value()) {
-          bad(IssueKind::BadDataCrc, pos,
-              "data section CRC mismatch: Data End says " + hex32(stored) + ", the bytes give " +
-                  hex32(crc.value()));
-        }
-        in_data = false;
-        break;
-      }
-      case Op::Footer: {
-        stop = true;
-        const std::uint64_t left_after = size_ - next;
-        std::uint8_t m[kMagicSize];
-        if (left_after < kMagicSize) {
-          truncation = "it ends at byte " + std::to_string(size_) + " inside the trailing magic";
-        } else if (!src_->read(next, kMagicSize, m) || std::memcmp(m, kMagic, kMagicSize) != 0) {
-          bad(IssueKind::BadRecord, next, "the bytes after the Footer are not the MCAP magic");
-        }
-        break;
-      }
-      default: break;  // indexes, summary records, unknown opcodes: skipped
-    }
-    if (stop) break;
-    pos = next;
-  }
-
-  if (!truncation.empty()) {
-    std::string text = "truncated: " + truncation;
-    if (collect)
-      text += "; kept " + std::to_string(good_chunks) + " complete chunk" + (good_chunks == 1 ? "" : "s") +
-              " and " + std::to_string(kept_messages) + " message" + (kept_messages == 1 ? "" : "s");
-    bad(IssueKind::Truncated, pos, text);
-  }
-  if (collect) {
-    st.schema_count = static_cast<std::uint16_t>(schemas_.size());
-    st.channel_count = static_cast<std::uint32_t>(channels_.size());
-    st.chunk_count = static_cast<std::uint32_t>(chunks_.size());
-    stats_ = std::move(st);
-  }
-}
-
 std::vector<Issue> McapReader::verify() {
   std::vector<Issue> found;
   if (!src_) return found;
   // A reader that fell back to scanning has already recorded why; report it again here.
   for (const auto& i : issues_)
     if (i.kind == IssueKind::SummaryUnusable) found.push_back(i);
-  if (size_ >= kMagicSize) scan(false, found);
+  if (size_ >= kMagicSize) check_records(found);
   for (const auto& f : found) {
     const bool known = std::any_of(issues_.begin(), issues_.end(),
                                    [&](const Issue& i) { return i.kind == f.kind && i.offset == f.offset; });
@@ -566,9 +356,10 @@ std::vector<Issue> McapReader::verify() {
   return found;
 }
 
-std::string McapReader::issues_text() const {
+std::string McapReader::issues_text(std::size_t from) const {
   std::string s;
-  for (const auto& i : issues_) s += "warning: " + name_ + ": " + i.text + "\n";
+  for (std::size_t k = from; k < issues_.size(); ++k)
+    s += "warning: " + name_ + ": " + issues_[k].text + "\n";
   return s;
 }
 

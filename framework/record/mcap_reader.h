@@ -120,8 +120,8 @@ class McapReader {
   bool indexed() const { return indexed_; }
   /// Problems found so far (reading messages may add bad chunks).
   const std::vector<Issue>& issues() const { return issues_; }
-  /// The issues as lines "warning: FILE: ..." for people.
-  std::string issues_text() const;
+  /// The issues from the `from`-th on as lines "warning: FILE: ..." for people.
+  std::string issues_text(std::size_t from = 0) const;
 
   std::uint64_t file_size() const { return size_; }
   const Header& header() const { return header_; }
@@ -148,8 +148,25 @@ class McapReader {
   friend class MessageCursor;
   void reset();
   bool start(std::unique_ptr<Source> src, const std::string& name, ReaderOptions options);
+  class ScanHandler;  // what a scan does with each kind of record (mcap_scan.cpp)
+  class Recovery;     // the handler that keeps every intact record
+  class Scan;         // the walk over the records from the leading magic
+
+  // The summary: false, with `why` empty when there is none and set when it is unusable.
   bool read_summary(std::string& why);
-  void scan(bool collect, std::vector<Issue>& found);
+  bool read_footer(Footer& f, std::string& why);
+  bool load_summary(const Footer& f, ByteBuffer& buf, std::string& why);  // its bytes, CRC checked
+  bool parse_summary(const Footer& f, const ByteBuffer& buf, std::vector<MetadataIndex>& meta_index,
+                     bool& has_stats, std::string& why);
+  // Keeps one summary record; false when it is malformed or points outside the data section.
+  bool summary_record(std::uint8_t op, const std::uint8_t* p, std::size_t n, std::uint64_t data_end,
+                      std::vector<MetadataIndex>& meta_index, bool& has_stats);
+  void read_header_record();
+  void read_indexed_metadata(const std::vector<MetadataIndex>& meta_index);
+  // Scans the file from the start and keeps every intact record (no usable summary).
+  void recover(std::vector<Issue>& found);
+  // Scans the file from the start and checks every record, keeping nothing (verify()).
+  void check_records(std::vector<Issue>& found);
   // Reads, decompresses and checks the chunk at offset; on success `out` holds its records.
   bool load_chunk(std::uint64_t offset, std::uint64_t length, ByteBuffer& out, ChunkHeader& header,
                   std::string& why);
