@@ -3,7 +3,7 @@
 # built with no commands at all.
 if(TARGET cohort_metrics)
   cohort_library(cohort_report
-                 SOURCES report_commands.cpp cmd_export.cpp known_types.cpp number_text.cpp open_recording.cpp
+                 SOURCES report_commands.cpp cmd_export.cpp known_types.cpp number_text.cpp
                          read_progress.cpp csv_export.cpp cmd_metrics.cpp run_data.cpp formation_series.cpp
                          formation_report.cpp report_format.cpp cmd_plot.cpp plot_data.cpp gnuplot_figures.cpp
                  DEPS cohort_core cohort_record cohort_msgs cohort_metrics CLI11::CLI11)

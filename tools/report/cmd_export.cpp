@@ -2,8 +2,8 @@
 #include <memory>
 
 #include "framework/cli/commands.h"
+#include "framework/record/open_or_report.h"
 #include "tools/report/csv_export.h"
-#include "tools/report/open_recording.h"
 #include "tools/report/read_progress.h"
 #include "tools/report/report_cli.h"
 
@@ -22,7 +22,7 @@ void add_export_command(CLI::App& app, int& exit_code) {
   sub->add_option("--out", o->out, "directory for the files (created if missing)")->required();
   sub->callback([o, &exit_code] {
     record::McapReader reader;
-    if (!open_recording(reader, o->file, "export", stderr)) {
+    if (!record::open_or_report(o->file, reader, "export")) {
       exit_code = kBadInput;
       return;
     }
@@ -30,7 +30,7 @@ void add_export_command(CLI::App& app, int& exit_code) {
     ExportResult result;
     std::string error;
     const bool ok = export_csv(reader, o->out, result, error, ReadProgress::stderr_is_tty(), stderr);
-    report_new_issues(reader, o->file, issues, stderr);
+    record::report_issues(reader, issues);
     for (const auto& w : result.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!ok) {
       std::fprintf(stderr, "cohort export: error: %s\n", error.c_str());

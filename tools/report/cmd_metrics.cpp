@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "framework/cli/commands.h"
+#include "framework/record/open_or_report.h"
 #include "tools/report/formation_report.h"
-#include "tools/report/open_recording.h"
 #include "tools/report/read_progress.h"
 #include "tools/report/report_cli.h"
 
@@ -28,13 +28,13 @@ void add_metrics_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   sub->callback([o, &exit_code] {
     record::McapReader reader;
-    if (!open_recording(reader, o->file, "metrics", stderr)) {
+    if (!record::open_or_report(o->file, reader, "metrics")) {
       exit_code = kBadInput;
       return;
     }
     const std::size_t issues = reader.issues().size();
     const RunData run = load_run(reader, ReadProgress::stderr_is_tty(), stderr);
-    report_new_issues(reader, o->file, issues, stderr);
+    record::report_issues(reader, issues);
     for (const auto& w : run.warnings) std::fprintf(stderr, "warning: %s: %s\n", o->file.c_str(), w.c_str());
     const FormationReport r =
         formation_report(run, formation_series(run, o->settings.min_speed), o->settings);

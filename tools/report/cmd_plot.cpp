@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "framework/cli/commands.h"
+#include "framework/record/open_or_report.h"
 #include "tools/report/gnuplot_figures.h"
-#include "tools/report/open_recording.h"
 #include "tools/report/plot_data.h"
 #include "tools/report/read_progress.h"
 #include "tools/report/report_cli.h"
@@ -16,7 +16,7 @@ namespace {
 
 int plot(const std::string& file, const std::string& dir, double d_val) {
   record::McapReader reader;
-  if (!open_recording(reader, file, "plot", stderr)) return kBadInput;
+  if (!record::open_or_report(file, reader, "plot")) return kBadInput;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
@@ -25,7 +25,7 @@ int plot(const std::string& file, const std::string& dir, double d_val) {
   }
   const std::size_t issues = reader.issues().size();
   const RunData run = load_run(reader, ReadProgress::stderr_is_tty(), stderr);
-  report_new_issues(reader, file, issues, stderr);
+  record::report_issues(reader, issues);
   for (const auto& w : run.warnings) std::fprintf(stderr, "warning: %s: %s\n", file.c_str(), w.c_str());
   const FormationSeries series = formation_series(run);
 
