@@ -2,10 +2,12 @@
 // fixture recording (and on a short recorded Sim 1 when `cohort run --record` exists).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "framework/record/mcap_reader.h"
 #include "tests/report/fixture_recording.h"
 #include "tests/support/cli_run.h"
 
@@ -141,6 +143,48 @@ TEST(ReportCliRecorded, Sim1ShortRun) {
   r = run("plot " + file + " --out " + dir);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir + "/xy_paths.png"));
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(file);
+}
+
+// Every channel of a recorded demo is a message type some component publishes, so export decodes
+// each into columns (approach_N.detour included) and writes none as raw bytes.
+TEST(ReportCliRecorded, DemoExportsEveryChannelAsColumns) {
+  const std::string file = scratch("demo.mcap");
+  Result r = run("run " + kSrc + "/graphs/demo.yaml --duration 2 --record " + file + " -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string dir = scratch("demo_csv");
+  r = run("export " + file + " --format csv --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("data_hex"), std::string::npos) << r.err;
+  cohort::record::McapReader reader;
+  ASSERT_TRUE(reader.open(file)) << reader.error();
+  ASSERT_NE(reader.find_channel("approach_1.detour"), nullptr);
+  const auto& counts = reader.statistics().channel_message_counts;
+  std::size_t with_messages = 0;
+  for (const auto& [id, channel] : reader.channels()) {
+    const std::string csv = read(dir + "/" + channel.topic + ".csv");
+    ASSERT_FALSE(csv.empty()) << channel.topic << ": no CSV";
+    const std::string header = csv.substr(0, csv.find('\n'));
+    EXPECT_EQ(header.rfind("log_time_s", 0), 0u) << channel.topic << ": " << header;
+    EXPECT_EQ(header.find("data_hex"), std::string::npos) << channel.topic << ": " << header;
+    const auto n = counts.find(id);
+    const std::uint64_t messages = n == counts.end() ? 0 : n->second;
+    EXPECT_EQ(static_cast<std::uint64_t>(std::count(csv.begin(), csv.end(), '\n')), 1 + messages)
+        << channel.topic << ": a row per message";
+    // Columns come from the messages: none without any, none for plant.boxes (the demo has no
+    // boxes, and an empty sequence adds no column).
+    if (messages == 0 || channel.topic == "plant.boxes") {
+      EXPECT_EQ(header, "log_time_s") << channel.topic;
+      continue;
+    }
+    ++with_messages;
+    EXPECT_NE(header.find(','), std::string::npos) << channel.topic << ": no columns";
+  }
+  EXPECT_GT(with_messages, reader.channels().size() / 2);
+  const std::string detour = read(dir + "/approach_1.detour.csv");
+  EXPECT_EQ(detour.substr(0, detour.find('\n')),
+            "log_time_s,robot_id,active,waypoint.x,waypoint.y,goal.x,goal.y,revision,stamp");
   std::filesystem::remove_all(dir);
   std::filesystem::remove(file);
 }

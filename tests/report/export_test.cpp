@@ -48,7 +48,7 @@ class Export : public ::testing::Test {
     testing::write_fixture(file_, true);
     ASSERT_TRUE(reader_.open(file_)) << reader_.error();
     std::string error;
-    ASSERT_TRUE(export_csv(reader_, dir_, result_, error, false, stderr)) << error;
+    ASSERT_TRUE(export_csv(reader_, registered_types(), dir_, result_, error, false, stderr)) << error;
   }
   void TearDown() override {
     std::filesystem::remove_all(dir_);
@@ -122,7 +122,8 @@ TEST(ExportErrors, AnUnwritableDirectoryIsAnError) {
   ASSERT_TRUE(reader.open(file));
   ExportResult result;
   std::string error;
-  EXPECT_FALSE(export_csv(reader, file + "/sub", result, error, false, stderr));  // a file as parent
+  EXPECT_FALSE(export_csv(reader, registered_types(), file + "/sub", result, error, false,
+                          stderr));  // a file as parent
   EXPECT_NE(error.find("cannot create"), std::string::npos) << error;
   std::filesystem::remove(file);
 }

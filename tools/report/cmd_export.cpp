@@ -4,6 +4,7 @@
 #include "framework/cli/commands.h"
 #include "framework/record/open_or_report.h"
 #include "tools/report/csv_export.h"
+#include "tools/report/known_types.h"
 #include "tools/report/read_progress.h"
 #include "tools/report/report_cli.h"
 
@@ -29,7 +30,8 @@ void add_export_command(CLI::App& app, int& exit_code) {
     const std::size_t issues = reader.issues().size();
     ExportResult result;
     std::string error;
-    const bool ok = export_csv(reader, o->out, result, error, ReadProgress::stderr_is_tty(), stderr);
+    const bool ok =
+        export_csv(reader, registered_types(), o->out, result, error, ReadProgress::stderr_is_tty(), stderr);
     record::report_issues(reader, issues);
     for (const auto& w : result.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!ok) {

@@ -7,7 +7,6 @@
 #include <set>
 #include <unordered_map>
 
-#include "tools/report/known_types.h"
 #include "tools/report/number_text.h"
 #include "tools/report/read_progress.h"
 
@@ -90,8 +89,8 @@ std::string csv_file_name(const std::string& topic) {
   return s + ".csv";
 }
 
-bool export_csv(record::McapReader& reader, const std::string& dir, ExportResult& result, std::string& error,
-                bool tty_progress, std::FILE* err) {
+bool export_csv(record::McapReader& reader, const MsgTypes& types, const std::string& dir,
+                ExportResult& result, std::string& error, bool tty_progress, std::FILE* err) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
@@ -106,14 +105,14 @@ bool export_csv(record::McapReader& reader, const std::string& dir, ExportResult
     const auto s = reader.schemas().find(ch.schema_id);
     const std::string schema = s == reader.schemas().end() ? std::string() : s->second.name;
     if (s != reader.schemas().end() && s->second.encoding == "omgidl" && ch.message_encoding == "cdr")
-      job.type = find_msg_type(schema);
+      job.type = find_msg_type(types, schema);
     if (job.type) {
       job.storage = job.type->make_slot(job.type);
     } else {
       result.warnings.push_back("channel '" + ch.topic + "': schema '" + schema + "' (" +
                                 (s == reader.schemas().end() ? std::string("none") : s->second.encoding) +
                                 ", " + ch.message_encoding +
-                                ") is not a cohort message type: exported as raw bytes (data_hex)");
+                                ") is the message type of no component: exported as raw bytes (data_hex)");
     }
     std::string name = csv_file_name(ch.topic);
     if (!names.insert(name).second) name = csv_file_name(ch.topic + "_" + std::to_string(id));
