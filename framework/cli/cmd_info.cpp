@@ -9,7 +9,7 @@
 
 #include "framework/cli/commands.h"
 #include "framework/record/mcap_reader.h"
-#include "framework/record/open_recording.h"
+#include "framework/record/open_or_report.h"
 
 namespace cohort {
 namespace {
@@ -27,7 +27,7 @@ std::string bytes(std::uint64_t n) {
 
 int info(const std::string& path) {
   record::McapReader reader;
-  if (!record::open_recording(reader, path, "info", stderr)) return kBadInput;
+  if (!record::open_or_report(path, reader, "info")) return kBadInput;
 
   const record::Statistics& st = reader.statistics();
   const double t0 = static_cast<double>(st.message_start_time) * 1e-9;

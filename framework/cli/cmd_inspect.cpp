@@ -9,7 +9,7 @@
 
 #include "framework/cli/commands.h"
 #include "framework/cli/load.h"
-#include "framework/record/open_recording.h"
+#include "framework/record/open_or_report.h"
 
 namespace cohort {
 namespace {
@@ -78,7 +78,7 @@ static bool open_channels(const char* command, const std::string& recording,
                           std::optional<ExternalChannels>& out) {
   if (recording.empty()) return true;
   record::McapReader reader;
-  if (!record::open_recording(reader, recording, command, stderr)) return false;
+  if (!record::open_or_report(recording, reader, command)) return false;
   out = channels_of(reader, recording);
   return true;
 }

@@ -39,7 +39,7 @@
 #include "framework/exec/executor.h"
 #include "framework/exec/pacer.h"
 #include "framework/record/mcap_reader.h"
-#include "framework/record/open_recording.h"
+#include "framework/record/open_or_report.h"
 #include "framework/record/replay_source.h"
 #include "framework/record/run_metadata.h"
 #include "framework/record/run_recording.h"
@@ -183,7 +183,7 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
   }
   const StopOnSignal signals;
   record::McapReader reader;
-  if (!record::open_recording(reader, a.file, "replay", stderr)) return kBadInput;
+  if (!record::open_or_report(a.file, reader, "replay")) return kBadInput;
   const std::size_t reported = reader.issues().size();
   const auto spec = load_replay_graph(a, reg, reader);
   if (!spec) return kBadInput;
@@ -219,14 +219,14 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
   if (recording && !recording->finish(stderr, a.quiet)) return kFailure;
   print_fed(a, source, *r);
   print_warnings(ex);
-  record::report_new_issues(reader, a.file, reported, stderr);
+  record::report_issues(reader, reported);
   return kOk;
 }
 
 /// cohort replay FILE (no graph): releases the messages paced by their log times and counts them.
 int replay_messages(const ReplayArgs& a) {
   record::McapReader reader;
-  if (!record::open_recording(reader, a.file, "replay", stderr)) return kBadInput;
+  if (!record::open_or_report(a.file, reader, "replay")) return kBadInput;
   const std::size_t reported = reader.issues().size();
 
   const record::TopicFilter filter(a.topics);
@@ -275,7 +275,7 @@ int replay_messages(const ReplayArgs& a) {
   }
   std::printf("replayed %llu messages on %zu channels in %.3f s wall (rate %g, worst lateness %.3f ms)\n",
               static_cast<unsigned long long>(total), ro.channels.size(), wall_s, a.rate, worst_late_s * 1e3);
-  record::report_new_issues(reader, a.file, reported, stderr);
+  record::report_issues(reader, reported);
   return kOk;
 }
 

@@ -35,7 +35,7 @@
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
 #include "framework/record/mcap_reader.h"
-#include "framework/record/open_recording.h"
+#include "framework/record/open_or_report.h"
 #include "framework/record/replay_source.h"
 #include "framework/record/run_metadata.h"
 
@@ -294,7 +294,7 @@ bool feed_inputs(const RerunArgs& a, Executor& ex, record::ReplaySource& source)
 
 int rerun(const RerunArgs& a, const Registry& reg) {
   record::McapReader reader;
-  if (!record::open_recording(reader, a.file, "rerun", stderr)) return kBadInput;
+  if (!record::open_or_report(a.file, reader, "rerun")) return kBadInput;
   const std::size_t reported = reader.issues().size();
   const auto spec = recorded_graph(a, reader, reg);
   if (!spec) return kBadInput;
@@ -327,7 +327,7 @@ int rerun(const RerunArgs& a, const Registry& reg) {
   display.progress = false;
   display.quiet = true;
   if (!run_graph(ex, ro, display, nullptr)) return kFailure;
-  record::report_new_issues(reader, a.file, reported, stderr);
+  record::report_issues(reader, reported);
   cmp.check_unpublished(end_ns);
   if (const auto& d = cmp.divergence()) {
     std::printf("t=%.6f s channel=%s field=%s recorded=%s rerun=%s\n", static_cast<double>(d->t_ns) * 1e-9,

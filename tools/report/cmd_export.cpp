@@ -2,8 +2,9 @@
 #include <memory>
 
 #include "framework/cli/commands.h"
-#include "framework/record/open_recording.h"
+#include "framework/record/open_or_report.h"
 #include "tools/report/csv_export.h"
+#include "tools/report/known_types.h"
 #include "tools/report/read_progress.h"
 #include "tools/report/report_cli.h"
 
@@ -22,15 +23,16 @@ void add_export_command(CLI::App& app, int& exit_code) {
   sub->add_option("--out", o->out, "directory for the files (created if missing)")->required();
   sub->callback([o, &exit_code] {
     record::McapReader reader;
-    if (!record::open_recording(reader, o->file, "export", stderr)) {
+    if (!record::open_or_report(o->file, reader, "export")) {
       exit_code = kBadInput;
       return;
     }
     const std::size_t issues = reader.issues().size();
     ExportResult result;
     std::string error;
-    const bool ok = export_csv(reader, o->out, result, error, ReadProgress::stderr_is_tty(), stderr);
-    record::report_new_issues(reader, o->file, issues, stderr);
+    const bool ok =
+        export_csv(reader, registered_types(), o->out, result, error, ReadProgress::stderr_is_tty(), stderr);
+    record::report_issues(reader, issues);
     for (const auto& w : result.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!ok) {
       std::fprintf(stderr, "cohort export: error: %s\n", error.c_str());
