@@ -5,4 +5,5 @@ cohort_library(cohort_core SOURCES core/params.cpp core/component.cpp core/conte
 add_subdirectory(graph)
 add_subdirectory(record)
 add_subdirectory(exec)
+add_subdirectory(dds)
 add_subdirectory(cli)

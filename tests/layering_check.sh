@@ -7,6 +7,7 @@
 #                            (components/geometry, the shared algorithm library, is open to all)
 #   algorithm files (each family lists them in ALGORITHM_FILES) -> never framework/ or msgs
 #   tools/                -> framework/ and components/ (the composition point), never tests/
+#   Cyclone DDS headers (<dds/...>) -> only in framework/dds/
 set -u
 cd "${1:-.}" || exit 2
 files=$(git ls-files 'framework/*.h' 'framework/*.cpp' 'components/*.h' 'components/*.cpp' 'tools/*.h' 'tools/*.cpp' 2>/dev/null)
@@ -34,4 +35,10 @@ grep -HoE '^\s*#\s*include\s*"[^"]+"' $files | sed -E 's/:\s*#\s*include\s*"/:/;
       if (msg != "") { print "layering: " f ": " msg; bad = 1 }
     }
     END { exit bad }' || exit 1
+# shellcheck disable=SC2086
+dds=$(grep -lE '^\s*#\s*include\s*<dds/' $files | grep -v '^framework/dds/')
+if [ -n "$dds" ]; then
+  echo "layering: Cyclone DDS headers are included outside framework/dds:" $dds
+  exit 1
+fi
 echo "layering: ok"

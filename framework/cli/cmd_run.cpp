@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "framework/cli/commands.h"
+#include "framework/cli/dds_run.h"
 #include "framework/cli/load.h"
 #include "framework/cli/run_support.h"
 #include "framework/exec/executor.h"
@@ -25,6 +26,7 @@ struct RunArgs {
   std::string trace;
   std::string record;  ///< MCAP file to write
   std::string topics;  ///< comma-separated globs of topics to record
+  DdsRunArgs dds;      ///< --dds, --domain, --network
 };
 
 void print_profile(const Executor& ex) {
@@ -57,11 +59,19 @@ int run(const RunArgs& a, const Registry& reg) {
   opts.overrides = a.sets;
   if (a.duration > 0) opts.duration_s = a.duration;
   if (a.seed >= 0) opts.seed = static_cast<std::uint64_t>(a.seed);
+  if (a.dds.on) opts.external = dds_external_channels(a.graph, reg);
   auto spec = load_or_report(a.graph, reg, opts);
   if (!spec) return kBadInput;
 
   Executor ex(*spec, reg);
   ex.set_profiling(a.profile);
+  std::unique_ptr<DdsBridge> dds;
+  try {
+    if (a.dds.on) dds = std::make_unique<DdsBridge>(a.dds, ex);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cohort: error: %s\n", e.what());
+    return kFailure;
+  }
   std::unique_ptr<Tracer> tracer;
   if (!a.trace.empty()) {
     try {
@@ -99,6 +109,7 @@ int run(const RunArgs& a, const Registry& reg) {
     return kFailure;
   }
   if (!a.quiet) print_summary(a, *r, simulated);
+  if (dds) dds->report(a.quiet);
   // Warnings counted by components, even with --quiet: they mean something went wrong.
   print_warnings(ex);
   if (a.profile) print_profile(ex);
@@ -128,6 +139,7 @@ void add_run_command(CLI::App& app, const Registry& reg, int& exit_code) {
                   "record the run to FILE.mcap (CDR messages, omgidl schemas, lz4 chunks)");
   cmd->add_option("--topics", a->topics,
                   "with --record: comma-separated globs of topics to record (default all)");
+  add_dds_run_options(cmd, a->dds);
   cmd->callback([a, &reg, &exit_code] { exit_code = run(*a, reg); });
 }
 

@@ -34,5 +34,6 @@ void add_graph_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_info_command(CLI::App& app, int& exit_code);
 void add_replay_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_rerun_command(CLI::App& app, const Registry& reg, int& exit_code);
+void add_idl_command(CLI::App& app, const Registry& reg, int& exit_code);
 
 }  // namespace cohort

@@ -1,0 +1,98 @@
+#include "framework/cli/dds_run.h"
+
+#include <cstdio>
+
+#include "framework/dds/dds_reader.h"
+#include "framework/dds/dds_writer.h"
+#include "framework/dds/participant.h"
+#include "framework/graph/raw_graph.h"
+
+namespace cohort {
+namespace {
+
+/// The message type of input "component.port" of the raw graph, or "".
+std::string input_type(const RawGraph& raw, const Registry& registry, const std::string& endpoint) {
+  const std::size_t dot = endpoint.find('.');
+  if (dot == std::string::npos) return "";
+  for (const RawComponent& c : raw.components) {
+    if (c.name.text != endpoint.substr(0, dot) || !registry.has(c.type.text)) continue;
+    const PortSpec* in = registry.schema(c.type.text).input(endpoint.substr(dot + 1));
+    return in ? in->type->name : "";
+  }
+  return "";
+}
+
+}  // namespace
+
+void add_dds_run_options(CLI::App* cmd, DdsRunArgs& a) {
+  CLI::Option* dds =
+      cmd->add_flag("--dds", a.on,
+                    "read the graph's external channels from DDS and publish every topic on DDS "
+                    "(topic cohort/<component>/<port>; loopback only unless --network)");
+  cmd->add_option("--domain", a.domain, "with --dds: DDS domain id (default 0)")
+      ->check(CLI::Range(0, 232))
+      ->needs(dds);
+  cmd->add_option("--network", a.network, "with --dds: use this network interface instead of loopback")
+      ->needs(dds);
+}
+
+ExternalChannels dds_external_channels(const std::string& graph, const Registry& registry) {
+  ExternalChannels rc;
+  rc.name = "DDS";
+  rc.listing = "an external channel read from DDS takes its type from the inputs it feeds; connect it";
+  RawGraph raw;
+  Diagnostics ignored;  // the loader reads the file again and reports its errors
+  read_raw_graph(graph, nullptr, raw, ignored);
+  if (!raw.external.is_seq()) return rc;
+  for (const YamlNode& item : raw.external.items) {
+    for (const RawConnection& c : raw.connections) {
+      if (c.from.text != item.text) continue;
+      const std::string type = input_type(raw, registry, c.to.text);
+      if (type.empty()) continue;
+      rc.channels.emplace_back(item.text, type);
+      break;
+    }
+  }
+  return rc;
+}
+
+DdsBridge::DdsBridge(const DdsRunArgs& a, Executor& ex) {
+  dds::DdsOptions o;
+  o.domain = a.domain;
+  o.network = a.network;
+  participant_ = std::make_unique<dds::DdsParticipant>(o);
+  writer_ = std::make_unique<dds::DdsWriter>(*participant_);
+  ex.subscribe(*writer_, [](const Topic&) { return true; });
+  reader_ = std::make_unique<dds::DdsReader>(*participant_);
+  for (Inlet* in : ex.inlets()) reader_->feed(*in);
+  ex.add_source(*reader_);
+}
+
+DdsBridge::~DdsBridge() = default;
+
+void DdsBridge::report(bool quiet) const {
+  for (const auto& s : reader_->stats()) {
+    if (s.dropped() > 0)
+      std::fprintf(stderr,
+                   "warning: dds: %s (%s): %llu samples dropped (%llu did not decode, %llu had another "
+                   "encapsulation, %llu came from a writer of another IDL)\n",
+                   s.channel.c_str(), s.dds_topic.c_str(), static_cast<unsigned long long>(s.dropped()),
+                   static_cast<unsigned long long>(s.undecodable), static_cast<unsigned long long>(s.refused),
+                   static_cast<unsigned long long>(s.other_idl));
+    if (!quiet)
+      std::fprintf(stderr, "dds: %s <- %s: %llu received, %llu superseded, %u writers alive\n",
+                   s.channel.c_str(), s.dds_topic.c_str(), static_cast<unsigned long long>(s.received),
+                   static_cast<unsigned long long>(s.superseded), s.alive_writers);
+  }
+  unsigned long long written = 0, topics = 0;
+  for (const auto& s : writer_->stats()) {
+    if (s.failed > 0)
+      std::fprintf(stderr, "warning: dds: %s (%s): %llu writes failed\n", s.channel.c_str(),
+                   s.dds_topic.c_str(), static_cast<unsigned long long>(s.failed));
+    written += s.written;
+    ++topics;
+  }
+  if (!quiet) std::fprintf(stderr, "dds: %llu samples written on %llu topics\n", written, topics);
+}
+
+}  // namespace cohort

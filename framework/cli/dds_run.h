@@ -1,0 +1,53 @@
+// `cohort run GRAPH --dds`: the graph's `external:` channels are read from DDS and every topic
+// it produces is published on DDS (framework/dds), so graphs in separate processes feed each
+// other. Kept out of cmd_run.cpp so that the run command stays one page.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "framework/core/registry.h"
+#include "framework/exec/executor.h"
+#include "framework/graph/loader.h"
+
+namespace cohort {
+
+namespace dds {
+class DdsParticipant;
+class DdsReader;
+class DdsWriter;
+}  // namespace dds
+
+struct DdsRunArgs {
+  bool on = false;      ///< --dds
+  unsigned domain = 0;  ///< --domain
+  std::string network;  ///< --network IFACE; empty: loopback (or CYCLONEDDS_URI)
+};
+
+/// Adds --dds, --domain and --network to `cmd`.
+void add_dds_run_options(CLI::App* cmd, DdsRunArgs& args);
+
+/// The provider of a graph's external channels over DDS: every channel the graph lists, typed
+/// by the inputs it feeds (a channel that feeds no input is left out, so the loader reports it).
+ExternalChannels dds_external_channels(const std::string& graph, const Registry& registry);
+
+/// The DDS side of a run: one participant, a writer subscribed to every topic of `ex` and a
+/// reader feeding every external channel, registered as its source.
+class DdsBridge {
+ public:
+  /// Throws std::runtime_error when Cyclone refuses the domain, a topic or an endpoint.
+  DdsBridge(const DdsRunArgs& args, Executor& ex);
+  ~DdsBridge();
+  /// Prints to stderr a warning for each channel that dropped samples and, unless quiet, what
+  /// each DDS topic carried.
+  void report(bool quiet) const;
+
+ private:
+  std::unique_ptr<dds::DdsParticipant> participant_;
+  std::unique_ptr<dds::DdsWriter> writer_;
+  std::unique_ptr<dds::DdsReader> reader_;
+};
+
+}  // namespace cohort

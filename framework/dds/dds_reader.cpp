@@ -1,0 +1,224 @@
+#include "framework/dds/dds_reader.h"
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <map>
+#include <mutex>
+
+#include "framework/dds/entities.h"
+#include "framework/dds/idl.h"
+#include "framework/dds/sertype.h"
+#include "framework/dds/topic_name.h"
+
+namespace cohort::dds {
+namespace {
+
+/// Samples a channel queues between two ticks; beyond it the oldest are superseded.
+constexpr std::size_t kQueueLimit = 64;
+
+struct Received {
+  ddsi_serdata* data;
+  dds_instance_handle_t publication;
+};
+
+std::string hex(std::uint64_t v) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+}  // namespace
+
+/// Set by the listener threads when something arrived, for wait().
+struct DdsReader::Wakeup {
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool pending = false;
+  void notify() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      pending = true;
+    }
+    cv.notify_one();
+  }
+};
+
+struct DdsReader::Channel {
+  // Loop thread only.
+  Stats stats;
+  Inlet* inlet = nullptr;
+  std::uint64_t hash = 0;
+  std::unique_ptr<Slot> scratch;                  // decode target, so a bad sample leaves the inlet alone
+  std::map<dds_instance_handle_t, bool> writers;  // publication -> its IDL agrees
+  dds_entity_t topic = 0;
+  dds_entity_t reader = 0;
+  const ddsi_sertype* sertype = nullptr;
+  // Shared with Cyclone's listener threads.
+  Wakeup* wakeup = nullptr;
+  std::mutex mutex;
+  std::deque<Received> queue;
+  std::uint64_t superseded = 0;
+  std::atomic<std::uint32_t> alive{0};
+
+  ~Channel() {
+    for (Received& r : queue) ddsi_serdata_unref(r.data);
+  }
+};
+
+namespace {
+
+// Listener callbacks, on Cyclone's threads: take and queue, nothing else.
+void on_data_available(dds_entity_t reader, void* arg) {
+  auto* c = static_cast<DdsReader::Channel*>(arg);
+  constexpr int kBatch = 16;
+  ddsi_serdata* data[kBatch];
+  dds_sample_info_t info[kBatch];
+  bool any = false;
+  for (;;) {
+    const dds_return_t n = dds_takecdr(reader, data, kBatch, info, DDS_ANY_STATE);
+    if (n <= 0) break;
+    std::lock_guard<std::mutex> lock(c->mutex);
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!info[i].valid_data) {
+        ddsi_serdata_unref(data[i]);
+        continue;
+      }
+      if (c->queue.size() >= kQueueLimit) {
+        ddsi_serdata_unref(c->queue.front().data);
+        c->queue.pop_front();
+        ++c->superseded;
+      }
+      c->queue.push_back({data[i], info[i].publication_handle});
+      any = true;
+    }
+    if (n < kBatch) break;
+  }
+  if (any) c->wakeup->notify();
+}
+
+void on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t status, void* arg) {
+  static_cast<DdsReader::Channel*>(arg)->alive.store(status.alive_count, std::memory_order_relaxed);
+}
+
+}  // namespace
+
+DdsReader::DdsReader(DdsParticipant& participant, Warn warn)
+    : participant_(participant), warn_(std::move(warn)), wakeup_(std::make_unique<Wakeup>()) {
+  if (!warn_) warn_ = [](const std::string& m) { std::fprintf(stderr, "warning: %s\n", m.c_str()); };
+}
+
+DdsReader::~DdsReader() {
+  for (auto& c : channels_) {
+    dds_delete(c->reader);  // waits for a listener call in progress
+    dds_delete(c->topic);
+  }
+}
+
+void DdsReader::feed(Inlet& inlet, const DdsQos& q) {
+  const MsgType* type = inlet.staged->type;
+  auto c = std::make_unique<Channel>();
+  c->stats.channel = inlet.topic;
+  c->stats.dds_topic = dds_topic_name(inlet.topic);
+  c->inlet = &inlet;
+  c->hash = idl_hash(*type);
+  c->scratch = type->make_slot(type);
+  c->wakeup = wakeup_.get();
+  c->topic = create_topic(participant_.entity(), c->stats.dds_topic, type->name, type, &c->sertype);
+  dds_qos_t* qos = new_qos(q, End::Reader, participant_.options().lease_s, c->hash);
+  dds_listener_t* listener = dds_create_listener(c.get());
+  dds_lset_data_available(listener, on_data_available);
+  dds_lset_liveliness_changed(listener, on_liveliness_changed);
+  c->reader = dds_create_reader(participant_.entity(), c->topic, qos, listener);
+  dds_delete_listener(listener);
+  dds_delete_qos(qos);
+  if (c->reader < 0) {
+    const dds_return_t rc = c->reader;
+    dds_delete(c->topic);
+    checked(rc, "cannot create a DDS reader on " + c->stats.dds_topic);
+  }
+  channels_.push_back(std::move(c));
+}
+
+bool DdsReader::writer_agrees(Channel& c, std::int64_t publication) {
+  const auto known = c.writers.find(static_cast<dds_instance_handle_t>(publication));
+  if (known != c.writers.end()) return known->second;
+  dds_builtintopic_endpoint_t* ep =
+      dds_get_matched_publication_data(c.reader, static_cast<dds_instance_handle_t>(publication));
+  if (!ep) return true;  // already gone: its samples are judged by decoding alone
+  void* ud = nullptr;
+  std::size_t size = 0;
+  std::optional<std::uint64_t> theirs;
+  if (ep->qos && dds_qget_userdata(ep->qos, &ud, &size)) theirs = parse_idl_user_data(ud, size);
+  dds_free(ud);
+  const bool agrees = !theirs || *theirs == c.hash;
+  if (!agrees)
+    warn_("DDS topic " + c.stats.dds_topic + ": a writer publishes " + c.inlet->staged->type->name +
+          " with a different IDL (hash " + hex(*theirs) + ", here " + hex(c.hash) +
+          "); its samples are dropped (compare `cohort idl " + c.inlet->staged->type->name +
+          "` on both sides)");
+  dds_builtintopic_free_endpoint(ep);
+  c.writers.emplace(static_cast<dds_instance_handle_t>(publication), agrees);
+  return agrees;
+}
+
+void DdsReader::process(Channel& c, std::int64_t now_ns) {
+  std::deque<Received> got;
+  {
+    std::lock_guard<std::mutex> lock(c.mutex);
+    got.swap(c.queue);
+    c.stats.superseded = c.superseded;
+  }
+  Slot& staged = *c.inlet->staged;
+  const MsgType& type = *staged.type;
+  bool fresh = false;
+  for (const Received& r : got) {
+    if (!writer_agrees(c, static_cast<std::int64_t>(r.publication))) {
+      ++c.stats.other_idl;
+    } else {
+      const SerializedView bytes = serdata_bytes(r.data);
+      if (type.decode_cdr(bytes.data, bytes.size, c.scratch->data)) {
+        type.copy(c.scratch->data, staged.data);
+        ++c.stats.received;
+        fresh = true;
+      } else {
+        ++c.stats.undecodable;
+      }
+    }
+    ddsi_serdata_unref(r.data);
+  }
+  if (fresh) {
+    staged.stamp_ns = now_ns;
+    ++staged.seq;
+  }
+}
+
+void DdsReader::advance_to(std::int64_t now_ns) {
+  {
+    std::lock_guard<std::mutex> lock(wakeup_->mutex);
+    wakeup_->pending = false;
+  }
+  for (auto& c : channels_) process(*c, now_ns);
+}
+
+bool DdsReader::wait(std::chrono::nanoseconds timeout) {
+  std::unique_lock<std::mutex> lock(wakeup_->mutex);
+  return wakeup_->cv.wait_for(lock, timeout, [this] { return wakeup_->pending; });
+}
+
+std::vector<DdsReader::Stats> DdsReader::stats() const {
+  std::vector<Stats> all;
+  for (const auto& c : channels_) {
+    Stats s = c->stats;
+    s.refused = refused_samples(c->sertype);
+    s.alive_writers = c->alive.load(std::memory_order_relaxed);
+    dds_subscription_matched_status_t st;
+    if (dds_get_subscription_matched_status(c->reader, &st) == DDS_RETCODE_OK)
+      s.matched_writers = st.current_count;
+    all.push_back(std::move(s));
+  }
+  return all;
+}
+
+}  // namespace cohort::dds

@@ -1,0 +1,78 @@
+// DdsReader: a source that provides a graph's external channels from DDS topics.
+//
+// Each fed channel "component.port" reads the DDS topic its producer writes (dds_topic_name),
+// typed by the inlet's message type. Cyclone's listener threads only take the received samples
+// and queue them, under a mutex, on their channel; before each tick (advance_to) the loop thread
+// checks and decodes what was queued and stages the latest good sample in the channel's inlet,
+// stamped with the tick's time (its arrival). A sample that does not decode (short, malformed,
+// or from a writer of another struct) is dropped and counted per channel and never reaches a
+// component; a writer whose IDL hash differs from the channel's is reported once as a warning
+// and its samples are counted and dropped. Writers that carry no hash (programs built by idlc)
+// are read when their samples decode.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/core/io.h"
+#include "framework/dds/participant.h"
+#include "framework/dds/qos.h"
+
+namespace cohort::dds {
+
+class DdsReader final : public Source {
+ public:
+  /// Receives one line per problem found while reading (a writer of another struct); unset:
+  /// printed to stderr as "warning: ...".
+  using Warn = std::function<void(const std::string& message)>;
+
+  /// The participant must outlive the reader.
+  explicit DdsReader(DdsParticipant& participant, Warn warn = {});
+  ~DdsReader() override;
+  DdsReader(const DdsReader&) = delete;
+  DdsReader& operator=(const DdsReader&) = delete;
+
+  /// Feeds `inlet` (which must outlive the reader) from its channel's DDS topic. Throws
+  /// std::runtime_error when Cyclone refuses the topic or reader.
+  void feed(Inlet& inlet, const DdsQos& qos = default_qos(DdsKind::State));
+
+  /// Stages in each inlet the latest good sample received since the last call, stamped now_ns.
+  void advance_to(std::int64_t now_ns) override;
+
+  /// Waits until a sample has arrived on some channel since the last advance_to, at most
+  /// `timeout`; true if one has (to step a graph when its inputs change).
+  bool wait(std::chrono::nanoseconds timeout);
+
+  struct Stats {
+    std::string channel;              ///< "component.port"
+    std::string dds_topic;            ///< "cohort/component/port"
+    std::uint64_t received = 0;       ///< samples that decoded (the latest of a tick is staged)
+    std::uint64_t undecodable = 0;    ///< dropped: not a valid encoding of the channel's type
+    std::uint64_t refused = 0;        ///< dropped on receipt: encapsulation other than XCDR1 LE
+    std::uint64_t other_idl = 0;      ///< dropped: from a writer whose IDL hash differs
+    std::uint64_t superseded = 0;     ///< more than the queue held between two ticks (oldest left)
+    std::uint32_t alive_writers = 0;  ///< writers alive now (liveliness)
+    std::uint32_t matched_writers = 0;
+    /// Samples dropped because they were bad (not the superseded ones).
+    std::uint64_t dropped() const { return undecodable + refused + other_idl; }
+  };
+  /// Per fed channel, in feed order.
+  std::vector<Stats> stats() const;
+
+  struct Channel;  // one fed channel (defined in dds_reader.cpp)
+
+ private:
+  void process(Channel& c, std::int64_t now_ns);
+  bool writer_agrees(Channel& c, std::int64_t publication);
+  DdsParticipant& participant_;
+  Warn warn_;
+  std::vector<std::unique_ptr<Channel>> channels_;
+  struct Wakeup;
+  std::unique_ptr<Wakeup> wakeup_;
+};
+
+}  // namespace cohort::dds

@@ -1,0 +1,41 @@
+#include "framework/dds/topic_name.h"
+
+#include <cctype>
+#include <stdexcept>
+
+namespace cohort::dds {
+namespace {
+
+bool word_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+}  // namespace
+
+std::string dds_topic_name(const std::string& channel) {
+  const std::size_t dot = channel.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == channel.size())
+    throw std::invalid_argument("'" + channel + "' is not a channel name (component.port)");
+  std::string out = "cohort/";
+  for (std::size_t i = 0; i < dot; ++i) {
+    const char c = channel[i];
+    if (c == '-') {
+      out += '/';
+    } else if (word_char(c)) {
+      out += c;
+    } else {
+      throw std::invalid_argument("channel '" + channel +
+                                  "': a component name for DDS holds letters, digits, '_' and '-'");
+    }
+  }
+  out += '/';
+  for (std::size_t i = dot + 1; i < channel.size(); ++i) {
+    if (!word_char(channel[i]))
+      throw std::invalid_argument("channel '" + channel +
+                                  "': a port name for DDS holds letters, digits and '_'");
+    out += channel[i];
+  }
+  return out;
+}
+
+}  // namespace cohort::dds
