@@ -11,6 +11,8 @@
 #include "framework/dds/participant.h"
 #include "framework/dds/qos.h"
 
+struct ddsi_sertype;
+
 namespace cohort::dds {
 
 class DdsRawWriter {
@@ -33,7 +35,7 @@ class DdsRawWriter {
  private:
   std::int32_t topic_ = 0;
   std::int32_t writer_ = 0;
-  const struct ddsi_sertype* sertype_ = nullptr;
+  const ::ddsi_sertype* sertype_ = nullptr;
 };
 
 }  // namespace cohort::dds
