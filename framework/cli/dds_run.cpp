@@ -38,7 +38,7 @@ void add_dds_run_options(CLI::App* cmd, DdsRunArgs& a) {
 
 ExternalChannels dds_external_channels(const std::string& graph, const Registry& registry) {
   ExternalChannels rc;
-  rc.name = "DDS";
+  rc.name = "the DDS bridge";
   rc.listing = "an external channel read from DDS takes its type from the inputs it feeds; connect it";
   RawGraph raw;
   Diagnostics ignored;  // the loader reads the file again and reports its errors

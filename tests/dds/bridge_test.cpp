@@ -243,5 +243,24 @@ TEST(DdsBridge, AKilledWritersLivelinessEndsWithinTheLease) {
   std::printf("writer seen gone %.0f ms after SIGKILL (lease 500 ms)\n", gone_s * 1e3);
 }
 
+TEST(DdsCli, MistakesAreBadInput) {
+  const CliResult idl = run_cohort("idl cohort::msgs::Scalr");
+  EXPECT_EQ(idl.code, 2);
+  EXPECT_NE(idl.err.find("did you mean 'cohort::msgs::Scalar'?"), std::string::npos) << idl.err;
+  const std::string producer = graph_file("cli_producer", kProducer, "1");
+  const CliResult no_dds = run_cohort("run " + producer + " --domain 3");
+  EXPECT_EQ(no_dds.code, 2);
+  EXPECT_NE(no_dds.err.find("--dds"), std::string::npos) << no_dds.err;
+  const std::string unfed = graph_file("cli_unfed",
+                                       "clock: {mode: wall, duration: 1}\nexternal: [nobody.out]\n"
+                                       "components:\n  - {name: source, type: constant}\n",
+                                       "1");
+  const CliResult unconnected =
+      run_cohort("run " + unfed + " --dds --domain " + std::to_string(test_domain()));
+  EXPECT_EQ(unconnected.code, 2);
+  EXPECT_NE(unconnected.err.find("takes its type from the inputs it feeds"), std::string::npos)
+      << unconnected.err;
+}
+
 }  // namespace
 }  // namespace cohort::testing
