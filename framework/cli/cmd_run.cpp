@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "framework/cli/commands.h"
+#include "framework/cli/dds_run.h"
 #include "framework/cli/live_run.h"
 #include "framework/cli/load.h"
 #include "framework/cli/run_support.h"
@@ -27,6 +28,7 @@ struct RunArgs {
   std::string record;  ///< MCAP file to write
   std::string topics;  ///< comma-separated globs of topics to record
   LiveArgs live;       ///< --live
+  DdsRunArgs dds;      ///< --dds, --domain, --network
 };
 
 void print_profile(const Executor& ex) {
@@ -59,11 +61,19 @@ int run(const RunArgs& a, const Registry& reg) {
   opts.overrides = a.sets;
   if (a.duration > 0) opts.duration_s = a.duration;
   if (a.seed >= 0) opts.seed = static_cast<std::uint64_t>(a.seed);
+  if (a.dds.on) opts.external = dds_external_channels(a.graph, reg);
   auto spec = load_or_report(a.graph, reg, opts);
   if (!spec) return kBadInput;
 
   Executor ex(*spec, reg);
   ex.set_profiling(a.profile);
+  std::unique_ptr<DdsBridge> dds;
+  try {
+    if (a.dds.on) dds = std::make_unique<DdsBridge>(a.dds, ex);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cohort: error: %s\n", e.what());
+    return kFailure;
+  }
   std::unique_ptr<Tracer> tracer;
   if (!a.trace.empty()) {
     try {
@@ -104,6 +114,7 @@ int run(const RunArgs& a, const Registry& reg) {
     return kFailure;
   }
   if (!a.quiet) print_summary(a, *r, simulated);
+  if (dds) dds->report(a.quiet);
   // Warnings counted by components, even with --quiet: they mean something went wrong.
   print_warnings(ex);
   if (a.profile) print_profile(ex);
@@ -134,6 +145,7 @@ void add_run_command(CLI::App& app, const Registry& reg, int& exit_code) {
   cmd->add_option("--topics", a->topics,
                   "with --record: comma-separated globs of topics to record (default all)");
   add_live_options(cmd, a->live);
+  add_dds_run_options(cmd, a->dds);
   cmd->callback([a, &reg, &exit_code] { exit_code = run(*a, reg); });
 }
 
