@@ -1,7 +1,7 @@
 // Data into and out of a running graph: the two interfaces the executor (framework/exec) wires.
 //
-// A Sink takes published samples out: the recorder, the tracer, a DDS writer, the live server.
-// A Source puts samples in: a recording today, a DDS reader or the live page's commands next.
+// A Sink takes published samples out: the recorder, the tracer, the DDS writer, the live server.
+// A Source puts samples in: a recording, the DDS reader.
 // Both are plain interfaces here, so the libraries that implement them (framework/record, ...)
 // depend on core only, not on the executor.
 #pragma once

@@ -57,7 +57,8 @@ std::uint32_t update_tables(std::uint32_t c, const std::uint8_t* p, std::size_t 
 // the CRC polynomial, so the CRC of the last lane (from a zero register) plus the tail is the
 // CRC of the whole. Constants are x^e mod P, bit-reflected and shifted left by one (the
 // reflected product comes out one bit low): e = 544 and 480 for 64 bytes, 160 and 96 for 16.
-// ~5x faster than the tables; it keeps the chunk and data-section CRCs cheap next to lz4.
+// Several times faster than the tables; it keeps the chunk and data-section CRCs cheap next to
+// lz4.
 #define COHORT_CLMUL_TARGET __attribute__((target("pclmul,sse4.1")))
 COHORT_CLMUL_TARGET inline __m128i load(const std::uint8_t* q) {
   return _mm_loadu_si128(reinterpret_cast<const __m128i*>(q));

@@ -21,13 +21,11 @@
 
 namespace cohort::record {
 
-/// Where a message is turned into CDR bytes.
-/// Measured with record_bench (100-byte messages, lz4, 2 cores shared with other work): Caller
-/// sustains ~2.0-2.6 M messages/s at ~445-545 ns CPU per message in all, most of it lz4; Writer
-/// ~1.8-2.0 M/s at ~495-580 ns, because the writer thread then encodes as well as chunks. With the
-/// machine loaded to 7-10 both fall to ~1.1-1.4 M/s. A push costs the caller ~70-115 ns either
-/// way: encoding sizes the message once and copies its fields into place, about as cheap as
-/// copying the struct.
+/// Where a message is turned into CDR bytes. Caller (the default) sustains more messages per
+/// second: with Writer the writer thread encodes as well as chunks, and lz4 already takes most of
+/// its time. A push costs the caller about the same either way, because encoding sizes the
+/// message once and copies its fields into place, about as cheap as copying the struct.
+/// BM_RecorderThroughput in record_bench measures both (argument encode_in_caller).
 enum class EncodeIn {
   Writer,  ///< push() copies the struct; the writer thread encodes (cheapest push)
   Caller,  ///< push() encodes and queues the bytes (faster overall; less queue for sparse structs)

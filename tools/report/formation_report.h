@@ -1,4 +1,4 @@
-// `cohort metrics`: the formation metrics of a recorded run (issue 6), and their two forms.
+// `cohort metrics`: the formation metrics of a recorded run, and their two forms.
 #pragma once
 
 #include <cstdint>
@@ -46,7 +46,7 @@ FormationReport formation_report(const RunData& run, const FormationSeries& seri
 
 /// "track" or "follow".
 const char* mode_name(msgs::FormationMode m);
-/// The report as one JSON object, in the shape the issue fixes (keys may be added, never renamed).
+/// The report as one JSON object in a fixed shape for scripts (keys may be added, never renamed).
 std::string report_json(const FormationReport& r);
 /// The report as tables for people.
 std::string report_table(const FormationReport& r);

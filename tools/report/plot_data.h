@@ -22,7 +22,7 @@ struct PlotData {
   std::size_t obstacles = 0;      ///< outlines in obstacles.dat, one gnuplot index (data set) each
 };
 
-/// Column layout of robot_<id>.dat: t x y theta distance facing_deg inner_product.
+/// Column layout of robot_<id>.dat, as its header line names the columns.
 inline constexpr const char* kRobotColumns =
     "t_s x_m y_m theta_rad distance_m facing_error_deg inner_product";
 

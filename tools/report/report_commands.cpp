@@ -1,4 +1,4 @@
-// Recording analysis commands of `cohort`: export, metrics, plot (issue 6). Built without them
+// Recording analysis commands of `cohort`: export, metrics, plot. Built without them
 // when the robotics components are not (COHORT_MINIMAL): they need the messages and metrics.
 #include "framework/cli/commands.h"
 
