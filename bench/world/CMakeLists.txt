@@ -1,3 +1,2 @@
 # The closed-loop Sim 1 graph against the plant alone (build/bench/world_bench).
-cohort_bench(world_bench SOURCES world_bench.cpp DEPS cohort_graph cohort_exec cohort_components)
-target_compile_definitions(world_bench PRIVATE COHORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cohort_bench(world_bench SOURCES world_bench.cpp DEPS cohort_graph cohort_exec cohort_components cohort_bench_support)

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "components/all_components.h"
+#include "bench/support/paper_graphs.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
 
@@ -28,28 +28,8 @@ namespace {
 
 using namespace cohort;
 
-const Registry& registry() {
-  static const Registry reg = [] {
-    Registry r;
-    register_all_components(r);
-    return r;
-  }();
-  return reg;
-}
-
-const GraphSpec& sim1() {
-  static const GraphSpec g = [] {
-    Diagnostics diag;
-    auto s = load_graph(std::string(COHORT_SOURCE_DIR) + "/graphs/paper/sim1_convergence.yaml", registry(),
-                        {}, diag);
-    if (!s) {
-      diag.print(std::cerr);
-      std::exit(2);
-    }
-    return *s;
-  }();
-  return g;
-}
+using bench::registry;
+using bench::sim1;
 
 GraphSpec plant_alone() {
   GraphSpec g = sim1();
