@@ -39,52 +39,98 @@ bool decode(const record::Message& m, T& out) {
   return cohort::decode_cdr(m.data, m.size, out);
 }
 
-}  // namespace
+// The plant's channels chosen among those of each type; 0 where the recording has none.
+struct PlantChannels {
+  std::uint16_t ball = 0, states = 0, collisions = 0, obstacles = 0, boxes = 0;
+};
 
-RunData load_run(record::McapReader& reader, bool tty_progress, std::FILE* err) {
-  RunData d;
+// Chooses the plant's channels and names their topics in `d` (with a warning when several
+// channels carry BallTruth).
+PlantChannels choose_plant_channels(const record::McapReader& reader, RunData& d) {
   std::map<std::string, std::vector<const record::Channel*>> by_type;
   for (const auto& [id, c] : reader.channels()) by_type[schema_of(reader, c)].push_back(&c);
   auto all = [&](const char* type) { return by_type[type]; };
 
+  PlantChannels p;
   const auto balls = all(msgs::BallTruth::kTypeName);
-  const std::uint16_t ball_id = choose(balls, "", "plant.ball");
-  const std::string plant = ball_id ? publisher(reader.channels().at(ball_id).topic) : std::string("plant");
-  const std::uint16_t states_id = choose(all(msgs::TeamStates::kTypeName), plant, "plant.states");
-  const std::uint16_t collisions_id = choose(all(msgs::CollisionLog::kTypeName), plant, "plant.collisions");
-  const std::uint16_t obstacles_id = choose(all(msgs::Obstacles::kTypeName), plant, "plant.obstacles");
-  const std::uint16_t boxes_id = choose(all(msgs::Boxes::kTypeName), plant, "plant.boxes");
-  if (ball_id) d.ball_topic = reader.channels().at(ball_id).topic;
-  if (states_id) d.states_topic = reader.channels().at(states_id).topic;
-  if (collisions_id) d.collisions_topic = reader.channels().at(collisions_id).topic;
+  p.ball = choose(balls, "", "plant.ball");
+  const std::string plant = p.ball ? publisher(reader.channels().at(p.ball).topic) : std::string("plant");
+  p.states = choose(all(msgs::TeamStates::kTypeName), plant, "plant.states");
+  p.collisions = choose(all(msgs::CollisionLog::kTypeName), plant, "plant.collisions");
+  p.obstacles = choose(all(msgs::Obstacles::kTypeName), plant, "plant.obstacles");
+  p.boxes = choose(all(msgs::Boxes::kTypeName), plant, "plant.boxes");
+  if (p.ball) d.ball_topic = reader.channels().at(p.ball).topic;
+  if (p.states) d.states_topic = reader.channels().at(p.states).topic;
+  if (p.collisions) d.collisions_topic = reader.channels().at(p.collisions).topic;
   if (balls.size() > 1) d.warnings.push_back("several BallTruth channels: using '" + d.ball_topic + "'");
+  return p;
+}
 
-  enum class Kind { Skip, States, Ball, Estimate, Merged, Mode, Switch, Collisions, Obstacles, Boxes };
+// What a channel's messages are read into.
+enum class Kind { Skip, States, Ball, Estimate, Merged, Mode, Switch, Collisions, Obstacles, Boxes };
+
+Kind kind_of(std::uint16_t id, const std::string& schema, const PlantChannels& p) {
+  if (id == p.states) return Kind::States;
+  if (id == p.ball) return Kind::Ball;
+  if (id == p.collisions) return Kind::Collisions;
+  if (id == p.obstacles) return Kind::Obstacles;
+  if (id == p.boxes) return Kind::Boxes;
+  if (schema == msgs::TargetEstimate::kTypeName) return Kind::Estimate;
+  if (schema == msgs::MergedCovariance::kTypeName) return Kind::Merged;
+  if (schema == msgs::Mode::kTypeName) return Kind::Mode;
+  if (schema == msgs::ModeSwitch::kTypeName) return Kind::Switch;
+  return Kind::Skip;
+}
+
+std::map<std::uint16_t, Kind> kinds_of(const record::McapReader& reader, const PlantChannels& p) {
   std::map<std::uint16_t, Kind> kind;
-  for (const auto& [id, c] : reader.channels()) {
-    const std::string s = schema_of(reader, c);
-    Kind k = Kind::Skip;
-    if (id == states_id)
-      k = Kind::States;
-    else if (id == ball_id)
-      k = Kind::Ball;
-    else if (id == collisions_id)
-      k = Kind::Collisions;
-    else if (id == obstacles_id)
-      k = Kind::Obstacles;
-    else if (id == boxes_id)
-      k = Kind::Boxes;
-    else if (s == msgs::TargetEstimate::kTypeName)
-      k = Kind::Estimate;
-    else if (s == msgs::MergedCovariance::kTypeName)
-      k = Kind::Merged;
-    else if (s == msgs::Mode::kTypeName)
-      k = Kind::Mode;
-    else if (s == msgs::ModeSwitch::kTypeName)
-      k = Kind::Switch;
-    kind[id] = k;
-  }
+  for (const auto& [id, c] : reader.channels()) kind[id] = kind_of(id, schema_of(reader, c), p);
+  return kind;
+}
 
+// Appends `m`, decoded and stamped with its log time `t` [s], to `out`; false when its bytes do not decode.
+template <class T>
+bool append(const record::Message& m, double t, std::vector<Timed<T>>& out) {
+  Timed<T> e{t, {}};
+  const bool ok = decode(m, e.msg);
+  if (ok) out.push_back(e);
+  return ok;
+}
+
+// The same into the series of the robot id inside the message.
+template <class T>
+bool append_by_robot(const record::Message& m, double t, std::map<int, std::vector<Timed<T>>>& out) {
+  Timed<T> e{t, {}};
+  const bool ok = decode(m, e.msg);
+  if (ok) out[e.msg.robot_id].push_back(e);
+  return ok;
+}
+
+// Reads one message of kind `k` logged at `t` [s] into `d`; false when its bytes do not decode.
+bool read_message(const record::Message& m, Kind k, double t, RunData& d) {
+  switch (k) {
+    case Kind::Skip: return true;
+    case Kind::States: return append(m, t, d.states);
+    case Kind::Ball: return append(m, t, d.ball);
+    case Kind::Collisions: return decode(m, d.collisions);
+    case Kind::Obstacles: return decode(m, d.obstacles);
+    case Kind::Boxes: return decode(m, d.boxes);
+    case Kind::Estimate: return append_by_robot(m, t, d.estimates);
+    case Kind::Merged: return append_by_robot(m, t, d.merged);
+    case Kind::Mode: return append_by_robot(m, t, d.modes);
+    case Kind::Switch: {
+      msgs::ModeSwitch e;
+      const bool ok = decode(m, e);
+      if (ok) d.switches.push_back(e);
+      return ok;
+    }
+  }
+  return true;
+}
+
+// Reads every message into `d` by its channel's kind, and the first and last log time of any.
+void read_messages(record::McapReader& reader, const std::map<std::uint16_t, Kind>& kind, bool tty_progress,
+                   std::FILE* err, RunData& d) {
   const auto& stats = reader.statistics();
   d.start_s = static_cast<double>(stats.message_start_time) * 1e-9;
   d.end_s = static_cast<double>(stats.message_end_time) * 1e-9;
@@ -99,48 +145,18 @@ RunData load_run(record::McapReader& reader, bool tty_progress, std::FILE* err) 
     any = true;
     d.end_s = std::max(d.end_s, t);
     const auto k = kind.find(m->channel_id);
-    if (k == kind.end()) continue;
-    bool ok = true;
-    switch (k->second) {
-      case Kind::Skip: break;
-      case Kind::States: {
-        Timed<msgs::TeamStates> e{t, {}};
-        if ((ok = decode(*m, e.msg))) d.states.push_back(e);
-        break;
-      }
-      case Kind::Ball: {
-        Timed<msgs::BallTruth> e{t, {}};
-        if ((ok = decode(*m, e.msg))) d.ball.push_back(e);
-        break;
-      }
-      case Kind::Collisions: ok = decode(*m, d.collisions); break;
-      case Kind::Obstacles: ok = decode(*m, d.obstacles); break;
-      case Kind::Boxes: ok = decode(*m, d.boxes); break;
-      case Kind::Estimate: {
-        Timed<msgs::TargetEstimate> e{t, {}};
-        if ((ok = decode(*m, e.msg))) d.estimates[e.msg.robot_id].push_back(e);
-        break;
-      }
-      case Kind::Merged: {
-        Timed<msgs::MergedCovariance> e{t, {}};
-        if ((ok = decode(*m, e.msg))) d.merged[e.msg.robot_id].push_back(e);
-        break;
-      }
-      case Kind::Mode: {
-        Timed<msgs::Mode> e{t, {}};
-        if ((ok = decode(*m, e.msg))) d.modes[e.msg.robot_id].push_back(e);
-        break;
-      }
-      case Kind::Switch: {
-        msgs::ModeSwitch e;
-        if ((ok = decode(*m, e))) d.switches.push_back(e);
-        break;
-      }
-    }
-    if (!ok) ++bad;
+    if (k != kind.end() && !read_message(*m, k->second, t, d)) ++bad;
   }
   progress.finish();
   if (bad > 0) d.warnings.push_back(std::to_string(bad) + " messages did not decode and were skipped");
+}
+
+}  // namespace
+
+RunData load_run(record::McapReader& reader, bool tty_progress, std::FILE* err) {
+  RunData d;
+  const PlantChannels plant = choose_plant_channels(reader, d);
+  read_messages(reader, kinds_of(reader, plant), tty_progress, err, d);
   std::stable_sort(d.switches.begin(), d.switches.end(),
                    [](const msgs::ModeSwitch& a, const msgs::ModeSwitch& b) { return a.time < b.time; });
   if (d.states_topic.empty()) d.warnings.push_back("no TeamStates channel: no robot metrics");
