@@ -172,13 +172,13 @@ TEST(ReportCliRecorded, DemoExportsEveryChannelAsColumns) {
     const std::uint64_t messages = n == counts.end() ? 0 : n->second;
     EXPECT_EQ(static_cast<std::uint64_t>(std::count(csv.begin(), csv.end(), '\n')), 1 + messages)
         << channel.topic << ": a row per message";
-    // Columns come from the messages: none without any, none for plant.boxes (the demo has no
-    // boxes, and an empty sequence adds no column).
-    if (messages == 0 || channel.topic == "plant.boxes") {
+    // Columns come from the messages, or from the type's fixed fields for a channel without any;
+    // plant.boxes holds only a sequence, empty in the demo (no boxes), which adds no column.
+    if (channel.topic == "plant.boxes") {
       EXPECT_EQ(header, "log_time_s") << channel.topic;
       continue;
     }
-    ++with_messages;
+    if (messages > 0) ++with_messages;
     EXPECT_NE(header.find(','), std::string::npos) << channel.topic << ": no columns";
   }
   EXPECT_GT(with_messages, reader.channels().size() / 2);

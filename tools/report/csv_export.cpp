@@ -142,6 +142,13 @@ void collect_columns(record::McapReader& reader, Jobs& jobs, ReadProgress& progr
     if (!job.type->decode_cdr(m->data, m->size, job.storage->data)) continue;
     job.type->flatten(job.storage->data, &job.columns, learn_number, learn_text);
   }
+  // A typed channel without messages still gets the columns of its type's fixed fields (those of a
+  // default message), so a reader of the CSV sees what the channel would carry.
+  for (auto& [id, job] : jobs)
+    if (job.type && job.columns.names.empty()) {
+      const auto blank = job.type->make_slot(job.type);
+      job.type->flatten(blank->data, &job.columns, learn_number, learn_text);
+    }
 }
 
 // Creates every file and writes its header line; false with `error` set at the first that fails.
