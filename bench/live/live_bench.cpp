@@ -33,6 +33,7 @@ namespace {
 
 using namespace cohort;
 
+using bench::median;
 using bench::registry;
 using bench::sim1;
 
@@ -130,22 +131,10 @@ void BM_Sim1(benchmark::State& state) {
 }
 BENCHMARK(BM_Sim1)->Arg(0)->Arg(1)->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool check = false;
-  for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], "--live_bench_check") == 0) {
-      check = true;
-      for (int j = i; j + 1 < argc; ++j) argv[j] = argv[j + 1];
-      --argc;
-      break;
-    }
+  const bool check = bench::take_flag(argc, argv, "--live_bench_check");
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();  // --benchmark_filter=NONE: only the budget below
   benchmark::Shutdown();

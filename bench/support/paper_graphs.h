@@ -1,5 +1,8 @@
-// What several benchmarks share: every component registered, and the paper's Simulation 1 graph.
+// What several benchmarks share: every component registered, the paper's Simulation 1 graph, and the
+// helpers of their budget checks.
 #pragma once
+
+#include <vector>
 
 #include "framework/core/graph_spec.h"
 #include "framework/core/registry.h"
@@ -12,5 +15,12 @@ const Registry& registry();
 /// graphs/paper/sim1_convergence.yaml, loaded once; exits with status 2 after printing the errors
 /// when it does not load.
 const GraphSpec& sim1();
+
+/// The median of v (the upper one of an even count).
+double median(std::vector<double> v);
+
+/// Removes `flag` from the command line if it is there (before Google Benchmark reads it, which
+/// refuses flags it does not know); returns whether it was.
+bool take_flag(int& argc, char** argv, const char* flag);
 
 }  // namespace cohort::bench

@@ -28,6 +28,7 @@ namespace {
 
 using namespace cohort;
 
+using bench::median;
 using bench::registry;
 using bench::sim1;
 
@@ -84,22 +85,10 @@ Rates time_once(const GraphSpec& g) {
   return {r.sim_s / wall, r.sim_s / cpu};
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool check = false;
-  for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], "--world_bench_check") == 0) {
-      check = true;
-      for (int j = i; j + 1 < argc; ++j) argv[j] = argv[j + 1];
-      --argc;
-      break;
-    }
+  const bool check = bench::take_flag(argc, argv, "--world_bench_check");
   benchmark::Initialize(&argc, argv);
   if (benchmark::RunSpecifiedBenchmarks() == 0) return 0;
   benchmark::Shutdown();
