@@ -362,8 +362,9 @@ RunResult Executor::run(const RunOptions& o) {
     if (o.gate) {
       double asked = rate;
       const bool repace = o.gate(asked);
+      const bool new_rate = !wall && asked != rate;
       if (!wall) rate = asked;
-      if (repace) {
+      if (repace || new_rate) {  // the pacer counts from its start at its rate
         pacer = Pacer(rate > 0 ? rate : 1.0);
         first_tick = tick_;
       }

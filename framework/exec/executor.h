@@ -38,7 +38,8 @@ struct RunOptions {
   /// Consulted before each tick when set (the live server's pause, step and rate services). It
   /// may block while the run is held (and must then return soon after *stop is set), and may
   /// change `rate` for the ticks that follow (a wall-clock run keeps rate 1). It returns true
-  /// when pacing restarts at this tick, so a run that was held does not rush to catch up.
+  /// when pacing restarts at this tick, so a run that was held does not rush to catch up; a new
+  /// rate restarts it too.
   std::function<bool(double& rate)> gate;
   /// Called about every progress_period_s of wall time with simulated and wall seconds.
   std::function<void(double sim_s, double wall_s)> progress;
