@@ -74,6 +74,11 @@ struct GraphSpec {
   /// Connections out of an external channel (from_component.from_port is its topic), in file
   /// order among themselves; the executor wires them to the channel's producer.
   std::vector<ConnectionSpec> external_connections;
+  /// When not empty: the step order within a tick, by component or external producer name (the
+  /// part of an external channel's topic before the dot), every one of them once. A process of a
+  /// split graph takes the whole graph's order (framework/exec/partition.h), so that processes
+  /// waiting on each other never wait in a circle. Empty: the executor's own order.
+  std::vector<std::string> order;
 
   const ComponentSpec* component(const std::string& name) const;
 };

@@ -40,9 +40,13 @@ class Sink {
 
 /// The staging slot of one external channel: what a source fills. The executor publishes its
 /// latest sample on the channel when the channel's turn comes in the tick (see Source).
+class Source;
+
 struct Inlet {
   std::string topic;       ///< "component.port": the channel as the graph names it
   Slot* staged = nullptr;  ///< fill data, set stamp_ns (<= the tick's time), then ++seq
+  /// Set by a source that provides this channel on demand (Source::settle); null otherwise.
+  Source* on_demand = nullptr;
 };
 
 /// Provides the samples of external channels (a graph's `external:` list).
@@ -63,6 +67,17 @@ class Source {
   virtual ~Source() = default;
   /// Called before each tick at now_ns [ns]; throws std::runtime_error on data it cannot use.
   virtual void advance_to(std::int64_t now_ns) = 0;
+  /// For the inlets it set on_demand on: called on the loop thread before each step of a
+  /// consumer of `inlet` at now_ns [ns]. this_tick: the channel's producer steps before that
+  /// consumer within the tick, so a sample it produces at now_ns counts; otherwise only samples
+  /// stamped before now_ns do. The source stages the latest sample the consumer must read, if it
+  /// is not staged yet, and may block until it knows which one that is (a process of a split
+  /// graph waiting on its peers). Throws std::runtime_error when it can never know.
+  virtual void settle(Inlet& inlet, std::int64_t now_ns, bool this_tick) {
+    (void)inlet;
+    (void)now_ns;
+    (void)this_tick;
+  }
 };
 
 }  // namespace cohort

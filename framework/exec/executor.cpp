@@ -6,8 +6,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "framework/core/schedule.h"
 #include "framework/exec/pacer.h"
+#include "framework/exec/tick_order.h"
 
 namespace cohort {
 
@@ -36,22 +36,6 @@ void copy_sample(const Slot& from, Slot& to) {
 }
 
 }  // namespace
-
-struct Executor::Node {
-  std::string name;
-  Instance inst;
-  std::unique_ptr<Context> ctx;
-  std::uint64_t period_ticks = 1;
-  std::uint64_t next_tick = 0;
-  InstanceStats stats;
-  struct Watched {
-    int output;
-    int topic;
-    std::uint64_t last_seq = 0;
-    std::vector<Sink*> sinks;
-  };
-  std::vector<Watched> watched;  // outputs some sink subscribed to
-};
 
 /// The producer of a graph's external channels with one component name: it steps every tick at
 /// its place in the order and publishes what its sources staged since its last step.
@@ -88,6 +72,33 @@ struct Executor::External {
     c.published = c.staged->seq;
     copy_sample(*c.staged, *c.out);
   }
+  /// Asks the source of an on-demand channel for what a consumer must read, and publishes it.
+  static void settle(Channel& c, std::int64_t now_ns, bool this_tick) {
+    c.inlet.on_demand->settle(c.inlet, now_ns, this_tick);
+    if (c.staged->seq != c.published) publish(c);
+  }
+};
+
+struct Executor::Node {
+  std::string name;
+  Instance inst;
+  std::unique_ptr<Context> ctx;
+  std::uint64_t period_ticks = 1;
+  std::uint64_t next_tick = 0;
+  InstanceStats stats;
+  struct Watched {
+    int output;
+    int topic;
+    std::uint64_t last_seq = 0;
+    std::vector<Sink*> sinks;
+  };
+  std::vector<Watched> watched;  // outputs some sink subscribed to
+  /// External channels it reads that a source may provide on demand (Source::settle).
+  struct Demand {
+    External::Channel* channel;
+    bool this_tick;  // the channel's producer steps before this node within a tick
+  };
+  std::vector<Demand> demands;
 };
 
 Executor::Executor(const GraphSpec& spec, const Registry& registry)
@@ -99,9 +110,7 @@ Executor::Executor(const GraphSpec& spec, const Registry& registry)
     n->name = c.name;
     n->inst = registry.make(c.type, c.params);
     n->ctx = std::make_unique<Context>(n->inst.schema, derive_seed(spec_.clock.seed, c.name));
-    const double rate = c.rate_hz > 0 ? c.rate_hz : 1e9 / static_cast<double>(step_ns_);
-    const double ticks = 1e9 / rate / static_cast<double>(step_ns_);
-    n->period_ticks = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(ticks)));
+    n->period_ticks = period_ticks(c.rate_hz, step_ns_);
     n->ctx->set_period_ns(static_cast<std::int64_t>(n->period_ticks) * step_ns_);
     nodes_.push_back(std::move(n));
   }
@@ -113,22 +122,56 @@ Executor::Executor(const GraphSpec& spec, const Registry& registry)
                          &nodes_[i]->ctx->output_slot(static_cast<int>(p))});
   }
   build_externals();
-  for (const auto& c : spec_.connections) {
-    const int a = find(c.from_component);
-    if (a < 0)
-      throw std::invalid_argument("connection names an unknown component '" + c.from_component + "'");
-    const int out = port_index(nodes_[a]->inst.schema.outputs, c.from_port);
-    if (out < 0)
-      throw std::invalid_argument("connection names an unknown port " + c.from_component + "." + c.from_port);
-    wire(c, nodes_[a]->ctx->output_slot(out), find(c.to_component));
-  }
+  // A connection in `connections` may also start at an external channel: a process of a split
+  // graph keeps every connection in the whole graph's order, which a fan-in input depends on.
+  for (const auto& c : spec_.connections) wire(c, producer_slot(c), find(c.to_component));
   for (const auto& c : spec_.external_connections) {
-    Inlet* in = inlet(c.from_component + "." + c.from_port);
-    if (!in) throw std::invalid_argument("connection names an unknown external channel");
-    for (auto& e : externals_)
-      if (e->name == c.from_component) wire(c, *e->channel(c.from_port)->out, find(c.to_component));
+    External* e = external(c.from_component);
+    External::Channel* ch = e ? e->channel(c.from_port) : nullptr;
+    if (!ch) throw std::invalid_argument("connection names an unknown external channel");
+    wire(c, *ch->out, find(c.to_component));
   }
   compute_order();
+  collect_demands();
+}
+
+Executor::External* Executor::external(const std::string& producer) const {
+  for (auto& e : externals_)
+    if (e->name == producer) return e.get();
+  return nullptr;
+}
+
+Slot& Executor::producer_slot(const ConnectionSpec& c) {
+  const int a = find(c.from_component);
+  if (a < 0) {
+    External* e = external(c.from_component);
+    if (External::Channel* ch = e ? e->channel(c.from_port) : nullptr) return *ch->out;
+    throw std::invalid_argument("connection names an unknown component '" + c.from_component + "'");
+  }
+  const int out = port_index(nodes_[a]->inst.schema.outputs, c.from_port);
+  if (out < 0)
+    throw std::invalid_argument("connection names an unknown port " + c.from_component + "." + c.from_port);
+  return nodes_[a]->ctx->output_slot(out);
+}
+
+void Executor::collect_demands() {
+  std::map<const External*, std::size_t> place;
+  std::map<const Node*, std::size_t> node_place;
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    if (order_[i].ext) place[order_[i].ext] = i;
+    if (order_[i].node) node_place[order_[i].node] = i;
+  }
+  auto add = [&](const ConnectionSpec& c) {
+    External* e = external(c.from_component);
+    External::Channel* ch = e ? e->channel(c.from_port) : nullptr;
+    if (!ch) return;
+    Node& consumer = *nodes_[find(c.to_component)];
+    for (const Node::Demand& d : consumer.demands)
+      if (d.channel == ch) return;
+    consumer.demands.push_back({ch, place.at(e) < node_place.at(&consumer)});
+  };
+  for (const auto& c : spec_.connections) add(c);
+  for (const auto& c : spec_.external_connections) add(c);
 }
 
 Executor::~Executor() = default;
@@ -169,42 +212,18 @@ void Executor::wire(const ConnectionSpec& c, Slot& from, int to) {
   nodes_[to]->ctx->connect_input(in, &from);
 }
 
-// Schedules instances and external producers together. File order, which breaks ties and
-// orders the components without feedthrough, puts each external producer without feedthrough
-// before the component at its position, and those with feedthrough last.
 void Executor::compute_order() {
-  const int n = static_cast<int>(nodes_.size());
-  std::vector<int> file_order;  // step-order ids: i < n an instance, n + k externals_[k]
-  for (int i = 0; i <= n; ++i) {
-    for (std::size_t k = 0; k < externals_.size(); ++k)
-      if (!externals_[k]->feedthrough &&
-          static_cast<int>(std::min<std::size_t>(externals_[k]->position, n)) == i)
-        file_order.push_back(n + static_cast<int>(k));
-    if (i < n) file_order.push_back(i);
-  }
-  for (std::size_t k = 0; k < externals_.size(); ++k)
-    if (externals_[k]->feedthrough) file_order.push_back(n + static_cast<int>(k));
-  std::vector<int> rank(file_order.size());
-  for (std::size_t r = 0; r < file_order.size(); ++r) rank[file_order[r]] = static_cast<int>(r);
-
-  std::vector<bool> ft(file_order.size());
-  for (std::size_t r = 0; r < file_order.size(); ++r) {
-    const int id = file_order[r];
-    ft[r] = id < n ? nodes_[id]->inst.schema.feedthrough : externals_[id - n]->feedthrough;
-  }
-  std::vector<std::pair<int, int>> edges;
-  for (const auto& c : spec_.connections)
-    edges.emplace_back(rank[find(c.from_component)], rank[find(c.to_component)]);
-  for (const auto& c : spec_.external_connections)
-    for (std::size_t k = 0; k < externals_.size(); ++k)
-      if (externals_[k]->name == c.from_component)
-        edges.emplace_back(rank[n + k], rank[find(c.to_component)]);
-  ScheduleResult r = schedule(ft, edges);
-  if (!r.loop.empty()) throw std::invalid_argument("the graph has an algebraic loop");
+  const auto names = tick_order(spec_, [this](const std::string& name) {
+    const int i = find(name);
+    if (i >= 0) return nodes_[i]->inst.schema.feedthrough;
+    const External* e = external(name);
+    if (!e) throw std::invalid_argument("the step order names '" + name + "', which the graph does not have");
+    return e->feedthrough;
+  });
   order_.clear();
-  for (int x : r.order) {
-    const int id = file_order[x];
-    order_.push_back(id < n ? Step{nodes_[id].get(), nullptr} : Step{nullptr, externals_[id - n].get()});
+  for (const std::string& name : names) {
+    const int i = find(name);
+    order_.push_back(i >= 0 ? Step{nodes_[i].get(), nullptr} : Step{nullptr, external(name)});
   }
 }
 
@@ -323,6 +342,8 @@ void Executor::tick() {
   for (const Step& st : order_) {
     if (Node* node = st.node) {
       if (tick_ < node->next_tick) continue;
+      for (const Node::Demand& d : node->demands)
+        if (d.channel->inlet.on_demand) External::settle(*d.channel, now_ns(), d.this_tick);
       step_node(*node);
       node->next_tick = tick_ + node->period_ticks;
     } else {

@@ -126,7 +126,10 @@ class Executor {
   struct External;
   void build_externals();
   void wire(const ConnectionSpec& c, Slot& from, int to);
+  External* external(const std::string& producer) const;
+  Slot& producer_slot(const ConnectionSpec& c);
   void compute_order();
+  void collect_demands();
   void step_node(Node& n);
   std::uint64_t end_tick(const RunOptions& o) const;
   GraphSpec spec_;
