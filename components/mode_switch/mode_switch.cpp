@@ -14,9 +14,15 @@ msgs::FormationMode to_msg(modes::Mode m) {
 ModeSwitch::ModeSwitch(Builder& b)
     : target_(b.input<msgs::TargetEstimate>("target", "this robot's fused target estimate", Need::Optional)),
       team_(b.input<msgs::TeamStates>("team", "states of the team's robots")),
+      mates_(b.input<msgs::Observation>(
+          "mates",
+          "the mates' camera observations, one every frame: a mate whose camera falls "
+          "silent is as silent as one whose state does (its process is gone)",
+          Need::Many)),
       mode_(b.output<msgs::Mode>("mode", "mode and leader this robot acts in, every step")),
       switches_(b.output<msgs::ModeSwitch>("switches", "one event per change of mode or leader")),
-      state_(b.state<modes::ModeState>("machine", {}, "mode, sightings and team liveness")) {
+      state_(b.state<modes::ModeState>("machine", {}, "mode, sightings and team liveness")),
+      beats_(b.state<std::vector<MateBeat>>("beats", {}, "the mates' newest camera frames")) {
   b.doc(
       "Target / leader mode switch: leaves Track when no robot has seen the target for t_lost, returns "
       "after t_found of visibility; the leader is `leader` while live, else the lowest live id.");
@@ -51,12 +57,9 @@ void ModeSwitch::step(Context& ctx) const {
     view.visible = est->visible;
     view.seen_at = est->stamp - est->time_since_seen;
   }
-  std::vector<modes::MemberView> members;
   const msgs::TeamStates* team = ctx.get(team_);
-  if (team) {
-    members.reserve(team->robots.size());
-    for (const auto& r : team->robots) members.push_back({r.id, r.stamp});
-  }
+  const std::vector<modes::MemberView> members =
+      team ? this->members(ctx, *team) : std::vector<modes::MemberView>{};
 
   const modes::Transition t =
       modes::update(s, config_, now, ctx.period(), est ? &view : nullptr, team ? &members : nullptr);
@@ -75,6 +78,32 @@ void ModeSwitch::step(Context& ctx) const {
     e.leader_id = t.leader;
     e.reason.assign(t.reason);
   }
+}
+
+// A member's state stamp, or the time its camera's next frame was due if that is earlier: a
+// simulated plant publishes every robot's state, so when a mate's process dies only the mate's
+// own outputs stop. A camera that keeps its rate is never late, so it changes nothing.
+std::vector<modes::MemberView> ModeSwitch::members(Context& ctx, const msgs::TeamStates& team) const {
+  std::vector<modes::MemberView> members;
+  members.reserve(team.robots.size());
+  for (const auto& r : team.robots) members.push_back({r.id, r.stamp});
+  std::vector<MateBeat>& beats = ctx.state(beats_);
+  beats.resize(ctx.count(mates_));
+  for (std::size_t k = 0; k < beats.size(); ++k) {
+    const Sample<msgs::Observation> frame = ctx.sample(mates_, k);
+    if (!frame) continue;
+    MateBeat& b = beats[k];
+    const double stamp = static_cast<double>(frame.stamp_ns) * 1e-9;
+    if (frame.seq != b.seq) {
+      b.period = b.seq ? stamp - b.last : 0;
+      b.seq = frame.seq;
+      b.last = stamp;
+    }
+    const double due = b.last + b.period;
+    for (auto& m : members)
+      if (m.id == frame.value->robot_id && due < m.stamp) m.stamp = due;
+  }
+  return members;
 }
 
 }  // namespace cohort

@@ -64,6 +64,10 @@ connections:
   - {from: "mode_${id}.mode", to: "nmpfc_${id}.mode"}
   - {from: "${team_source}.states", to: "mode_${id}.team"}
   - {from: "estimator_${id}.target", to: "mode_${id}.target"}
+  # The mates' cameras: in a team split into processes, a mate whose process dies falls silent
+  # here although the plant still publishes its body's state.
+  - {from: "vision_${mate_a}.observation", to: "mode_${id}.mates"}
+  - {from: "vision_${mate_b}.observation", to: "mode_${id}.mates"}
   - {from: "${team_source}.states", to: "planner_${id}.team"}
   - {from: "mode_${id}.mode", to: "planner_${id}.mode"}
   - {from: plant.obstacles, to: "planner_${id}.obstacles"}

@@ -74,6 +74,51 @@ TEST(ModeSwitchComponent, TakesOverWhenTheLeaderDisappears) {
   EXPECT_EQ(h.out<msgs::Mode>("mode")->leader_id, 2);
 }
 
+msgs::Observation beat(int id) {
+  msgs::Observation o;
+  o.robot_id = id;
+  return o;
+}
+
+TEST(ModeSwitchComponent, AMateWhoseCameraFallsSilentIsDeadThoughItsStateGoesOn) {
+  // The plant keeps publishing robot 1's state; robot 1's camera stops at t = 1 (its process
+  // was killed): robot 3 takes robot 2 as leader t_leader later.
+  auto h = Harness::of<ModeSwitch>(
+      {{"id", std::int64_t{3}}, {"leader", std::int64_t{1}}, {"initial", std::string("follow")}});
+  for (int k = 0; k <= 200; ++k) {
+    const double t = k * 0.01;
+    h.set("team", team_at(t));
+    if (t < 1.0) h.set("mates", beat(1), 0);
+    h.set("mates", beat(2), 1);
+    h.step(t);
+  }
+  ASSERT_EQ(h.writes("switches"), 1u);
+  const msgs::ModeSwitch* e = h.out<msgs::ModeSwitch>("switches");
+  EXPECT_EQ(e->leader_id, 2);
+  EXPECT_EQ(e->reason.str(), "leader silent");
+  EXPECT_GE(e->time, 0.99 + 0.5 - 1e-9);
+  EXPECT_LE(e->time, 0.99 + 0.5 + 0.01 + 1e-9);
+}
+
+TEST(ModeSwitchComponent, MatesThatKeepTalkingChangeNothing) {
+  auto with = Harness::of<ModeSwitch>({{"id", std::int64_t{3}}, {"leader", std::int64_t{1}}});
+  auto without = Harness::of<ModeSwitch>({{"id", std::int64_t{3}}, {"leader", std::int64_t{1}}});
+  for (int k = 0; k <= 300; ++k) {
+    const double t = k * 0.01;
+    for (auto* h : {&with, &without}) {
+      h->set("team", team_at(t, t < 1.0));
+      h->set("target", seen(t, t <= 0.5 ? 0.0 : t - 0.5));
+    }
+    with.set("mates", beat(1), 0);
+    with.set("mates", beat(2), 1);
+    with.step(t);
+    without.step(t);
+    ASSERT_EQ(with.out<msgs::Mode>("mode")->leader_id, without.out<msgs::Mode>("mode")->leader_id) << t;
+    ASSERT_EQ(with.out<msgs::Mode>("mode")->mode, without.out<msgs::Mode>("mode")->mode) << t;
+  }
+  EXPECT_EQ(with.writes("switches"), without.writes("switches"));
+}
+
 TEST(ModeSwitchComponent, RequiresIdAndLeader) {
   // Required parameters have no default: the schema says so (the loader rejects a graph without).
   auto h = Harness::of<ModeSwitch>({{"id", std::int64_t{1}}, {"leader", std::int64_t{1}}});
