@@ -30,6 +30,8 @@ endif()
 enable_testing()
 
 add_subdirectory(framework)
+# Its own binary folder: ${CMAKE_BINARY_DIR}/web is the built page, served as it is.
+add_subdirectory(web ${CMAKE_BINARY_DIR}/web-build)
 add_subdirectory(components)
 add_subdirectory(tools)
 add_subdirectory(tests)

@@ -12,15 +12,16 @@ ARGS       ?=
 RECORDING  ?= recordings/$(notdir $(GRAPH:.yaml=.mcap))
 
 # Debian packages cohort builds and tests with: compilers and build tools, the libraries CMake
-# finds, clang-format (the `format` test), the zstd and lz4 tools (the MCAP conformance test
-# decompresses with them), gnuplot-nox (`cohort plot`), nodejs (the conformance and graph-schema
-# tests; they also run npm, which NodeSource's nodejs includes and Debian's leaves to the package
-# npm). cyclonedds-dev, cyclonedds-tools, libwebsocketpp-dev and libasio-dev are not used yet:
-# they are there for the DDS bridge and the live server, which come next.
+# finds (cyclonedds-dev for the DDS bridge, libwebsocketpp-dev and libasio-dev for the live
+# server), clang-format (the `format` test), cyclonedds-tools (idlc and ddsperf for the DDS tests
+# and benchmark), the zstd and lz4 tools (the MCAP conformance test decompresses with them),
+# gnuplot-nox (`cohort plot`), nodejs (the live page's bundle, the conformance, graph-schema and
+# browser tests; they also run npm, which NodeSource's nodejs includes and Debian's leaves to the
+# package npm), chromium (the browser tests of the live page run it headless).
 DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config clang-format \
   libeigen3-dev libompl-dev libsimbody-dev libccd-dev cyclonedds-dev cyclonedds-tools \
   libyaml-cpp-dev nlohmann-json3-dev libzstd-dev liblz4-dev libcli11-dev libgtest-dev \
-  libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 gnuplot-nox nodejs
+  libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 gnuplot-nox nodejs chromium
 
 # ccache: paths under the checkout count as relative, so clones elsewhere share the cache.
 export CCACHE_BASEDIR ?= $(CURDIR)

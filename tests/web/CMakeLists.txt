@@ -1,0 +1,19 @@
+# Browser tests of the live page (web/): Debian's headless Chromium, driven by playwright-core
+# (pinned in web/package-lock.json, installed with the page's packages), against `cohort run
+# --live` and `cohort replay --live`. The scripts run from the page's npm folder so that they
+# find playwright-core; screenshots go to ${CMAKE_CURRENT_BINARY_DIR}/artifacts.
+# Without node, npm, the built page or /usr/bin/chromium the driver fails saying which.
+set(web_scripts ${COHORT_WEB_NPM}/tests)
+foreach(f lib.mjs page.mjs control.mjs seek.mjs)
+  configure_file(${f} ${web_scripts}/${f} COPYONLY)
+endforeach()
+foreach(script page control seek)
+  add_test(NAME web_${script}
+           COMMAND ${CMAKE_COMMAND} -DSCRIPT=${web_scripts}/${script}.mjs -DCOHORT=$<TARGET_FILE:cohort>
+                   -DREPO=${PROJECT_SOURCE_DIR} -DWEB=${COHORT_WEB_DIR} -DNPM_DIR=${COHORT_WEB_NPM}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/artifacts -DNODE=${NODE_EXECUTABLE}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_web_test.cmake)
+  # One browser at a time: two cores, and each test runs the demo at real time beside it.
+  set_tests_properties(web_${script} PROPERTIES LABELS "no-sanitize;e2e" TIMEOUT 300 RESOURCE_LOCK web_browser)
+endforeach()
+set_tests_properties(web_seek PROPERTIES SKIP_REGULAR_EXPRESSION "web_seek: skipped:")
