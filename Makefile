@@ -54,6 +54,7 @@ asan: deps $(ASAN_BUILD)/CMakeCache.txt
 
 bench: build
 	@for b in $(BUILD)/bench/*; do [ -x "$$b" ] || continue; echo "== $$b"; "$$b" --benchmark_min_time=0.2 || exit 1; done
+	@if [ -f $(BUILD)/web/index.html ]; then echo "== web_fps"; cmake --build $(BUILD) --target web_fps; fi
 
 $(BUILD)/CMakeCache.txt: | deps
 	cmake --preset release $(GENERATOR) $(CMAKE_LAUNCHER)

@@ -59,9 +59,15 @@ export async function startCohort(cohort, args, cwd) {
   return { proc, url, stderr: () => stderr };
 }
 
+/** Starts headless Chromium (before cohort, so that the page sees the run from its start). */
+export async function startBrowser() {
+  browser ??= await chromium.launch({ executablePath: CHROMIUM, args: ["--no-sandbox"] });
+  return browser;
+}
+
 /** A page of the live server at `url` in headless Chromium; page errors fail the test. */
 export async function openPage(url, { width = 1600, height = 1000 } = {}) {
-  browser ??= await chromium.launch({ executablePath: CHROMIUM, args: ["--no-sandbox"] });
+  await startBrowser();
   const page = await browser.newPage({ viewport: { width, height } });
   const errors = [];
   page.on("pageerror", (e) => errors.push(e.message));

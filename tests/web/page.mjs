@@ -2,10 +2,11 @@
 // component and connection of the graph (as `cohort graph --dot` wires it) is drawn with its
 // names as text; the robots move on the field; the plots grow; a click on a component shows its
 // ports' latest samples. Screenshots go to the artifacts folder.
-import { run, startCohort, openPage, stats, waitStats, screenshot, dotGraph, check, sleep } from "./lib.mjs";
+import { run, startBrowser, startCohort, openPage, stats, waitStats, screenshot, dotGraph, check, sleep } from "./lib.mjs";
 
 run("web_page", async ({ cohort, repo, web, out }) => {
   const graph = dotGraph(cohort, repo, "graphs/demo.yaml");
+  await startBrowser();
   const c = await startCohort(cohort, ["run", "graphs/demo.yaml", "--live", "127.0.0.1:0", "--live-root", web, "--duration", "120"], repo);
   const page = await openPage(c.url);
   check((await page.title()) === "cohort live", `the page at ${c.url} is not the live page: title '${await page.title()}'`);
@@ -47,7 +48,8 @@ run("web_page", async ({ cohort, repo, web, out }) => {
   check(b.plotPoints > a.plotPoints, `the plots did not grow (${a.plotPoints} -> ${b.plotPoints} points)`);
   check(b.mergedPoints > 0, "no det Sigma_merged sample plotted");
   console.log(`field: ${moved.length} robots moved; plots: ${a.plotPoints} -> ${b.plotPoints} points; ${b.fps.toFixed(0)} fps`);
-  await sleep(4000);
+  // The search phase (the ball lost at ~9.4 s): modes, the leader's path and the detours on view.
+  await waitStats(page, (s) => s.simTimeNs >= 15e9, "simulated time 15 s", 30000);
   await screenshot(page, out, "page");
 
   // The inspector: the selected component's ports with their latest samples.

@@ -39,6 +39,7 @@ const s = {
   lastTime: -1,
   lastMessageWall: 0,
   messages: 0,
+  decodeMs: 0, // spent taking messages in, in all
   selected: null,
 };
 
@@ -109,6 +110,15 @@ function onTime(ns) {
 }
 
 function onMessage(ch, stamp, view) {
+  const t0 = performance.now();
+  try {
+    take(ch, stamp, view);
+  } finally {
+    s.decodeMs += performance.now() - t0;
+  }
+}
+
+function take(ch, stamp, view) {
   const msg = decoders.decode(ch, view);
   if (msg === undefined) return;
   s.messages++;
@@ -169,28 +179,40 @@ function select(name) {
   inspector.show(name, s.model);
 }
 
-const drawn = { world: -1, plots: -1 };
+const drawn = { world: -1, modes: -1 };
 function frame(ts) {
   frames.frame(ts);
   const t0 = performance.now();
   formation.flush(t0 - s.lastMessageWall > QUIET_MS);
   const flashing = world.collisions.length && t0 - world.collisions[world.collisions.length - 1].wall < 3000;
+  let t1 = performance.now();
+  frames.part("series", t1 - t0);
   if (world.version !== drawn.world || flashing || field.dirty) {
     field.draw(world);
     field.dirty = false;
     drawn.world = world.version;
   }
-  const plotted = plots.update();
-  if (plotted || world.version !== drawn.plots) {
+  let t2 = performance.now();
+  frames.part("field", t2 - t1);
+  const dt = frames.stamps.length > 1 ? ts - frames.stamps[frames.stamps.length - 2] : 16.7;
+  const plotted = plots.update(t2, dt);
+  t1 = performance.now();
+  frames.part("plots", t1 - t2);
+  // The timeline shares the plots' time axis: it redraws with them, or when a mode changed.
+  if (plotted || world.modeVersion !== drawn.modes) {
     timeline.draw(world, plots.frame());
-    drawn.plots = world.version;
+    drawn.modes = world.modeVersion;
   }
-  if (t0 - s.modelAt > MODEL_MS && (s.modelDirty || !s.graphMsg)) buildModel(t0);
-  inspector.tick(t0);
+  t2 = performance.now();
+  frames.part("timeline", t2 - t1);
+  if (t2 - s.modelAt > MODEL_MS && (s.modelDirty || !s.graphMsg)) buildModel(t2);
+  inspector.tick(t2);
   const t = Math.max(s.lastTime, 0) / 1e9;
   $("sim-time").textContent = `t = ${t.toFixed(2)} s`;
-  frames.worked(performance.now() - t0);
   if (frames.frames % 15 === 0) $("fps").textContent = `${frames.fps.toFixed(0)} fps`;
+  t1 = performance.now();
+  frames.part("graph+inspector", t1 - t2);
+  frames.worked(t1 - t0);
   publishStats();
   requestAnimationFrame(frame);
 }
@@ -200,7 +222,10 @@ function publishStats() {
   window.cohortStats = {
     fps: frames.fps,
     frames: frames.frames,
+    frameTs: frames.stamps[frames.stamps.length - 1] ?? 0,
     workMs: frames.workMs,
+    parts: frames.parts,
+    decodeMs: s.decodeMs,
     fieldDraws: field.draws,
     plotDraws: plots.draws,
     plotPoints: plots.points(),

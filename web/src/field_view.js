@@ -283,15 +283,17 @@ export class FieldView {
       const { a, b, angle } = ellipseAxes(e.covariance);
       ctx.strokeStyle = color;
       ctx.lineWidth = 1.4 * this.px;
-      ctx.globalAlpha = e.visible ? 0.95 : 0.45;
-      ctx.setLineDash(e.visible ? [] : [4 * this.px, 3 * this.px]);
+      ctx.globalAlpha = e.visible ? 0.95 : 0.4;
+      ctx.setLineDash(e.visible ? [] : [4 * this.px, 4 * this.px]);
       if (a > 0 && isFinite(a)) {
         ctx.beginPath();
         ctx.ellipse(e.position.x, e.position.y, Math.max(a, this.px), Math.max(b, this.px), angle, 0, 2 * Math.PI);
-        ctx.fillStyle = color;
-        ctx.globalAlpha *= 0.25;
-        ctx.fill();
-        ctx.globalAlpha = e.visible ? 0.95 : 0.45;
+        if (e.visible) {
+          ctx.fillStyle = color;
+          ctx.globalAlpha = 0.22;
+          ctx.fill();
+          ctx.globalAlpha = 0.95;
+        }
         ctx.stroke();
       }
       ctx.setLineDash([]);

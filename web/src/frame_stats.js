@@ -5,6 +5,7 @@ const WINDOW_MS = 1000;
 
 export class FrameStats {
   constructor() {
+    this.parts = {}; // part -> mean ms per frame over the last frames
     this.stamps = [];
     this.frames = 0;
     this.fps = 0;
@@ -19,6 +20,12 @@ export class FrameStats {
     while (this.stamps.length && this.stamps[0] < ts - WINDOW_MS) this.stamps.shift();
     const n = this.stamps.length;
     this.fps = n > 1 ? ((n - 1) * 1000) / (this.stamps[n - 1] - this.stamps[0]) : 0;
+  }
+
+  /** Adds `ms` to the running mean of `part`'s time per frame [ms]. */
+  part(name, ms) {
+    const p = this.parts[name] ?? 0;
+    this.parts[name] = p + (ms - p) / 60;
   }
 
   /** The time the page spent in this frame's work [ms]. */

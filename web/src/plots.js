@@ -4,6 +4,8 @@
 import uPlot from "uplot";
 import { robotColor, COLORS } from "./palette.js";
 
+const PLOT_HZ = 30; // the plots redraw at most this often; the field redraws every frame
+
 const AXIS = { stroke: COLORS.plotAxis, grid: { stroke: COLORS.plotGrid, width: 1 }, ticks: { stroke: COLORS.plotGrid, width: 1 }, font: "11px system-ui, sans-serif", size: 40 };
 
 const CHARTS = [
@@ -12,6 +14,17 @@ const CHARTS = [
   { key: "inner", title: "inner product P̃·Ṽ", unit: "", robots: true, range: [-1.05, 1.05] },
   { key: "facing", title: "facing error", unit: "deg", robots: true },
 ];
+
+/** The decades of a log axis, every k-th so that labels keep `space` px apart. */
+function decadeSplits(u, axisIdx, min, max) {
+  const lo = Math.round(Math.log10(min));
+  const hi = Math.round(Math.log10(max));
+  const px = u.bbox.height / (window.devicePixelRatio || 1);
+  const k = Math.max(1, Math.ceil((hi - lo) / Math.max(1, Math.floor(px / 16))));
+  const out = [];
+  for (let e = hi; e >= lo; e -= k) out.unshift(10 ** e);
+  return out;
+}
 
 /** A log scale's range widened to whole decades (uPlot's own pads to very little). */
 function decades(u, min, max) {
@@ -38,6 +51,8 @@ export class Plots {
     this.version = -1;
     this.draws = 0;
     this.range = [0, 1];
+    this.drawnAt = -Infinity;
+    this.mergedDrawn = -1; // the det series' length when last drawn
     new ResizeObserver(() => this.#resize()).observe(host);
   }
 
@@ -53,11 +68,16 @@ export class Plots {
     return this.f.x.length;
   }
 
-  /** Redraws when the series changed; returns whether it did. */
-  update() {
+  /**
+   * Redraws when the series changed, at most about PLOT_HZ times a second (the frame's time
+   * `now` and the frame interval `dt` [ms]); returns whether it did.
+   */
+  update(now = performance.now(), dt = 16.7) {
     const key = this.f.ids.join(",") + `|${this.dVal}`;
     if (key !== this.ids) this.#build(key);
     if (this.f.version === this.version) return false;
+    if (now - this.drawnAt < 1000 / PLOT_HZ - dt / 2) return false;
+    this.drawnAt = now;
     this.version = this.f.version;
     const x = this.f.x;
     const m = this.f.mergedSeries();
@@ -69,7 +89,9 @@ export class Plots {
     this.#set("inner", [x, ...ids.map((id) => this.f.inner.get(id))], ids.map((id) => this.f.inner.get(id)));
     this.#set("facing", [x, ...ids.map((id) => this.f.facing.get(id))], ids.map((id) => this.f.facing.get(id)));
     const mc = this.charts.get("merged");
-    if (mc) {
+    const mLen = m ? m.x.length : 0;
+    if (mc && (mLen !== this.mergedDrawn || mc.u.scales.x.max !== this.range[1])) {
+      this.mergedDrawn = mLen;
       this.#set("merged", m ? [m.x, m.det] : [[], []], m ? [m.det] : []);
       mc.label.textContent = m ? `robot ${m.id}'s estimator` : "nothing merged yet";
     }
@@ -107,6 +129,7 @@ export class Plots {
     this.charts.clear();
     for (const spec of CHARTS) this.#chart(spec);
     this.version = -1;
+    this.mergedDrawn = -1;
     this.#resize();
   }
 
@@ -149,7 +172,7 @@ export class Plots {
       for (const id of this.f.ids) series.push({ label: `robot ${id}`, stroke: robotColor(id), width: 1.5, spanGaps: false, points: { show: false } });
       if (spec.key === "distance" && this.dVal) series.push({ label: "D_val", stroke: COLORS.plotRef, width: 1, dash: [5, 4], points: { show: false } });
     } else series.push({ label: "det", stroke: COLORS.merged, width: 1.5, points: { show: false } });
-    const y = spec.key === "merged" ? { distr: 3, log: 10, range: decades } : spec.range ? { range: spec.range } : { auto: true };
+    const y = spec.key === "merged" ? { distr: 3, log: 10, range: decades } : spec.range ? { range: spec.range } : spec.key === "distance" ? { range: (u, min, max) => [0, Math.max(max, 0.5) * 1.08] } : { auto: true };
     const last = spec === CHARTS[CHARTS.length - 1];
     const opts = {
       width: 300,
@@ -160,7 +183,9 @@ export class Plots {
       axes: [
         // One time axis for the figure: the bottom chart's, labelled; the others keep its grid.
         last ? { ...AXIS, size: 30, space: 50, label: "t [s]", labelSize: 12, labelFont: AXIS.font, values: (u, splits) => splits.map((v) => fmt(v)) } : { ...AXIS, size: 4, space: 50, values: (u, splits) => splits.map(() => "") },
-        { ...AXIS, size: 50, space: 18, values: (u, splits) => splits.map((v) => fmt(v, 2)) },
+        spec.key === "merged"
+          ? { ...AXIS, size: 50, splits: decadeSplits, filter: (u, splits) => splits, values: (u, splits) => splits.map((v) => fmt(v, 1)) }
+          : { ...AXIS, size: 50, space: 18, values: (u, splits) => splits.map((v) => fmt(v, 2)) },
       ],
       series,
     };

@@ -5,7 +5,7 @@ import { robotColor, COLORS } from "./palette.js";
 
 const LANE = 14;
 const GAP = 3;
-const EVENTS_SHOWN = 6;
+const EVENTS_SHOWN = 4;
 
 export class Timeline {
   constructor(canvas, list) {

@@ -66,6 +66,7 @@ export class World {
     this.collisions = []; // {t [s], a, b, x, y, wall: performance.now() when seen}
     this.trails = new Map(); // robot id -> {t: [s], x: [], y: []}
     this.version = 0;
+    this.modeVersion = 0; // changes with the modes, switches and collisions (what the timeline shows)
   }
 
   setPlantTopics(p) {
@@ -114,6 +115,7 @@ export class World {
         break;
       case T.switch:
         this.switches.push(msg);
+        this.modeVersion++;
         break;
       default:
         return;
@@ -141,6 +143,7 @@ export class World {
     this.collisions = this.collisions.filter((c) => c.t <= ts);
     this.t = Math.min(this.t, t);
     this.version++;
+    this.modeVersion++;
   }
 
   #states(t, msg) {
@@ -164,7 +167,10 @@ export class World {
     let seg = this.modeSegments.get(msg.robot_id);
     if (!seg) this.modeSegments.set(msg.robot_id, (seg = []));
     const last = seg[seg.length - 1];
-    if (!last || last.mode !== msg.mode || last.leader !== msg.leader_id) seg.push({ t: t / 1e9, mode: msg.mode, leader: msg.leader_id });
+    if (!last || last.mode !== msg.mode || last.leader !== msg.leader_id) {
+      seg.push({ t: t / 1e9, mode: msg.mode, leader: msg.leader_id });
+      this.modeVersion++;
+    }
   }
 
   #collisions(msg) {
@@ -174,6 +180,7 @@ export class World {
       const c = recent[i];
       const where = this.#contactPoint(c);
       this.collisions.push({ t: c.time, a: c.a, b: c.b, x: where.x, y: where.y, wall: performance.now() });
+      this.modeVersion++;
     }
     this.collisionTotal = msg.total;
   }
