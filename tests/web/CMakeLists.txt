@@ -4,10 +4,10 @@
 # find playwright-core; screenshots go to ${CMAKE_CURRENT_BINARY_DIR}/artifacts.
 # Without node, npm, the built page or /usr/bin/chromium the driver fails saying which.
 set(web_scripts ${COHORT_WEB_NPM}/tests)
-foreach(f lib.mjs page.mjs control.mjs seek.mjs)
+foreach(f lib.mjs page.mjs control.mjs metrics.mjs seek.mjs)
   configure_file(${f} ${web_scripts}/${f} COPYONLY)
 endforeach()
-foreach(script page control seek)
+foreach(script page control metrics seek)
   add_test(NAME web_${script}
            COMMAND ${CMAKE_COMMAND} -DSCRIPT=${web_scripts}/${script}.mjs -DCOHORT=$<TARGET_FILE:cohort>
                    -DREPO=${PROJECT_SOURCE_DIR} -DWEB=${COHORT_WEB_DIR} -DNPM_DIR=${COHORT_WEB_NPM}

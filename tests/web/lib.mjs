@@ -71,8 +71,10 @@ export async function openPage(url, { width = 1600, height = 1000 } = {}) {
   const page = await browser.newPage({ viewport: { width, height } });
   const errors = [];
   page.on("pageerror", (e) => errors.push(e.message));
+  // Chromium logs the page's reconnection attempts after the server went away; those are not
+  // the page's errors.
   page.on("console", (m) => {
-    if (m.type() === "error") errors.push(m.text());
+    if (m.type() === "error" && !/WebSocket connection to .* failed/.test(m.text())) errors.push(m.text());
   });
   page.errors = errors;
   await page.goto(url);

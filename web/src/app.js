@@ -230,6 +230,8 @@ function publishStats() {
     plotDraws: plots.draws,
     plotPoints: plots.points(),
     mergedPoints: formation.mergedSeries()?.x.length ?? 0,
+    finals: frames.frames % 10 === 0 || !window.cohortStats ? formation.finals() : window.cohortStats.finals,
+    mergedLast: formation.mergedSeries()?.det.at(-1) ?? null,
     messages: s.messages,
     decodeFailures: decoders.failures,
     connected: $("conn").dataset.state === "open",

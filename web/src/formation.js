@@ -100,6 +100,17 @@ export class Formation {
     this.version++;
   }
 
+  /** Each robot's latest measured values: {id: {distance [m], facing [deg], inner}} (null: none yet). */
+  finals() {
+    const last = (a) => {
+      for (let i = a.length - 1; i >= 0; i--) if (a[i] !== null) return a[i];
+      return null;
+    };
+    const out = {};
+    for (const id of this.ids) out[id] = { distance: last(this.distance.get(id)), facing: last(this.facing.get(id)), inner: last(this.inner.get(id)) };
+    return out;
+  }
+
   /** The det Sigma_merged series shown: the lowest robot id that merged something. */
   mergedSeries() {
     const ids = [...this.merged.keys()].sort((a, b) => a - b);
