@@ -40,6 +40,7 @@ const s = {
   lastMessageWall: 0,
   messages: 0,
   decodeMs: 0, // spent taking messages in, in all
+  clock: "",
   selected: null,
 };
 
@@ -62,6 +63,7 @@ const conn = new LiveConnection(serverUrl(), {
   reset: () => reset(),
   serverInfo: (info) => {
     $("server").textContent = info.name && info.name !== "cohort" ? info.name : "";
+    if (info.metadata?.graph) $("graph-file").textContent = info.metadata.graph;
   },
   channels: (list) => {
     s.channels = list;
@@ -207,8 +209,8 @@ function frame(ts) {
   frames.part("timeline", t2 - t1);
   if (t2 - s.modelAt > MODEL_MS && (s.modelDirty || !s.graphMsg)) buildModel(t2);
   inspector.tick(t2);
-  const t = Math.max(s.lastTime, 0) / 1e9;
-  $("sim-time").textContent = `t = ${t.toFixed(2)} s`;
+  const clock = `t = ${(Math.max(s.lastTime, 0) / 1e9).toFixed(2)} s`;
+  if (clock !== s.clock) $("sim-time").textContent = s.clock = clock;
   if (frames.frames % 15 === 0) $("fps").textContent = `${frames.fps.toFixed(0)} fps`;
   t1 = performance.now();
   frames.part("graph+inspector", t1 - t2);

@@ -68,6 +68,20 @@ export class GraphView {
   select(name) {
     this.selected = name;
     for (const [n, g] of this.nodes) g.classList.toggle("selected", n === name);
+    this.#focus(name);
+  }
+
+  /** Brings out component `name`'s edges and neighbours (null: none); the rest fades. */
+  #focus(name) {
+    this.svg.classList.toggle("focus", name != null);
+    const near = new Set([name]);
+    const pub = this.model?.publisher;
+    for (const e of this.edges) {
+      const on = name != null && (e.toComponent === name || pub?.get(e.from) === name);
+      e.g.classList.toggle("hl", on);
+      if (on) near.add(e.toComponent).add(pub?.get(e.from) ?? e.from);
+    }
+    for (const [n, g] of this.nodes) g.classList.toggle("hl", name != null && near.has(n));
   }
 
   fit() {
@@ -126,7 +140,7 @@ export class GraphView {
     el("path", { d, class: "edge-line", "marker-end": "url(#arrow)" }, g);
     const title = el("title", {}, g);
     title.textContent = `${e.from} → ${to}`;
-    this.edges.push({ g, title, from: e.from, to });
+    this.edges.push({ g, title, from: e.from, to, toComponent: e.toComponent });
   }
 
   /** An output port: its square on the bottom edge, its name and its topic's rate above it. */
@@ -162,6 +176,8 @@ export class GraphView {
       ev.stopPropagation();
       this.onSelect(c.name);
     });
+    g.addEventListener("pointerenter", () => this.#focus(c.name));
+    g.addEventListener("pointerleave", () => this.#focus(this.selected));
     g.addEventListener("keydown", (ev) => {
       if (ev.key === "Enter" || ev.key === " ") {
         ev.preventDefault();
@@ -186,15 +202,17 @@ export class GraphView {
     for (const e of this.edges) {
       const info = m.topics.get(e.from);
       const rate = rateText(info);
-      e.title.textContent = `${e.from} → ${e.to}: ${rate}${info?.stale ? ", stale" : ""}${info?.dropped ? `, ${info.dropped} dropped` : ""}`;
-      e.g.dataset.rate = rate;
+      const title = `${e.from} → ${e.to}: ${rate}${info?.stale ? ", stale" : ""}${info?.dropped ? `, ${info.dropped} dropped` : ""}`;
+      if (e.title.textContent !== title) e.title.textContent = title;
+      if (e.g.dataset.rate !== rate) e.g.dataset.rate = rate;
       e.g.classList.toggle("stale", !!info?.stale);
       e.g.classList.toggle("dropping", !!info?.dropping);
       e.g.classList.toggle("idle", !info || info.count === 0);
     }
     for (const [topic, p] of this.ports) {
       const info = m.topics.get(topic);
-      p.rate.textContent = rateText(info);
+      const rate = rateText(info);
+      if (p.rate.textContent !== rate) p.rate.textContent = rate;
       p.g.classList.toggle("stale", !!info?.stale);
       p.g.classList.toggle("dropping", !!info?.dropping);
       p.g.classList.toggle("idle", !info || info.count === 0);
@@ -203,7 +221,8 @@ export class GraphView {
       const g = this.nodes.get(c.name);
       if (!g) continue;
       const warnings = (c.warnings ?? []).reduce((n, w) => n + (w.count ?? 1), 0);
-      g._badge.textContent = warnings ? `⚠ ${warnings}` : "";
+      const badge = warnings ? `⚠ ${warnings}` : "";
+      if (g._badge.textContent !== badge) g._badge.textContent = badge;
       g.classList.toggle("warned", warnings > 0);
     }
   }

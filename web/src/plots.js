@@ -15,6 +15,14 @@ const CHARTS = [
   { key: "facing", title: "facing error", unit: "deg", robots: true },
 ];
 
+/** Every k-th element of `a`, and its last one. */
+function strided(a, k) {
+  const out = [];
+  for (let i = 0; i < a.length; i += k) out.push(a[i]);
+  if ((a.length - 1) % k !== 0) out.push(a[a.length - 1]);
+  return out;
+}
+
 /** The decades of a log axis, every k-th so that labels keep `space` px apart. */
 function decadeSplits(u, axisIdx, min, max) {
   const lo = Math.round(Math.log10(min));
@@ -85,9 +93,15 @@ export class Plots {
     const t1 = Math.max(x.length ? x[x.length - 1] : -Infinity, m?.x.length ? m.x[m.x.length - 1] : -Infinity);
     this.range = isFinite(t0) && isFinite(t1) ? [Math.min(t0, 0), Math.max(t1, t0 + 1)] : [0, 1];
     const ids = this.f.ids;
-    this.#set("distance", [x, ...ids.map((id) => this.f.distance.get(id)), ...(this.dVal ? [x.map(() => this.dVal)] : [])], ids.map((id) => this.f.distance.get(id)));
-    this.#set("inner", [x, ...ids.map((id) => this.f.inner.get(id))], ids.map((id) => this.f.inner.get(id)));
-    this.#set("facing", [x, ...ids.map((id) => this.f.facing.get(id))], ids.map((id) => this.f.facing.get(id)));
+    // At most about two samples per pixel column are drawn; the values shown are the latest.
+    const k = Math.max(1, Math.ceil(x.length / (2 * Math.max(this.host.clientWidth, 100))));
+    const view = (a) => (k === 1 ? a : strided(a, k));
+    const xs = view(x);
+    const series = (m) => ids.map((id) => view(m.get(id)));
+    const latest = (m) => ids.map((id) => m.get(id));
+    this.#set("distance", [xs, ...series(this.f.distance), ...(this.dVal ? [xs.map(() => this.dVal)] : [])], latest(this.f.distance));
+    this.#set("inner", [xs, ...series(this.f.inner)], latest(this.f.inner));
+    this.#set("facing", [xs, ...series(this.f.facing)], latest(this.f.facing));
     const mc = this.charts.get("merged");
     const mLen = m ? m.x.length : 0;
     if (mc && (mLen !== this.mergedDrawn || mc.u.scales.x.max !== this.range[1])) {
