@@ -4,7 +4,7 @@
 import uPlot from "uplot";
 import { robotColor, COLORS } from "./palette.js";
 
-const PLOT_HZ = 30; // the plots redraw at most this often; the field redraws every frame
+const PLOT_HZ = 30; // the plots redraw about this often when frames come faster; the field every frame
 
 const AXIS = { stroke: COLORS.plotAxis, grid: { stroke: COLORS.plotGrid, width: 1 }, ticks: { stroke: COLORS.plotGrid, width: 1 }, font: "11px system-ui, sans-serif", size: 40 };
 
@@ -84,7 +84,8 @@ export class Plots {
     const key = this.f.ids.join(",") + `|${this.dVal}`;
     if (key !== this.ids) this.#build(key);
     if (this.f.version === this.version) return false;
-    if (now - this.drawnAt < 1000 / PLOT_HZ - dt / 2) return false;
+    // At 60 frames/s every other frame; below about 45 frames/s every frame.
+    if (now - this.drawnAt < 1000 / PLOT_HZ - 0.75 * dt) return false;
     this.drawnAt = now;
     this.version = this.f.version;
     const x = this.f.x;
