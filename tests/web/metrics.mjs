@@ -18,7 +18,7 @@ run("web_metrics", async ({ cohort, repo, web, out }) => {
   const c = await startCohort(cohort, ["run", "graphs/demo.yaml", "--live", "127.0.0.1:0", "--live-root", web, "--duration", DURATION], repo);
   const page = await openPage(c.url);
   await waitStats(page, (s) => s.connected, "the page to connect", 20000);
-  const s = await waitStats(page, (x) => !x.connected && x.simTimeNs >= Number(DURATION) * 1e9 - 1e7, "the run to end", 60000);
+  const s = await waitStats(page, (x) => !x.connected && x.fieldTimeNs >= Number(DURATION) * 1e9 - 1e7, "the run to end", 60000);
   await sleep(500);
   const got = await waitStats(page, (x) => x.frames > s.frames + 20, "the last frames measured");
   for (const r of want.robots) {

@@ -57,6 +57,7 @@ const graphView = new GraphView($("graph"), (name) => select(name));
 
 const conn = new LiveConnection(serverUrl(), {
   state: (st, detail) => {
+    controls.servicesChanged();
     $("conn").dataset.state = st;
     $("conn").textContent = st === "open" ? detail : st === "connecting" ? `connecting to ${detail}…` : `disconnected (${detail}); retrying`;
   },
@@ -209,7 +210,7 @@ function frame(ts) {
   frames.part("timeline", t2 - t1);
   if (t2 - s.modelAt > MODEL_MS && (s.modelDirty || !s.graphMsg)) buildModel(t2);
   inspector.tick(t2);
-  const clock = `t = ${(Math.max(s.lastTime, 0) / 1e9).toFixed(2)} s`;
+  const clock = `t = ${(Math.max(s.lastTime, world.t, 0) / 1e9).toFixed(2)} s`;
   if (clock !== s.clock) $("sim-time").textContent = s.clock = clock;
   if (frames.frames % 15 === 0) $("fps").textContent = `${frames.fps.toFixed(0)} fps`;
   t1 = performance.now();

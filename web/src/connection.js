@@ -9,7 +9,7 @@ const CALL_TIMEOUT_MS = 5000;
 /**
  * handlers (all optional):
  *   state(s, detail)        s: "connecting" | "open" | "closed"
- *   reset()                 a new connection begins: forget what the old one advertised
+ *   reset()                 a new connection opened: forget what the old one sent
  *   serverInfo(info)
  *   channels(list)          every channel advertised so far, after each advertise/unadvertise
  *   services(list)          every service advertised so far
@@ -30,6 +30,7 @@ export class LiveConnection {
     this.nextCall = 1;
     this.client = null;
     this.capabilities = [];
+    this.open = false;
     this.stopped = false;
   }
 
@@ -43,8 +44,9 @@ export class LiveConnection {
     this.client?.close();
   }
 
+  /** Whether service `name` can be called now (advertised by the server connected to). */
   hasService(name) {
-    return this.services.has(name);
+    return this.open && this.services.has(name);
   }
 
   /** Calls service `name` with the JSON object `args`; resolves with the parsed JSON response. */
@@ -80,9 +82,13 @@ export class LiveConnection {
     }
     const client = new FoxgloveClient({ ws });
     this.client = client;
-    this.#forget();
-    this.#emit("reset");
-    client.on("open", () => this.#emit("state", "open", this.url));
+    // What the last server sent stays on view until another one answers.
+    client.on("open", () => {
+      this.open = true;
+      this.#forget();
+      this.#emit("reset");
+      this.#emit("state", "open", this.url);
+    });
     client.on("close", () => this.#closed(client));
     client.on("error", () => {}); // a close follows; the close says it
     client.on("serverInfo", (info) => this.#serverInfo(info));
@@ -113,6 +119,12 @@ export class LiveConnection {
   #closed(client) {
     if (client !== this.client) return;
     this.client = null;
+    this.open = false;
+    for (const p of this.pending.values()) {
+      clearTimeout(p.timer);
+      p.reject(new Error(`${p.name}: connection closed`));
+    }
+    this.pending.clear();
     this.#emit("state", "closed", this.url);
     this.#retry();
   }

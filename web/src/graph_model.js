@@ -34,7 +34,7 @@ export function modelFromGraphMessage(g) {
   });
   const topics = new Map();
   for (const t of g.topics ?? []) topics.set(t.topic, t);
-  return finish({
+  return finish([...topics.keys()], {
     source: "graph",
     components,
     connections,
@@ -74,7 +74,7 @@ export function modelFromAdvertised(channels, graph) {
       connections.push({ from: ch.topic, toComponent: s, toPort: null });
     }
   }
-  return finish({
+  const m = finish(channels.map((ch) => ch.topic).filter((t) => !t.startsWith("/")), {
     source: "advertised",
     components: [...byName.values()],
     connections,
@@ -85,13 +85,17 @@ export function modelFromAdvertised(channels, graph) {
     graph_file: "",
     replay: null,
   });
+  return m;
 }
 
-/** Adds what both sources derive alike: who publishes each topic, the external topics, the groups. */
-function finish(m) {
+/**
+ * Adds what both sources derive alike: who publishes each topic, the external topics (those of
+ * `topics` and of the connections that no component publishes: a recording's, DDS's), the groups.
+ */
+function finish(topics, m) {
   m.publisher = new Map(); // topic -> component name
   for (const c of m.components) for (const o of c.outputs) m.publisher.set(o.topic, c.name);
-  m.externals = [...new Set(m.connections.map((e) => e.from).filter((t) => !m.publisher.has(t)))].sort();
+  m.externals = [...new Set([...m.connections.map((e) => e.from), ...topics].filter((t) => !m.publisher.has(t)))].sort();
   const groups = new Map();
   for (const c of m.components) {
     if (!groups.has(c.process)) groups.set(c.process, []);
