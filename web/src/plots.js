@@ -4,6 +4,7 @@
 import uPlot from "uplot";
 import { robotColor, COLORS } from "./palette.js";
 
+const VALUES_MS = 250; // the latest values in the chart heads are rewritten this often
 const PLOT_HZ = 30; // the plots redraw about this often when frames come faster; the field every frame
 
 const AXIS = { stroke: COLORS.plotAxis, grid: { stroke: COLORS.plotGrid, width: 1 }, ticks: { stroke: COLORS.plotGrid, width: 1 }, font: "11px system-ui, sans-serif", size: 40 };
@@ -60,6 +61,9 @@ export class Plots {
     this.draws = 0;
     this.range = [0, 1];
     this.drawnAt = -Infinity;
+    this.valuesAt = -Infinity;
+    this.width = 600; // of the charts, kept from the last resize (reading it per frame would lay out) [px]
+    this.valuesDue = true;
     this.mergedDrawn = -1; // the det series' length when last drawn
     new ResizeObserver(() => this.#resize()).observe(host);
   }
@@ -87,6 +91,9 @@ export class Plots {
     // At 60 frames/s every other frame; below about 45 frames/s every frame.
     if (now - this.drawnAt < 1000 / PLOT_HZ - 0.75 * dt) return false;
     this.drawnAt = now;
+    // The latest values are text: a few times a second is readable, and each change lays out.
+    this.valuesDue = now - this.valuesAt >= VALUES_MS;
+    if (this.valuesDue) this.valuesAt = now;
     this.version = this.f.version;
     const x = this.f.x;
     const m = this.f.mergedSeries();
@@ -95,7 +102,7 @@ export class Plots {
     this.range = isFinite(t0) && isFinite(t1) ? [Math.min(t0, 0), Math.max(t1, t0 + 1)] : [0, 1];
     const ids = this.f.ids;
     // At most about two samples per pixel column are drawn; the values shown are the latest.
-    const k = Math.max(1, Math.ceil(x.length / (2 * Math.max(this.host.clientWidth, 100))));
+    const k = Math.max(1, Math.ceil(x.length / (2 * Math.max(this.width, 100))));
     const view = (a) => (k === 1 ? a : strided(a, k));
     const xs = view(x);
     const series = (m) => ids.map((id) => view(m.get(id)));
@@ -129,9 +136,11 @@ export class Plots {
       c.u.setData(data, false);
       c.u.setScale("x", { min: this.range[0], max: this.range[1] });
     });
+    if (!this.valuesDue) return;
     c.values.forEach((span, i) => {
       const s = valueSeries[i];
-      span.textContent = s && s.length ? fmt(s[s.length - 1]) : "–";
+      const text = s && s.length ? fmt(s[s.length - 1]) : "–";
+      if (span.textContent !== text) span.textContent = text;
     });
   }
 
@@ -214,6 +223,7 @@ export class Plots {
     const axis = 30 - 4; // the bottom chart's time axis
     const h = Math.max(50, Math.floor((this.host.clientHeight - axis) / this.charts.size) - heads - 2);
     const w = Math.max(100, this.host.clientWidth - 12);
+    this.width = w;
     let i = 0;
     for (const c of this.charts.values()) c.u.setSize({ width: w, height: h + (++i === this.charts.size ? axis : 0) });
     this.version = -1;

@@ -13,6 +13,8 @@ export class Timeline {
     this.ctx = canvas.getContext("2d");
     this.list = list;
     this.shown = "";
+    this.width = 0; // of the host, kept from its resizes (reading it per frame would lay out) [px]
+    new ResizeObserver((entries) => (this.width = entries[0].contentRect.width)).observe(canvas.parentElement);
   }
 
   /** Draws `world`'s modes over the plots' time range `frame` ({left, width, t0, t1}). */
@@ -20,7 +22,7 @@ export class Timeline {
     const ids = [...world.modeSegments.keys()].sort((a, b) => a - b);
     const lanes = ids.length + 1;
     const dpr = window.devicePixelRatio || 1;
-    const w = this.canvas.parentElement.clientWidth;
+    const w = Math.max(this.width, 10);
     const h = lanes * (LANE + GAP) + 4;
     if (this.canvas.width !== Math.round(w * dpr) || this.canvas.height !== Math.round(h * dpr)) {
       this.canvas.width = Math.round(w * dpr);
