@@ -4,7 +4,7 @@
 # find playwright-core; screenshots go to ${CMAKE_CURRENT_BINARY_DIR}/artifacts.
 # Without node, npm, the built page or /usr/bin/chromium the driver fails saying which.
 set(web_scripts ${COHORT_WEB_NPM}/tests)
-foreach(f lib.mjs page.mjs control.mjs metrics.mjs seek.mjs)
+foreach(f lib.mjs model.mjs page.mjs control.mjs metrics.mjs seek.mjs)
   configure_file(${f} ${web_scripts}/${f} COPYONLY)
 endforeach()
 foreach(script page control metrics seek)
@@ -17,3 +17,10 @@ foreach(script page control metrics seek)
   set_tests_properties(web_${script} PROPERTIES LABELS "no-sanitize;e2e" TIMEOUT 300 RESOURCE_LOCK web_browser)
 endforeach()
 set_tests_properties(web_seek PROPERTIES SKIP_REGULAR_EXPRESSION "web_seek: skipped:")
+# The page's graph model and formation series in Node alone (no browser, no cohort).
+add_test(NAME web_model
+         COMMAND ${CMAKE_COMMAND} -DSCRIPT=${web_scripts}/model.mjs -DCOHORT=$<TARGET_FILE:cohort>
+                 -DREPO=${PROJECT_SOURCE_DIR} -DWEB=${COHORT_WEB_DIR} -DNPM_DIR=${COHORT_WEB_NPM}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/artifacts -DNODE=${NODE_EXECUTABLE} -DBROWSER=OFF
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_web_test.cmake)
+set_tests_properties(web_model PROPERTIES LABELS "unit;no-sanitize" TIMEOUT 60)

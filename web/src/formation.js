@@ -113,7 +113,7 @@ export class Formation {
 
   /** The det Sigma_merged series shown: the lowest robot id that merged something. */
   mergedSeries() {
-    const ids = [...this.merged.keys()].sort((a, b) => a - b);
+    const ids = [...this.merged.keys()].filter((id) => this.merged.get(id).x.length).sort((a, b) => a - b);
     return ids.length ? { id: ids[0], ...this.merged.get(ids[0]) } : null;
   }
 
