@@ -1,7 +1,8 @@
-# Browser tests of the live page (web/): Debian's headless Chromium, driven by playwright-core
-# (pinned in web/package-lock.json, installed with the page's packages), against `cohort run
-# --live` and `cohort replay --live`. The scripts run from the page's npm folder so that they
-# find playwright-core; screenshots go to ${CMAKE_CURRENT_BINARY_DIR}/artifacts.
+# Tests of the live page (web/). web_page, web_control, web_metrics and web_seek run Debian's
+# headless Chromium, driven by playwright-core (pinned in web/package-lock.json, installed with
+# the page's packages), against `cohort run --live` and `cohort replay --live`; web_model runs
+# the page's models in Node alone. The scripts run from the page's npm folder so that they find
+# playwright-core; screenshots go to ${CMAKE_CURRENT_BINARY_DIR}/artifacts.
 # Without node, npm, the built page or /usr/bin/chromium the driver fails saying which.
 set(web_scripts ${COHORT_WEB_NPM}/tests)
 foreach(f lib.mjs model.mjs page.mjs control.mjs metrics.mjs seek.mjs)
