@@ -168,7 +168,8 @@ function buildModel(now) {
   $("graph-note").textContent =
     m.source === "graph"
       ? `${m.components.length} components, ${m.connections.length} connections`
-      : `${m.components.length} components, ${m.connections.length} connections (from the advertised channels; this server sends no ${GRAPH_TOPIC}: no input names, parameters or server-side rates)`;
+      : `${m.components.length} components, ${m.connections.length} connections, from the advertised channels (no ${GRAPH_TOPIC}: no input names, parameters or server-side rates)`;
+  $("graph-note").title = $("graph-note").textContent;
   s.model = m;
   s.modelAt = now;
   s.modelDirty = false;

@@ -221,7 +221,7 @@ export class Plots {
     if (!this.charts.size) return;
     const heads = 20;
     const axis = 30 - 4; // the bottom chart's time axis
-    const h = Math.max(50, Math.floor((this.host.clientHeight - axis) / this.charts.size) - heads - 2);
+    const h = Math.max(24, Math.floor((this.host.clientHeight - axis) / this.charts.size) - heads - 2);
     const w = Math.max(100, this.host.clientWidth - 12);
     this.width = w;
     let i = 0;
