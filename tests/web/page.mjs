@@ -35,8 +35,9 @@ run("web_page", async ({ cohort, repo, web, out }) => {
   check(drawn.edges.length === distinct.size, `drawn ${drawn.edges.length} edges, the graph has ${distinct.size}`);
   console.log(`graph (${drawn.source}): ${graph.components.length} components and ${graph.connections.length} connections drawn`);
 
-  // The field and the plots move.
-  const a = await waitStats(page, (s) => s.robots.length === 3 && s.plotPoints > 10, "three robots on the field and a plot");
+  // The field and the plots move (after the kick at 6 s the team follows the rolling ball; before
+  // it, converged robots may stand still).
+  const a = await waitStats(page, (s) => s.robots.length === 3 && s.plotPoints > 10 && s.simTimeNs > 6.5e9, "three robots on the field and a plot, after the kick", 30000);
   await sleep(1500);
   const b = await stats(page);
   check(b.fieldTimeNs > a.fieldTimeNs, `the field did not redraw with newer samples (${a.fieldTimeNs} -> ${b.fieldTimeNs})`);
