@@ -12,7 +12,8 @@ function same(a, b) {
 run("web_control", async ({ cohort, repo, web, out }) => {
   const c = await startCohort(cohort, ["run", "graphs/demo.yaml", "--live", "127.0.0.1:0", "--live-root", web, "--duration", "300"], repo);
   const page = await openPage(c.url);
-  await waitStats(page, (s) => s.connected && s.robots.length === 3 && s.plotPoints > 20, "the run on the page", 30000);
+  // After the kick at 6 s, when the robots are moving (a step must move them).
+  await waitStats(page, (s) => s.connected && s.robots.length === 3 && s.plotPoints > 20 && s.simTimeNs > 6.5e9, "the run on the page, after the kick", 30000);
 
   await page.click("#pause");
   await page.waitForFunction(() => document.getElementById("run-state").dataset.state === "paused", null, { timeout: 5000 });
