@@ -61,6 +61,7 @@ export class FieldView {
     for (const d of world.discs) pts.push({ x: d.center.x - d.radius, y: d.center.y - d.radius }, { x: d.center.x + d.radius, y: d.center.y + d.radius });
     for (const b of world.boxes) pts.push(b.center);
     for (const tr of world.trails.values()) for (let i = 0; i < tr.x.length; i += 10) pts.push({ x: tr.x[i], y: tr.y[i] });
+    for (const p of world.paths.values()) for (const q of p.points ?? []) pts.push(q);
     if (!pts.length) return { x0: -6, x1: 6, y0: -4, y1: 4 };
     let b = this.bounds ?? { x0: Infinity, x1: -Infinity, y0: Infinity, y1: -Infinity };
     for (const q of pts) b = { x0: Math.min(b.x0, q.x - 1), x1: Math.max(b.x1, q.x + 1), y0: Math.min(b.y0, q.y - 1), y1: Math.max(b.y1, q.y + 1) };
