@@ -1,9 +1,9 @@
 // The live page's frame rate in headless Chromium while `cohort run graphs/demo.yaml --live`
 // runs at real time (rate 1): frames per second from the page's requestAnimationFrame
 // timestamps, how often the field and the plots were redrawn, and the page's own work per frame.
-//   node web_fps.mjs COHORT REPO WEB [--seconds S] [--size WxH] [--check]
+//   node web_fps.mjs COHORT REPO WEB [--seconds S] [--size WxH] [--check]   (WEB_FPS_VERBOSE=1: each second)
 // Budget: at least 30 frames/s, the field and the plots each redrawn at least 30 times a second
-// (the plots redraw every other frame at 60 frames/s); --check exits 1 below it. The slowest
+// (each redraws in a frame that brought new samples); --check exits 1 below it. The slowest
 // second is shown too: on a machine shared with builds it is where the scheduler took the CPU.
 import { spawn } from "node:child_process";
 import { chromium } from "playwright-core";
@@ -49,7 +49,7 @@ const last = samples[samples.length - 1];
 const perSecond = samples.slice(1).map((s, i) => rate("frames", samples[i], s));
 const fps = rate("frames", first, last);
 const minFps = Math.min(...perSecond);
-if (process.env.WEB_FPS_VERBOSE) console.log(perSecond.map((f) => f.toFixed(0)).join(" "));
+if (process.env.WEB_FPS_VERBOSE) console.log(`frames/s, second by second: ${perSecond.map((f) => f.toFixed(0)).join(" ")}`);
 const field = rate("fieldDraws", first, last);
 const plots = rate("plotDraws", first, last);
 const work = samples.slice(1).reduce((a, s) => a + s.workMs, 0) / (samples.length - 1);

@@ -5,7 +5,7 @@ import uPlot from "uplot";
 import { robotColor, COLORS } from "./palette.js";
 
 const VALUES_MS = 250; // the latest values in the chart heads are rewritten this often
-const PLOT_HZ = 30; // the plots redraw about this often when frames come faster; the field every frame
+const PLOT_HZ = 60; // the plots redraw at most about this often (every frame up to 60 frames/s)
 
 const AXIS = { stroke: COLORS.plotAxis, grid: { stroke: COLORS.plotGrid, width: 1 }, ticks: { stroke: COLORS.plotGrid, width: 1 }, font: "11px system-ui, sans-serif", size: 40 };
 
@@ -88,7 +88,7 @@ export class Plots {
     const key = this.f.ids.join(",") + `|${this.dVal}`;
     if (key !== this.ids) this.#build(key);
     if (this.f.version === this.version) return false;
-    // At 60 frames/s every other frame; below about 45 frames/s every frame.
+    // Every frame with new samples at up to 60 frames/s; every other at 120.
     if (now - this.drawnAt < 1000 / PLOT_HZ - 0.75 * dt) return false;
     this.drawnAt = now;
     // The latest values are text: a few times a second is readable, and each change lays out.
