@@ -10,7 +10,8 @@ export const SIZES = {
   gap: 12, // between port cells
   padX: 12,
   minWidth: 140,
-  external: 30, // height of an external topic's node
+  external: 30, // height of an external topic's node, less its rate line
+  groupTop: 30, // room for a process group's name
 };
 export const FONTS = {
   name: "600 13px system-ui, -apple-system, 'Segoe UI', sans-serif",
