@@ -25,7 +25,7 @@ let err = "";
 const url = await new Promise((resolve, reject) => {
   proc.stderr.on("data", (d) => {
     err += d;
-    const m = /live: (?:ws|http):\/\/([^\s/]+)/.exec(err);
+    const m = /live:.*?(?:ws|http):\/\/([^\s/]+)/.exec(err);
     if (m) resolve(`http://${m[1]}/`);
   });
   proc.on("exit", (c) => reject(new Error(`cohort exited (${c}):\n${err}`)));

@@ -47,7 +47,7 @@ export async function startCohort(cohort, args, cwd) {
   let url = null;
   proc.stderr.on("data", (d) => {
     stderr += d.toString();
-    const m = /live: (?:ws|http):\/\/([^\s/]+)/.exec(stderr);
+    const m = /live:.*?(?:ws|http):\/\/([^\s/]+)/.exec(stderr);
     if (m && !url) url = `http://${m[1]}/`;
   });
   const start = Date.now();

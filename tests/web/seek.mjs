@@ -35,7 +35,7 @@ run("web_seek", async ({ cohort, repo, web, out }) => {
 
   const c = await startCohort(cohort, ["replay", rec, "--live", "127.0.0.1:0", "--live-root", web, "--rate", "1"], repo);
   const page = await openPage(c.url);
-  await waitStats(page, (s) => s.connected && s.robots.length === want.length, "the replay on the page", 30000);
+  await waitStats(page, (s) => s.connected && s.robots.length === want.length && s.layouts > 0, "the replay on the page", 40000);
   await page.waitForSelector("#seek-box:not([hidden])", { timeout: 10000 });
   await page.click("#pause");
   await page.waitForFunction(() => document.getElementById("run-state").dataset.state === "paused", null, { timeout: 5000 });

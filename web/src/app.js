@@ -17,6 +17,7 @@ import { Controls } from "./controls.js";
 import { FrameStats } from "./frame_stats.js";
 
 const MODEL_MS = 500; // how often the graph's figures are redrawn
+const GRAPH_WAIT_MS = 2000; // for the graph channel's first message before drawing without it
 const QUIET_MS = 100; // no message for this long: measure the last TeamStates sample anyway
 
 const $ = (id) => document.getElementById(id);
@@ -41,6 +42,8 @@ const s = {
   messages: 0,
   decodeMs: 0, // spent taking messages in, in all
   clock: "",
+  seekFrom: 0, // where the last seek left [ns]
+  channelsAt: 0, // when the first channels were advertised [ms]
   selected: null,
 };
 
@@ -67,6 +70,7 @@ const conn = new LiveConnection(serverUrl(), {
     if (info.metadata?.graph) $("graph-file").textContent = info.metadata.graph;
   },
   channels: (list) => {
+    if (!s.channels.length) s.channelsAt = performance.now();
     s.channels = list;
     const p = plantTopics(list);
     world.setPlantTopics(p);
@@ -82,10 +86,21 @@ const conn = new LiveConnection(serverUrl(), {
 const controls = new Controls(
   { pause: $("pause"), step: $("step"), ticks: $("ticks"), rate: $("rate"), state: $("run-state"), seekBox: $("seek-box"), seek: $("seek"), seekLabel: $("seek-label") },
   conn,
-  (ns) => rewind(ns)
+  {
+    // The series break where the seek leaves; a seek back then forgets what follows its target.
+    before: () => {
+      s.seekFrom = Math.max(s.lastTime, world.t);
+      world.gap(s.seekFrom);
+      formation.gap(s.seekFrom);
+    },
+    after: (ns) => {
+      if (ns < s.seekFrom) rewind(ns);
+    },
+  }
 );
 
 function reset() {
+  s.channels = [];
   decoders.clear();
   topicStats.clear();
   world.reset();
@@ -177,6 +192,14 @@ function buildModel(now) {
   inspector.setModel(m);
 }
 
+/**
+ * Whether the graph channel is advertised but has not sent its first message yet (it is sent on
+ * subscribing): the page waits for it a little rather than lay out the advertised graph first.
+ */
+function awaitingGraph(now) {
+  return !s.graphMsg && now - s.channelsAt < GRAPH_WAIT_MS && s.channels.some((c) => c.topic === GRAPH_TOPIC);
+}
+
 function select(name) {
   s.selected = name;
   graphView.select(name);
@@ -209,7 +232,7 @@ function frame(ts) {
   }
   t2 = performance.now();
   frames.part("timeline", t2 - t1);
-  if (t2 - s.modelAt > MODEL_MS && (s.modelDirty || !s.graphMsg)) buildModel(t2);
+  if (t2 - s.modelAt > MODEL_MS && (s.modelDirty || !s.graphMsg) && !awaitingGraph(t2)) buildModel(t2);
   inspector.tick(t2);
   const clock = `t = ${(Math.max(s.lastTime, world.t, 0) / 1e9).toFixed(2)} s`;
   if (clock !== s.clock) $("sim-time").textContent = s.clock = clock;

@@ -17,11 +17,14 @@ const STEPS = [1, 10, 100, 1000];
 const SEEK_HOLD_MS = 800; // the slider follows the run again this long after it was let go
 
 export class Controls {
-  /** dom: {pause, step, ticks, rate, state, seekBox, seek, seekLabel}; conn: a LiveConnection */
-  constructor(dom, conn, onSeek) {
+  /**
+   * dom: {pause, step, ticks, rate, state, seekBox, seek, seekLabel}; conn: a LiveConnection;
+   * seekHooks: {before(), after(reachedNs)} around each seek.
+   */
+  constructor(dom, conn, seekHooks) {
     this.dom = dom;
     this.conn = conn;
-    this.onSeek = onSeek;
+    this.seekHooks = seekHooks;
     this.state = { paused: null, rate: null, time_ns: null };
     this.replay = null;
     this.seekHeld = 0;
@@ -57,8 +60,9 @@ export class Controls {
 
   seek(timeNs) {
     this.seekHeld = performance.now();
+    this.seekHooks.before();
     return this.#call("seek", { time_ns: Math.round(timeNs) }).then((r) => {
-      if (r && this.onSeek) this.onSeek(r.time_ns ?? timeNs);
+      if (r) this.seekHooks.after(r.time_ns ?? timeNs);
       return r;
     });
   }

@@ -60,7 +60,7 @@ export class FieldView {
     if (world.ball?.present) pts.push(world.ball.position);
     for (const d of world.discs) pts.push({ x: d.center.x - d.radius, y: d.center.y - d.radius }, { x: d.center.x + d.radius, y: d.center.y + d.radius });
     for (const b of world.boxes) pts.push(b.center);
-    for (const tr of world.trails.values()) for (let i = 0; i < tr.x.length; i += 10) pts.push({ x: tr.x[i], y: tr.y[i] });
+    for (const tr of world.trails.values()) for (let i = 0; i < tr.x.length; i += 10) if (!Number.isNaN(tr.x[i])) pts.push({ x: tr.x[i], y: tr.y[i] });
     for (const p of world.paths.values()) for (const q of p.points ?? []) pts.push(q);
     if (!pts.length) return { x0: -6, x1: 6, y0: -4, y1: 4 };
     let b = this.bounds ?? { x0: Infinity, x1: -Infinity, y0: Infinity, y1: -Infinity };
@@ -187,10 +187,17 @@ export class FieldView {
       if (tr.x.length < 2) continue;
       ctx.strokeStyle = robotColor(id);
       ctx.beginPath();
-      ctx.moveTo(tr.x[0], tr.y[0]);
-      for (let i = 1; i < tr.x.length; i++) ctx.lineTo(tr.x[i], tr.y[i]);
+      let pen = false; // a NaN point breaks the trail (a seek)
+      for (let i = 0; i < tr.x.length; i++) {
+        if (Number.isNaN(tr.x[i])) pen = false;
+        else if (pen) ctx.lineTo(tr.x[i], tr.y[i]);
+        else {
+          ctx.moveTo(tr.x[i], tr.y[i]);
+          pen = true;
+        }
+      }
       const r = world.robots.get(id);
-      if (r) ctx.lineTo(r.pose.x, r.pose.y);
+      if (r && pen) ctx.lineTo(r.pose.x, r.pose.y);
       ctx.stroke();
     }
     ctx.globalAlpha = 1;

@@ -126,6 +126,19 @@ export class Formation {
     this.version++;
   }
 
+  /** Breaks every series at t [ns] (a seek): the plots draw no line across it. */
+  gap(t) {
+    this.flush(true);
+    const ts = t / 1e9;
+    this.x.push(ts);
+    for (const m of [this.distance, this.facing, this.inner]) for (const a of m.values()) a.push(null);
+    for (const s of this.merged.values()) {
+      s.x.push(ts);
+      s.det.push(null);
+    }
+    this.version++;
+  }
+
   /** Forgets everything after t [ns] (the run was sought back). */
   rewind(t) {
     this.pending = this.pending.filter(([s]) => s <= t);

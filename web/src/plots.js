@@ -63,7 +63,7 @@ export class Plots {
     this.drawnAt = -Infinity;
     this.valuesAt = -Infinity;
     this.width = 600; // of the charts, kept from the last resize (reading it per frame would lay out) [px]
-    this.valuesDue = true;
+    this.valuesVersion = -1; // the series version whose latest values are shown
     this.mergedDrawn = -1; // the det series' length when last drawn
     new ResizeObserver(() => this.#resize()).observe(host);
   }
@@ -87,13 +87,17 @@ export class Plots {
   update(now = performance.now(), dt = 16.7) {
     const key = this.f.ids.join(",") + `|${this.dVal}`;
     if (key !== this.ids) this.#build(key);
+    const drew = this.#draw(now, dt);
+    this.#values(now);
+    return drew;
+  }
+
+  /** Redraws the charts if the series changed and the last redraw is old enough. */
+  #draw(now, dt) {
     if (this.f.version === this.version) return false;
     // Every frame with new samples at up to 60 frames/s; every other at 120.
     if (now - this.drawnAt < 1000 / PLOT_HZ - 0.75 * dt) return false;
     this.drawnAt = now;
-    // The latest values are text: a few times a second is readable, and each change lays out.
-    this.valuesDue = now - this.valuesAt >= VALUES_MS;
-    if (this.valuesDue) this.valuesAt = now;
     this.version = this.f.version;
     const x = this.f.x;
     const m = this.f.mergedSeries();
@@ -136,12 +140,21 @@ export class Plots {
       c.u.setData(data, false);
       c.u.setScale("x", { min: this.range[0], max: this.range[1] });
     });
-    if (!this.valuesDue) return;
-    c.values.forEach((span, i) => {
-      const s = valueSeries[i];
-      const text = s && s.length ? fmt(s[s.length - 1]) : "–";
-      if (span.textContent !== text) span.textContent = text;
-    });
+    c.latest = valueSeries;
+  }
+
+  /** The latest values in the chart heads, of what was drawn: text, so a few times a second. */
+  #values(now) {
+    if (this.valuesVersion === this.version || now - this.valuesAt < VALUES_MS) return;
+    this.valuesVersion = this.version;
+    this.valuesAt = now;
+    for (const c of this.charts.values()) {
+      c.values.forEach((span, i) => {
+        const s = c.latest?.[i];
+        const text = s && s.length ? fmt(s[s.length - 1]) : "–";
+        if (span.textContent !== text) span.textContent = text;
+      });
+    }
   }
 
   #build(ids) {
@@ -153,6 +166,7 @@ export class Plots {
     this.charts.clear();
     for (const spec of CHARTS) this.#chart(spec);
     this.version = -1;
+    this.valuesVersion = -1;
     this.mergedDrawn = -1;
     this.#resize();
   }

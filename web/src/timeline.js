@@ -48,7 +48,7 @@ export class Timeline {
         const end = i + 1 < seg.length ? seg[i + 1].t : Math.max(tNow, s.t);
         const x0 = X(Math.max(s.t, frame.t0));
         const x1 = X(Math.min(end, frame.t1));
-        if (x1 <= x0) return;
+        if (x1 <= x0 || s.mode === null) return; // null: not known (the run was sought past it)
         ctx.fillStyle = s.mode === 1 ? COLORS.follow : COLORS.track;
         ctx.fillRect(x0, y, x1 - x0, LANE);
         const label = s.mode === 1 ? (s.leader === id ? "search (leader)" : `follow ${s.leader}`) : "track";

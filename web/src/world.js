@@ -130,6 +130,19 @@ export class World {
     return s;
   }
 
+  /** Breaks the trails and the mode lanes at t [ns]: what follows is not continuous with it (a seek). */
+  gap(t) {
+    const ts = t / 1e9;
+    for (const tr of this.trails.values()) {
+      tr.t.push(ts);
+      tr.x.push(NaN);
+      tr.y.push(NaN);
+    }
+    for (const seg of this.modeSegments.values()) seg.push({ t: ts, mode: null, leader: 0 });
+    this.version++;
+    this.modeVersion++;
+  }
+
   /** Forgets what happened after t [ns] (the run was sought back). */
   rewind(t) {
     const ts = t / 1e9;
@@ -167,7 +180,7 @@ export class World {
     let seg = this.modeSegments.get(msg.robot_id);
     if (!seg) this.modeSegments.set(msg.robot_id, (seg = []));
     const last = seg[seg.length - 1];
-    if (!last || last.mode !== msg.mode || last.leader !== msg.leader_id) {
+    if (!last || last.mode !== msg.mode || last.leader !== msg.leader_id || t / 1e9 < last.t) {
       seg.push({ t: t / 1e9, mode: msg.mode, leader: msg.leader_id });
       this.modeVersion++;
     }
