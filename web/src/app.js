@@ -256,6 +256,7 @@ function publishStats() {
     fieldDraws: field.draws,
     plotDraws: plots.draws,
     plotPoints: plots.points(),
+    plotLastS: formation.x.at(-1) ?? null,
     mergedPoints: formation.mergedSeries()?.x.length ?? 0,
     finals: frames.frames % 10 === 0 || !window.cohortStats ? formation.finals() : window.cohortStats.finals,
     mergedLast: formation.mergedSeries()?.det.at(-1) ?? null,
