@@ -173,6 +173,10 @@ function buildModel(now) {
     for (const [topic, info] of m.topics) {
       const prev = s.prevTopics.get(topic);
       info.dropping = prev ? info.dropped > prev.dropped : info.dropped > 0;
+      // Shown stale: the server says so and nothing came in the last simulated second. A topic
+      // published slower than its producer steps (obstacles once a second from a 100 Hz plant)
+      // is stale most of the time by the server's rule; one that never published has no data.
+      info.stale = info.stale && info.count > 0 && !(info.rate_hz > 0);
     }
     s.prevTopics = new Map([...m.topics].map(([k, v]) => [k, v]));
   } else {
