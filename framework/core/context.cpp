@@ -15,6 +15,14 @@ void Context::reset_state() {
   for (const auto& s : schema_->states) states_.push_back(s.initial->clone());
 }
 
+void Context::reset() {
+  reset_state();
+  for (auto& slot : outputs_) reset_slot(*slot);
+  warnings_.clear();
+  time_ns_ = 0;
+  step_index_ = 0;
+}
+
 void Context::connect_input(int i, const Slot* source) {
   auto& b = inputs_[i];
   b.sources.push_back(source);

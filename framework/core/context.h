@@ -123,6 +123,9 @@ class Context {
   const std::vector<const Slot*>& input_sources(int i) const { return inputs_[i].sources; }
   /// Puts state back to what the component declared.
   void reset_state();
+  /// Puts everything back to what a new context holds: state, outputs (never published, in place:
+  /// the inputs connected to them keep pointing at them), warnings and time.
+  void reset();
 
  private:
   struct InputBinding {

@@ -36,6 +36,10 @@ class Sink {
   virtual void on_subscribe(const Topic& topic) { (void)topic; }
   /// Called for each published sample of a subscribed topic.
   virtual void on_sample(const Topic& topic, const Slot& sample) = 0;
+  /// The run went back to its start to run again up to a time (Executor::run seeking backwards):
+  /// what the sink counted of the samples so far is void, they will be published again. A sink
+  /// that writes what it gets somewhere (the recorder) is not subscribed to a run that seeks back.
+  virtual void on_rewind() {}
 };
 
 /// The staging slot of one external channel: what a source fills. The executor publishes its
@@ -63,6 +67,13 @@ class Source {
   virtual ~Source() = default;
   /// Called before each tick at now_ns [ns]; throws std::runtime_error on data it cannot use.
   virtual void advance_to(std::int64_t now_ns) = 0;
+  /// Goes back to where it stood before the first advance_to of a run that starts at start_ns
+  /// [ns], so the run can be executed again from there (a seek backwards); false when it cannot
+  /// (live data does not rewind).
+  virtual bool rewind(std::int64_t start_ns) {
+    (void)start_ns;
+    return false;
+  }
 };
 
 }  // namespace cohort

@@ -50,6 +50,15 @@ struct MsgType {
   std::string (*idl)() = nullptr;  ///< OMG IDL schema text
 };
 
+/// Puts a slot back to never published, holding a default value, in place (whatever points at
+/// it keeps pointing at it).
+inline void reset_slot(Slot& s) {
+  const std::unique_ptr<Slot> fresh = s.type->make_slot(s.type);
+  s.type->copy(fresh->data, s.data);
+  s.stamp_ns = 0;
+  s.seq = 0;
+}
+
 namespace detail {
 template <class T>
 bool fields_equal(const T& a, const T& b) {

@@ -1,5 +1,6 @@
 #include "framework/exec/executor.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -65,6 +66,8 @@ struct Executor::External {
     std::unique_ptr<Slot> staged;  // filled by a source
     std::unique_ptr<Slot> out;     // what consumers read
     std::uint64_t published = 0;   // staged->seq last published
+    const Topic* topic = nullptr;  // in external_topics_
+    std::vector<Sink*> sinks;      // subscribed to it
   };
   std::vector<std::unique_ptr<Channel>> channels;
 
@@ -87,6 +90,15 @@ struct Executor::External {
   static void publish(Channel& c) {
     c.published = c.staged->seq;
     copy_sample(*c.staged, *c.out);
+    for (Sink* sink : c.sinks) sink->on_sample(*c.topic, *c.out);
+  }
+  /// Back to nothing staged or published.
+  void reset() {
+    for (auto& c : channels) {
+      reset_slot(*c->staged);
+      reset_slot(*c->out);
+      c->published = 0;
+    }
   }
 };
 
@@ -113,6 +125,16 @@ Executor::Executor(const GraphSpec& spec, const Registry& registry)
                          &nodes_[i]->ctx->output_slot(static_cast<int>(p))});
   }
   build_externals();
+  for (const ExternalSpec& x : spec_.external)
+    for (auto& e : externals_)
+      for (auto& c : e->channels)
+        if (c->inlet.topic == x.topic)
+          external_topics_.push_back({x.topic, static_cast<int>(topics_.size() + external_topics_.size()), -1,
+                                      -1, x.type, c->out.get()});
+  for (const Topic& t : external_topics_)
+    for (auto& e : externals_)
+      for (auto& c : e->channels)
+        if (c->inlet.topic == t.name) c->topic = &t;
   for (const auto& c : spec_.connections) {
     const int a = find(c.from_component);
     if (a < 0)
@@ -246,9 +268,26 @@ int Executor::find_topic(const std::string& name) const {
   return -1;
 }
 
+void Executor::remember(Sink& sink) {
+  for (Sink* s : sinks_)
+    if (s == &sink) return;
+  sinks_.push_back(&sink);
+}
+
 void Executor::subscribe(int topic, Sink& sink) {
-  const Topic& t = topics_.at(topic);
+  const auto k = static_cast<std::size_t>(topic);
+  if (topic >= 0 && k >= topics_.size()) {
+    const Topic& t = external_topics_.at(k - topics_.size());
+    sink.on_subscribe(t);
+    remember(sink);
+    for (auto& e : externals_)
+      for (auto& c : e->channels)
+        if (c->topic == &t) c->sinks.push_back(&sink);
+    return;
+  }
+  const Topic& t = topics_.at(k);
   sink.on_subscribe(t);
+  remember(sink);
   Node& n = *nodes_[t.component];
   for (auto& w : n.watched)
     if (w.output == t.output) {
@@ -313,8 +352,41 @@ void Executor::step_node(Node& n) {
 void Executor::start_at(std::int64_t t_ns) {
   if (tick_ != 0) throw std::logic_error("Executor::start_at after the clock has started");
   if (t_ns <= 0) return;
-  tick_ = static_cast<std::uint64_t>((t_ns + step_ns_ - 1) / step_ns_);
+  start_ns_ = t_ns;
+  start_tick_ = static_cast<std::uint64_t>((t_ns + step_ns_ - 1) / step_ns_);
+  place_clock(start_tick_);
+}
+
+void Executor::place_clock(std::uint64_t tick) {
+  tick_ = tick;
   for (auto& n : nodes_) n->next_tick = (tick_ + n->period_ticks - 1) / n->period_ticks * n->period_ticks;
+}
+
+void Executor::rewind() {
+  for (auto& n : nodes_) {
+    n->ctx->reset();
+    n->stats = {};
+    for (auto& w : n->watched) w.last_seq = 0;
+  }
+  for (auto& e : externals_) e->reset();
+  for (Source* s : sources_)
+    if (!s->rewind(start_ns_))
+      throw std::logic_error("a source of this run cannot rewind, so the run cannot seek backwards");
+  for (Sink* s : sinks_) s->on_rewind();
+  place_clock(start_tick_);
+}
+
+std::uint64_t Executor::seek_to(std::int64_t t_ns, std::uint64_t last, const std::atomic<bool>* stop) {
+  // The ticks to have run: every one at or before t_ns, within the run.
+  const std::uint64_t target =
+      t_ns < 0 ? 0 : std::min<std::uint64_t>(static_cast<std::uint64_t>(t_ns / step_ns_) + 1, last);
+  if (target < tick_) rewind();
+  std::uint64_t ran = 0;
+  for (; tick_ < target; ++ran) {
+    if (stop && stop->load(std::memory_order_relaxed)) break;
+    tick();
+  }
+  return ran;
 }
 
 void Executor::tick() {
@@ -360,11 +432,9 @@ RunResult Executor::run(const RunOptions& o) {
       break;
     }
     if (o.gate) {
-      double asked = rate;
-      const bool repace = o.gate(asked);
-      const bool new_rate = !wall && asked != rate;
-      if (!wall) rate = asked;
-      if (repace || new_rate) {  // the pacer counts from its start at its rate
+      const bool repace = consult_gate(o.gate, rate, wall, o.stop,
+                                       [&](std::int64_t t_ns) { r.ticks += seek_to(t_ns, last, o.stop); });
+      if (repace) {  // the pacer counts from its start at its rate
         pacer = Pacer(rate > 0 ? rate : 1.0);
         first_tick = tick_;
       }
@@ -372,6 +442,7 @@ RunResult Executor::run(const RunOptions& o) {
         r.stopped = true;
         break;
       }
+      if (tick_ >= last) break;  // a seek reached the end
     }
     if (rate > 0) {
       const double late_s = pacer.wait(static_cast<double>(tick_ - first_tick) * step_s);

@@ -9,7 +9,13 @@
 //
 // Data into and out of the graph (framework/core/io.h): sources registered with add_source()
 // fill the inlets of the graph's external channels before each tick, and the executor publishes
-// them at their producer's place in the tick; sinks subscribed to topics receive every publish.
+// them at their producer's place in the tick; sinks subscribed to topics (output ports, and
+// external channels too) receive every publish.
+//
+// Seeking (RunOptions::gate asking for a time): the run goes ahead to it as fast as possible,
+// or, when the time lies behind, starts over (every instance, external channel and source back
+// to where the run began; sinks told through Sink::on_rewind) and runs up to it. A simulated run
+// is deterministic, so the state reached is exactly that of a run that never went back.
 #pragma once
 
 #include <atomic>
@@ -24,6 +30,7 @@
 #include "framework/core/graph_spec.h"
 #include "framework/core/io.h"
 #include "framework/core/registry.h"
+#include "framework/core/run_gate.h"
 
 namespace cohort {
 
@@ -35,12 +42,14 @@ struct RunOptions {
   /// clock always runs at 1 and skips ticks a step overran.
   double rate = 0;
   const std::atomic<bool>* stop = nullptr;  ///< set from elsewhere (a signal, a sink) to end early
-  /// Consulted before each tick when set (the live server's pause, step and rate services). It
-  /// may block while the run is held (and must then return soon after *stop is set), and may
-  /// change `rate` for the ticks that follow (a wall-clock run keeps rate 1). It returns true
-  /// when pacing restarts at this tick, so a run that was held does not rush to catch up; a new
-  /// rate restarts it too.
-  std::function<bool(double& rate)> gate;
+  /// Consulted before each tick when set (the live server's pause, step, rate and seek services).
+  /// It may block while the run is held (and must then return soon after *stop is set), and may
+  /// change `rate` for the ticks that follow (a wall-clock run keeps rate 1; a new rate restarts
+  /// pacing). What it returns says whether pacing restarts and where to seek first
+  /// (core/run_gate.h); after a seek it is consulted again before the next tick. Seeking
+  /// backwards needs every source to rewind (Source::rewind), else run() throws
+  /// std::logic_error; a seek past the end ends the run there.
+  std::function<GateAction(double& rate)> gate;
   /// Called about every progress_period_s of wall time with simulated and wall seconds.
   std::function<void(double sim_s, double wall_s)> progress;
   double progress_period_s = 0.1;
@@ -84,15 +93,20 @@ class Executor {
   /// Every output port of every instance, in instance then port order.
   const std::vector<Topic>& topics() const { return topics_; }
   int find_topic(const std::string& name) const;
+  /// The graph's external channels as topics ("component.port" as the provider names them;
+  /// indexes after those of topics(), component and output -1), in the order of `external:`.
+  /// Their samples are published where their producer stands in the tick; sinks subscribe to
+  /// them like outputs.
+  const std::vector<Topic>& external_topics() const { return external_topics_; }
   const GraphSpec& spec() const { return spec_; }
   const InstanceStats& stats(std::size_t i) const;
   std::int64_t period_ns(std::size_t i) const;
 
   // --- data out: sinks ---------------------------------------------------------------------
-  /// Subscribes `sink` to topic `topic` (index in topics()): from now on it receives every
-  /// publish there (see Sink). The sink must outlive the executor's runs.
+  /// Subscribes `sink` to topic `topic` (index in topics() or external_topics()): from now on it
+  /// receives every publish there (see Sink). The sink must outlive the executor's runs.
   void subscribe(int topic, Sink& sink);
-  /// Subscribes `sink` to every topic for which wants(topic) holds; returns how many.
+  /// Subscribes `sink` to every topic of topics() for which wants(topic) holds; returns how many.
   std::size_t subscribe(Sink& sink, const std::function<bool(const Topic&)>& wants);
   /// Subscribes a function, kept by the executor (a sink for tests and small tools).
   void subscribe(int topic, std::function<void(const Topic&, const Slot&)> on_sample);
@@ -115,6 +129,8 @@ class Executor {
   /// at 0 (a replay from --start). Each component keeps the phase it has in a run from 0: it
   /// first steps on the first tick at or after that start that its period falls on.
   void start_at(std::int64_t t_ns);
+  /// Time of the first tick of the run [ns] (0, or as start_at() placed it).
+  std::int64_t start_ns() const { return static_cast<std::int64_t>(start_tick_) * step_ns_; }
   /// Advances the sources to now_ns(), runs one tick there, and advances the clock by one step.
   void tick();
   /// The run loop: ticks until options.end_ns (or the graph's duration) or the stop flag, paced
@@ -129,6 +145,10 @@ class Executor {
   void compute_order();
   void step_node(Node& n);
   std::uint64_t end_tick(const RunOptions& o) const;
+  void place_clock(std::uint64_t tick);  // the next tick, and each instance's first step from it
+  std::uint64_t seek_to(std::int64_t t_ns, std::uint64_t last, const std::atomic<bool>* stop);
+  void rewind();
+  void remember(Sink& sink);
   GraphSpec spec_;
   std::vector<std::unique_ptr<Node>> nodes_;
   std::vector<std::unique_ptr<External>> externals_;
@@ -138,10 +158,14 @@ class Executor {
   };
   std::vector<Step> order_;  // step order within a tick
   std::vector<Topic> topics_;
+  std::vector<Topic> external_topics_;
   std::vector<Source*> sources_;
+  std::vector<Sink*> sinks_;  // every sink subscribed, once
   std::vector<std::unique_ptr<Sink>> owned_sinks_;
   std::int64_t step_ns_ = 1;
   std::uint64_t tick_ = 0;
+  std::uint64_t start_tick_ = 0;  // the first tick of the run
+  std::int64_t start_ns_ = 0;     // what start_at() was given, for sources rewinding
   bool profiling_ = false;
 };
 

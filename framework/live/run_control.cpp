@@ -1,5 +1,6 @@
 #include "framework/live/run_control.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -9,33 +10,48 @@ RunControl::RunControl(double rate, bool rate_fixed, const std::atomic<bool>* st
     : rate_fixed_(rate_fixed), stop_(stop), rate_(rate) {}
 
 void RunControl::raise() {
-  attention_.store(!released_ && (paused_ || rate_changed_), std::memory_order_release);
+  attention_.store(!released_ && (paused_ || rate_changed_ || seek_pending_ || seeking_.load()),
+                   std::memory_order_release);
 }
 
-bool RunControl::before_tick(std::int64_t now_ns, double& rate) {
-  now_ns_.store(now_ns, std::memory_order_relaxed);
-  if (!attention_.load(std::memory_order_acquire)) return false;
+void RunControl::take_rate(double& rate, GateAction& a) {
+  if (!rate_changed_) return;
+  rate = rate_;
+  rate_changed_ = false;
+  a.repace = true;
+}
+
+GateAction RunControl::take_seek(GateAction a) {
+  a.seek_ns = seek_target_ns_;
+  a.repace = true;
+  seek_pending_ = false;
+  taken_ticket_ = asked_ticket_;
+  seeking_.store(true, std::memory_order_relaxed);
+  raise();
+  return a;
+}
+
+GateAction RunControl::before_tick(std::int64_t now_ns, double& rate) {
+  if (!attention_.load(std::memory_order_acquire)) {
+    now_ns_.store(now_ns, std::memory_order_relaxed);
+    return {};
+  }
   std::unique_lock<std::mutex> lock(mutex_);
-  bool repace = false;
-  if (rate_changed_) {
-    rate = rate_;
-    rate_changed_ = false;
-    repace = true;
-  }
-  while (paused_ && steps_left_ == 0 && !stopping()) {
+  GateAction a;
+  take_rate(rate, a);
+  while (held()) {
     wake_.wait_for(lock, std::chrono::milliseconds(50));
-    repace = true;
+    a.repace = true;
   }
+  if (seek_pending_ && !released_) return take_seek(a);
   if (paused_ && steps_left_ > 0) {
     --steps_left_;
-    repace = true;  // a stepped tick runs at once
+    a.repace = true;  // a stepped tick runs at once
   }
-  if (rate_changed_) {  // asked for while paused
-    rate = rate_;
-    rate_changed_ = false;
-  }
+  take_rate(rate, a);  // asked for while paused
+  now_ns_.store(now_ns, std::memory_order_relaxed);
   raise();
-  return repace;
+  return a;
 }
 
 void RunControl::pause() {
@@ -91,6 +107,51 @@ void RunControl::release() {
     raise();
   }
   wake_.notify_all();
+}
+
+void RunControl::allow_seek(std::int64_t start_ns, std::int64_t end_ns, std::string why_not_backwards) {
+  seek_allowed_ = true;
+  seek_start_ns_ = start_ns;
+  seek_end_ns_ = end_ns;
+  why_not_backwards_ = std::move(why_not_backwards);
+}
+
+std::uint64_t RunControl::seek(std::int64_t t_ns, std::string& error) {
+  if (!seek_allowed_) {
+    error = "this run cannot seek (only a replay can: cohort replay --live)";
+    return 0;
+  }
+  if (t_ns < seek_start_ns_ || t_ns > seek_end_ns_) {
+    error = "time_ns " + std::to_string(t_ns) + " is outside the replay, " + std::to_string(seek_start_ns_) +
+            " .. " + std::to_string(seek_end_ns_) + " ns";
+    return 0;
+  }
+  std::uint64_t ticket = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Behind what the run has reached, or will reach with a seek already under way.
+    std::int64_t ahead = now_ns();
+    if (seek_pending_ || seeking_.load()) ahead = std::max(ahead, seek_target_ns_);
+    if (t_ns < ahead && !why_not_backwards_.empty()) {
+      error = why_not_backwards_;
+      return 0;
+    }
+    seek_pending_ = true;
+    seek_target_ns_ = t_ns;
+    ticket = ++asked_ticket_;
+    raise();
+  }
+  wake_.notify_all();
+  return ticket;
+}
+
+void RunControl::seek_done(std::int64_t reached_ns) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  seeking_.store(false, std::memory_order_relaxed);
+  now_ns_.store(reached_ns, std::memory_order_relaxed);
+  reached_ns_.store(reached_ns, std::memory_order_relaxed);
+  done_ticket_.store(taken_ticket_, std::memory_order_release);
+  raise();
 }
 
 RunControl::State RunControl::state() const {

@@ -38,6 +38,7 @@ void ReplaySource::decode(Fed& f, const std::uint8_t* data, std::size_t size, st
 }
 
 void ReplaySource::start(std::int64_t start_ns, std::int64_t end_ns) {
+  end_ns_ = end_ns;
   pending_ = nullptr;
   cursor_.reset();
   if (fed_.empty() || end_ns < 0) return;
@@ -50,6 +51,12 @@ void ReplaySource::start(std::int64_t start_ns, std::int64_t end_ns) {
   if (ro.end < ro.start) return;
   cursor_.emplace(reader_.messages(ro));
   pull();
+}
+
+bool ReplaySource::rewind(std::int64_t start_ns) {
+  for (Fed& f : fed_) f.injected = 0;
+  start(start_ns, end_ns_);
+  return true;
 }
 
 void ReplaySource::prime(std::int64_t start_ns) {

@@ -49,6 +49,9 @@ class ReplaySource final : public cohort::Source {
   /// Decodes into their inlets every message logged at or before graph time now_ns [ns] not yet
   /// injected. Throws std::runtime_error naming the channel and time of an undecodable message.
   void advance_to(std::int64_t now_ns) override;
+  /// Starts again as start(start_ns, the end last given) did, the counts of injected messages
+  /// back to 0 (a seek backwards: the executor has reset the inlets).
+  bool rewind(std::int64_t start_ns) override;
 
   /// Graph time of the next message to inject [ns], or nullopt when none is left.
   std::optional<std::int64_t> next_ns() const;
@@ -71,6 +74,7 @@ class ReplaySource final : public cohort::Source {
   std::vector<int> by_channel_;  // channel id -> index in fed_, -1 if not fed
   std::optional<MessageCursor> cursor_;
   const Message* pending_ = nullptr;
+  std::int64_t end_ns_ = -1;  // as start() was given
 };
 
 }  // namespace cohort::record

@@ -258,6 +258,82 @@ TEST(Executor, RealtimePacesTheSimulatedClock) {
   EXPECT_NEAR(r.sim_s, 0.2, 1e-9);
 }
 
+/// A sink keeping every sample as "stamp topic json" that forgets them when the run starts over.
+struct Transcript final : Sink {
+  std::vector<std::string> lines;
+  int rewinds = 0;
+  void on_sample(const Topic& t, const Slot& s) override {
+    std::string line = std::to_string(s.stamp_ns) + " " + t.name + " ";
+    t.type->to_json(s.data, line);
+    lines.push_back(line);
+  }
+  void on_rewind() override {
+    lines.clear();
+    ++rewinds;
+  }
+};
+
+const char* kNoisy = R"(
+clock: {step: 0.001, duration: 0.3, seed: 9}
+components:
+  - {name: n1, type: noise, rate: 100}
+  - {name: n2, type: noise, rate: 500, params: {sigma: 3}}
+  - {name: s, type: sum}
+  - {name: i, type: integrator}
+connections:
+  - {from: n1.out, to: s.in}
+  - {from: n2.out, to: s.in}
+  - {from: s.out, to: i.in}
+)";
+
+TEST(Executor, SeeksAheadAndBackReachTheStateOfAPlainRun) {
+  const GraphSpec g = load(kNoisy);
+  Executor plain(g, registry());
+  Transcript a;
+  plain.subscribe(a, [](const Topic&) { return true; });
+  plain.run({});
+
+  // At 0.2 s back to 0.05 s; at 0.1 s (the second time) ahead to 0.25 s; then on to the end.
+  Executor ex(g, registry());
+  Transcript b;
+  ex.subscribe(b, [](const Topic&) { return true; });
+  std::vector<std::int64_t> asked_at;
+  RunOptions o;
+  o.gate = [&](double&) {
+    GateAction act;
+    const std::int64_t now = ex.now_ns();
+    if (now == 200000000 && b.rewinds == 0) act.seek_ns = 50000000;
+    if (now == 100000000 && b.rewinds == 1) act.seek_ns = 250000000;
+    if (act.seek_ns) asked_at.push_back(now);
+    return act;
+  };
+  const RunResult r = ex.run(o);
+  EXPECT_EQ(asked_at, (std::vector<std::int64_t>{200000000, 100000000}));
+  EXPECT_EQ(b.rewinds, 1);
+  EXPECT_EQ(b.lines, a.lines);
+  EXPECT_EQ(ex.stats(0).steps, plain.stats(0).steps);
+  EXPECT_EQ(r.ticks, 200u + 301u);  // 0..199 ms, then 0..300 ms again
+}
+
+TEST(Executor, ASeekStopsAtTheTickAtOrBeforeTheTimeAndPastTheEndEndsTheRun) {
+  Executor ex(load(kNoisy), registry());
+  std::vector<std::int64_t> seen;  // time of the next tick whenever the gate is consulted
+  RunOptions o;
+  o.gate = [&](double&) {
+    seen.push_back(ex.now_ns());
+    GateAction act;
+    if (seen.size() == 1) act.seek_ns = 100500000;   // between ticks: the one at 100 ms is the last run
+    if (seen.size() == 2) act.seek_ns = 5000000000;  // far past the end
+    return act;
+  };
+  const RunResult r = ex.run(o);
+  ASSERT_EQ(seen.size(), 3u);
+  EXPECT_EQ(seen[1], 101000000);
+  EXPECT_EQ(seen[2], 301000000);
+  EXPECT_EQ(r.ticks, 301u);
+  EXPECT_NEAR(r.sim_s, 0.3, 1e-12);
+}
+
 TEST(Executor, WallClockSkipsTicksAStepOverran) {
   // One step takes 35 ms of a 10 ms clock: the wall clock skips the ticks it missed instead of
   // falling behind, and the run still ends on time.

@@ -2,7 +2,10 @@
 // (framework/core/io.h), and what sinks receive.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <map>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "components/msgs/scalar.h"
@@ -56,6 +59,11 @@ class ScriptedSource final : public Source {
       ++inlet_.staged->seq;
     }
   }
+  bool rewind(std::int64_t) override {
+    next_ = 0;
+    return rewindable;
+  }
+  bool rewindable = true;
 
  private:
   Inlet& inlet_;
@@ -148,6 +156,74 @@ TEST(External, SinksAreToldOfEachTopicAndReceiveEveryPublish) {
   ex.run({});
   EXPECT_EQ(sink.subscribed, (std::vector<std::string>{"late.seen"}));
   EXPECT_EQ(sink.samples, (std::map<std::string, int>{{"late.seen", 4}}));
+}
+
+TEST(External, ExternalChannelsAreTopicsSinksSubscribeTo) {
+  Executor ex(probes_graph(), registry());
+  ScriptedSource source(*ex.inlet("src.out"), {0, 2 * kMs});
+  ex.add_source(source);
+  ASSERT_EQ(ex.external_topics().size(), 1u);
+  const Topic& t = ex.external_topics()[0];
+  EXPECT_EQ(t.name, "src.out");
+  EXPECT_EQ(t.index, static_cast<int>(ex.topics().size()));
+  EXPECT_EQ(t.component, -1);
+  std::vector<std::int64_t> stamps;
+  ex.subscribe(t.index, [&stamps](const Topic&, const Slot& s) { stamps.push_back(s.stamp_ns); });
+  ex.run({});
+  EXPECT_EQ(stamps, (std::vector<std::int64_t>{0, 2 * kMs}));
+}
+
+/// Every sample of every topic as "stamp topic value", forgotten on a rewind.
+struct Log final : Sink {
+  std::vector<std::string> lines;
+  int rewinds = 0;
+  void on_sample(const Topic& t, const Slot& s) override {
+    lines.push_back(std::to_string(s.stamp_ns) + " " + t.name + " " +
+                    std::to_string(static_cast<const msgs::Scalar*>(s.data)->value));
+  }
+  void on_rewind() override {
+    lines.clear();
+    ++rewinds;
+  }
+};
+
+TEST(External, ASeekBackStartsTheSourcesOverAndReachesWhatAPlainRunReaches) {
+  const std::vector<std::int64_t> stamps = {0, kMs / 2, 2 * kMs, 3 * kMs};
+  auto run = [&](std::function<GateAction(Executor&, double&)> gate) {
+    Executor ex(probes_graph(), registry());
+    ScriptedSource source(*ex.inlet("src.out"), stamps);
+    ex.add_source(source);
+    Log log;
+    ex.subscribe(log, [](const Topic&) { return true; });
+    ex.subscribe(ex.external_topics()[0].index, log);
+    RunOptions o;
+    if (gate) o.gate = [&](double& rate) { return gate(ex, rate); };
+    ex.run(o);
+    return std::make_pair(log.lines, log.rewinds);
+  };
+  const auto plain = run({});
+  int calls = 0;
+  const auto sought = run([&](Executor& ex, double&) {
+    GateAction a;
+    if (ex.now_ns() == 3 * kMs && calls++ == 0) a.seek_ns = kMs;  // at the last tick: back to 1 ms
+    return a;
+  });
+  EXPECT_EQ(sought.second, 1);
+  EXPECT_EQ(sought.first, plain.first);
+}
+
+TEST(External, ASeekBackNeedsSourcesThatRewind) {
+  Executor ex(probes_graph(), registry());
+  ScriptedSource source(*ex.inlet("src.out"), {0});
+  source.rewindable = false;
+  ex.add_source(source);
+  RunOptions o;
+  o.gate = [&](double&) {
+    GateAction a;
+    if (ex.now_ns() == 2 * kMs) a.seek_ns = 0;
+    return a;
+  };
+  EXPECT_THROW(ex.run(o), std::logic_error);
 }
 
 TEST(External, AGraphWithExternalChannelsNeedsAProvider) {

@@ -134,10 +134,10 @@ TEST(LiveRunControl, PausesStepsAndChangesRate) {
   std::atomic<bool> stop{false};
   RunControl c(1.0, false, &stop);
   double rate = 1.0;
-  EXPECT_FALSE(c.before_tick(0, rate));
+  EXPECT_FALSE(c.before_tick(0, rate).repace);
   c.step(2);
-  EXPECT_TRUE(c.before_tick(1, rate));
-  EXPECT_TRUE(c.before_tick(2, rate));
+  EXPECT_TRUE(c.before_tick(1, rate).repace);
+  EXPECT_TRUE(c.before_tick(2, rate).repace);
   std::string error;
   ASSERT_TRUE(c.set_rate(3.0, error));
   std::thread resumer([&] {
@@ -145,7 +145,7 @@ TEST(LiveRunControl, PausesStepsAndChangesRate) {
     c.resume();
   });
   const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_TRUE(c.before_tick(3, rate));  // held until resumed
+  EXPECT_TRUE(c.before_tick(3, rate).repace);  // held until resumed
   EXPECT_GE(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(90));
   resumer.join();
   EXPECT_EQ(rate, 3.0);

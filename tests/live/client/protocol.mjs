@@ -82,7 +82,7 @@ async function main() {
   check(c.messages.length === n0, `paused, yet ${c.messages.length - n0} samples arrived`);
   check(c.times.at(-1) === t0, "paused, yet time moved");
 
-  // a step of 50 ticks: 5 samples of each 100 Hz topic, time + 50 ms
+  // a step of 50 ticks: 5 samples of each 100 Hz topic, time + 50 ms (time is the latest tick run)
   const stepped = await c.call("step", { ticks: 50 });
   check(stepped.paused === true, "a step leaves the run paused");
   await waitFor(() => c.times.at(-1) === t0 + 50_000_000n, `time ${t0} + 50 ms after the step (now ${c.times.at(-1)})`);
@@ -90,7 +90,7 @@ async function main() {
   const stepMsgs = c.messages.slice(n0);
   const countOf = (msgs, topic) => msgs.filter((m) => readers.get(subTopic.get(m.sub)).topic === topic).length;
   check(countOf(stepMsgs, "position.out") === 5, `a 50-tick step gave ${countOf(stepMsgs, "position.out")} position.out samples`);
-  for (const m of stepMsgs) check(m.stamp >= t0 && m.stamp < t0 + 50_000_000n, `stepped sample at ${m.stamp} outside [${t0}, +50 ms)`);
+  for (const m of stepMsgs) check(m.stamp > t0 && m.stamp <= t0 + 50_000_000n, `stepped sample at ${m.stamp} outside (${t0}, +50 ms]`);
 
   // rate, then resume to the end of the run
   const rated = await c.call("rate", { rate: 4 });
