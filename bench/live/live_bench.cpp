@@ -1,8 +1,9 @@
 // live_bench: what the live server costs a run. Simulation 1 (graphs/paper/sim1_convergence.yaml,
-// its full 20 s) as fast as possible (rate 0), alone and with the live server as `cohort run
-// --live` wires it (a LiveFeed subscribed to every topic, the RunControl gate consulted every
-// tick) and two WebSocket clients subscribed to every channel, each reading everything on a
-// thread of its own (plain sockets: the handshake, one subscribe, then read until closed).
+// its full 20 s) as fast as possible (rate 0), alone and with the live session as `cohort run
+// --live` wires it (its feed subscribed to every topic, its gate consulted every tick, the live
+// graph's snapshots of counts, steps and warnings) and two WebSocket clients subscribed to every
+// channel, /cohort/graph included, each reading everything on a thread of its own (plain
+// sockets: the handshake, one subscribe, then read until closed).
 //
 // BM_Sim1/0 is the plain run, BM_Sim1/1 the live one. After them it prints the slowdown from
 // runs that alternate between the two (medians of seven pairs) against its budget, at most 5%
@@ -27,7 +28,7 @@
 #include "bench/support/paper_graphs.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
-#include "framework/live/live_server.h"
+#include "framework/live/live_session.h"
 
 namespace {
 
@@ -91,29 +92,37 @@ Timing run_once(bool live) {
   Executor ex(sim1(), registry());
   RunOptions ro;
   ro.rate = 0;
-  live::LiveFeed feed;
-  std::unique_ptr<live::RunControl> control;
-  std::unique_ptr<live::LiveServer> server;
+  std::unique_ptr<live::LiveSession> session;
   std::vector<std::unique_ptr<ReadingClient>> clients;
   if (live) {
-    ex.subscribe(feed, [](const Topic&) { return true; });
-    control = std::make_unique<live::RunControl>(0.0, false, nullptr);
-    live::LiveOptions o;
-    o.port = 0;
-    server =
-        std::make_unique<live::LiveServer>(feed, *control, live::topic_edges(ex.spec(), feed.topics()), o);
-    server->start();
+    live::SessionOptions so;
+    so.server.port = 0;
+    so.step_ns = ex.step_ns();
+    session = std::make_unique<live::LiveSession>(so);
+    ex.subscribe(session->feed(), [](const Topic&) { return true; });
+    session->describe(live::describe_graph(ex.spec(), registry()),
+                      live::topic_edges(ex.spec(), session->feed().topics()));
+    session->on_progress([&ex](std::int64_t, std::vector<live::ComponentProgress>& out) {  // as cohort run
+      out.resize(ex.size());
+      for (std::size_t i = 0; i < ex.size(); ++i) {
+        out[i].steps = ex.stats(i).steps;
+        const auto& w = ex.context(i).warnings();
+        out[i].warnings.resize(w.size());
+        for (std::size_t j = 0; j < w.size(); ++j) out[i].warnings[j] = {w[j].what, w[j].count};
+      }
+    });
+    session->start();
     for (int i = 0; i < 2; ++i)
-      clients.push_back(std::make_unique<ReadingClient>(server->port(), ex.topics().size()));
-    while (server->counts().connections < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      clients.push_back(std::make_unique<ReadingClient>(session->port(), ex.topics().size() + 1));
+    while (session->counts().connections < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the subscriptions land
-    live::RunControl* c = control.get();
-    ro.gate = [c, &ex](double& rate) { return c->before_tick(ex.now_ns(), rate); };
+    live::LiveSession* s = session.get();
+    ro.gate = [s, &ex](double& rate) { return s->gate(ex.now_ns(), rate); };
   }
   const RunResult r = ex.run(ro);
   Timing t{r.wall_s, 0};
   if (live) {
-    server->stop();
+    session->finish();
     t.bytes = clients[0]->bytes();
   }
   return t;

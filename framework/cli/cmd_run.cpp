@@ -54,6 +54,17 @@ void print_summary(const RunArgs& a, const RunResult& r, bool simulated) {
                  static_cast<unsigned long long>(r.late_ticks));
 }
 
+/// What the live graph counts as dropped besides the live clients: the recorder's queue, DDS.
+LiveGraphExtras live_extras(const Executor& ex, const record::RunRecording* recording, const DdsBridge* dds) {
+  LiveGraphExtras x;
+  if (recording)
+    x.drops.push_back(
+        [recording](std::vector<std::uint64_t>& by_topic) { recording->add_dropped(by_topic); });
+  if (dds)
+    x.drops.push_back([dds, &ex](std::vector<std::uint64_t>& by_topic) { dds->add_dropped(ex, by_topic); });
+  return x;
+}
+
 int run(const RunArgs& a, const Registry& reg) {
   // From the start, so that a signal during set-up also ends the run cleanly.
   const StopOnSignal signals;
@@ -98,14 +109,17 @@ int run(const RunArgs& a, const Registry& reg) {
   RunOptions ro;
   ro.rate = a.realtime ? 1.0 : a.rate;
   ro.stop = signals.flag();
-  std::unique_ptr<LiveRun> live;
+  std::unique_ptr<live::LiveSession> live;
   int live_failed = kOk;
-  if (a.live.on() && !(live = start_live(a.live, ex, ro, a.quiet, live_failed))) return live_failed;
+  if (a.live.on() && !(live = start_live(a.live, ex, reg, ro, live_extras(ex, recording.get(), dds.get()),
+                                         a.quiet, live_failed)))
+    return live_failed;
   RunDisplay display;
   display.progress = !a.quiet && simulated;
   display.quiet = a.quiet;
   display.total_s = spec->clock.duration_s;
   const std::optional<RunResult> r = run_graph(ex, ro, display, recording.get());
+  if (live) live->finish();
   if (!r) return kFailure;
 
   if (recording && !recording->finish(stderr, a.quiet)) return kFailure;

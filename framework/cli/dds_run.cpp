@@ -70,6 +70,16 @@ DdsBridge::DdsBridge(const DdsRunArgs& a, Executor& ex) {
 
 DdsBridge::~DdsBridge() = default;
 
+void DdsBridge::add_dropped(const Executor& ex, std::vector<std::uint64_t>& by_topic) const {
+  auto add = [&](int k, std::uint64_t n) {
+    if (k >= 0 && static_cast<std::size_t>(k) < by_topic.size()) by_topic[static_cast<std::size_t>(k)] += n;
+  };
+  for (const auto& s : writer_->stats()) add(ex.find_topic(s.channel), s.failed);
+  for (const auto& s : reader_->stats())
+    for (const Topic& t : ex.external_topics())
+      if (t.name == s.channel) add(t.index, s.dropped());
+}
+
 void DdsBridge::report(bool quiet) const {
   for (const auto& s : reader_->stats()) {
     if (s.dropped() > 0)

@@ -40,6 +40,9 @@ class DdsBridge {
   /// Throws std::runtime_error when Cyclone refuses the domain, a topic or an endpoint.
   DdsBridge(const DdsRunArgs& args, Executor& ex);
   ~DdsBridge();
+  /// Loop thread: adds the samples lost so far to by_topic (indexed as the topics of `ex`): writes
+  /// Cyclone refused, and samples read that were dropped as bad (on external channels).
+  void add_dropped(const Executor& ex, std::vector<std::uint64_t>& by_topic) const;
   /// Prints to stderr a warning for each channel that dropped samples and, unless quiet, what
   /// each DDS topic carried.
   void report(bool quiet) const;

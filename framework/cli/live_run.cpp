@@ -1,32 +1,101 @@
 #include "framework/cli/live_run.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <climits>
 #include <cstdio>
 
 #include "framework/cli/commands.h"
-#include "framework/live/live_server.h"
 
 namespace cohort {
+namespace {
 
-struct LiveRun::Parts {
-  live::LiveFeed feed;
-  std::unique_ptr<live::RunControl> control;
-  std::unique_ptr<live::LiveServer> server;
-};
-
-LiveRun::LiveRun(std::unique_ptr<Parts> parts) : parts_(std::move(parts)) {}
-
-LiveRun::~LiveRun() {
-  if (parts_ && parts_->server) parts_->server->stop();
+bool given(const CLI::App* cmd, const char* name) {
+  const CLI::Option* o = cmd->get_option_no_throw(name);
+  return o != nullptr && o->count() > 0;
 }
+
+bool is_file(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string exe_dir() {
+  char buf[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return "";
+  std::string p(buf, static_cast<std::size_t>(n));
+  return p.substr(0, p.rfind('/'));
+}
+
+/// The server's options from --live and --live-root; false (after saying why) on a bad address.
+bool server_options(const LiveArgs& args, live::LiveOptions& lo, int& exit_code) {
+  int port = 0;
+  if (!parse_live_address(args.where, lo.address, port)) {
+    std::fprintf(stderr, "cohort: error: --live %s: expected [ADDR:]PORT, e.g. 8765 or 127.0.0.1:8765\n",
+                 args.where.c_str());
+    exit_code = kBadInput;
+    return false;
+  }
+  lo.port = static_cast<std::uint16_t>(port);
+  lo.static_dir = args.root.empty() ? default_live_root() : args.root;
+  return true;
+}
+
+/// Starts the session and prints where to open it; false (after saying why) when it cannot bind.
+bool start_and_print(live::LiveSession& s, const live::LiveOptions& lo, bool quiet, int& exit_code) {
+  try {
+    s.start();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cohort: error: %s\n", e.what());
+    exit_code = kFailure;
+    return false;
+  }
+  if (quiet) return true;
+  const char* foxglove = "foxglove.websocket.v1; in Foxglove: Open connection, Foxglove WebSocket";
+  if (!lo.static_dir.empty())
+    std::fprintf(stderr, "live: open %s (the page, from %s); %s (%s)\n", s.page_url().c_str(),
+                 lo.static_dir.c_str(), s.ws_url().c_str(), foxglove);
+  else
+    std::fprintf(
+        stderr,
+        "live: %s (%s); no page: no web bundle in %s/web or %s/../share/cohort/web (build web/, or give "
+        "--live-root DIR)\n",
+        s.ws_url().c_str(), foxglove, exe_dir().c_str(), exe_dir().c_str());
+  return true;
+}
+
+/// Each instance's steps and counted warnings, read on the loop thread.
+live::LiveSession::Progress executor_progress(const Executor& ex) {
+  return [&ex](std::int64_t, std::vector<live::ComponentProgress>& out) {
+    out.resize(ex.size());
+    for (std::size_t i = 0; i < ex.size(); ++i) {
+      out[i].steps = ex.stats(i).steps;
+      const auto& w = ex.context(i).warnings();
+      out[i].warnings.resize(w.size());
+      for (std::size_t j = 0; j < w.size(); ++j) out[i].warnings[j] = {w[j].what, w[j].count};
+    }
+  };
+}
+
+bool unfed(const LiveGraphExtras& x, const std::string& topic) {
+  for (const auto& t : x.unfed)
+    if (t == topic) return true;
+  return false;
+}
+
+}  // namespace
 
 void add_live_options(CLI::App* cmd, LiveArgs& args) {
   args.command = cmd;
   cmd->add_option("--live", args.where,
-                  "serve the run live (foxglove.websocket.v1) on [ADDR:]PORT (default 127.0.0.1:8765); a "
-                  "simulated run is then paced at --rate 1 unless --rate says otherwise")
+                  "serve the run live (the page over HTTP, foxglove.websocket.v1) on [ADDR:]PORT (default "
+                  "127.0.0.1:8765); a simulated run is then paced at --rate 1 unless --rate says otherwise")
       ->expected(0, 1);
   cmd->add_option("--live-root", args.root,
-                  "with --live: directory whose files HTTP GET serves (default none)");
+                  "with --live: directory whose files HTTP GET serves (default: the page bundle next to the "
+                  "executable, <exe dir>/web or <exe dir>/../share/cohort/web)");
 }
 
 bool parse_live_address(const std::string& where, std::string& address, int& port) {
@@ -51,42 +120,42 @@ bool parse_live_address(const std::string& where, std::string& address, int& por
   return port <= 65535;
 }
 
-std::unique_ptr<LiveRun> start_live(const LiveArgs& args, Executor& ex, RunOptions& options, bool quiet,
-                                    int& exit_code) {
-  live::LiveOptions lo;
-  int port = 0;
-  if (!parse_live_address(args.where, lo.address, port)) {
-    std::fprintf(stderr, "cohort: error: --live %s: expected [ADDR:]PORT, e.g. 8765 or 127.0.0.1:8765\n",
-                 args.where.c_str());
-    exit_code = kBadInput;
-    return nullptr;
-  }
-  lo.port = static_cast<std::uint16_t>(port);
-  lo.static_dir = args.root;
-  lo.metadata = {{"graph", ex.spec().file}};
-  const bool wall = ex.spec().clock.mode == ClockMode::Wall;
-  if (!wall && args.command->count("--rate") == 0 && args.command->count("--realtime") == 0)
-    options.rate = 1.0;
+std::string default_live_root() {
+  const std::string dir = exe_dir();
+  if (dir.empty()) return "";
+  for (const std::string& root : {dir + "/web", dir + "/../share/cohort/web"})
+    if (is_file(root + "/index.html")) return root;
+  return "";
+}
 
-  auto parts = std::make_unique<LiveRun::Parts>();
-  ex.subscribe(parts->feed, [](const Topic&) { return true; });
-  parts->control = std::make_unique<live::RunControl>(options.rate, wall, options.stop);
-  parts->server = std::make_unique<live::LiveServer>(parts->feed, *parts->control,
-                                                     live::topic_edges(ex.spec(), parts->feed.topics()), lo);
-  try {
-    parts->server->start();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cohort: error: %s\n", e.what());
-    exit_code = kFailure;
-    return nullptr;
-  }
-  live::RunControl* control = parts->control.get();
-  options.gate = [control, &ex](double& rate) { return control->before_tick(ex.now_ns(), rate); };
-  if (!quiet)
-    std::fprintf(stderr,
-                 "live: %s (foxglove.websocket.v1; in Foxglove: Open connection, Foxglove WebSocket)\n",
-                 parts->server->url().c_str());
-  return std::make_unique<LiveRun>(std::move(parts));
+std::unique_ptr<live::LiveSession> start_live(const LiveArgs& args, Executor& ex, const Registry& reg,
+                                              RunOptions& options, LiveGraphExtras extras, bool quiet,
+                                              int& exit_code) {
+  live::SessionOptions so;
+  if (!server_options(args, so.server, exit_code)) return nullptr;
+  so.server.metadata = {{"graph", ex.spec().file}};
+  for (auto& m : extras.metadata) so.server.metadata.push_back(std::move(m));
+  const bool wall = ex.spec().clock.mode == ClockMode::Wall;
+  if (!wall && !given(args.command, "--rate") && !given(args.command, "--realtime")) options.rate = 1.0;
+  so.rate = options.rate;
+  so.rate_fixed = wall;
+  so.stop = options.stop;
+  so.step_ns = ex.step_ns();
+  so.start_ns = ex.start_ns();
+  so.seek_range = extras.seek_range;
+  so.no_seek_back = extras.no_seek_back;
+
+  auto s = std::make_unique<live::LiveSession>(so);
+  ex.subscribe(s->feed(), [](const Topic&) { return true; });
+  for (const Topic& t : ex.external_topics())
+    if (!unfed(extras, t.name)) ex.subscribe(t.index, s->feed());
+  s->describe(live::describe_graph(ex.spec(), reg), live::topic_edges(ex.spec(), s->feed().topics()));
+  s->on_progress(executor_progress(ex));
+  for (auto& d : extras.drops) s->add_drops(std::move(d));
+  if (!start_and_print(*s, so.server, quiet, exit_code)) return nullptr;
+  live::LiveSession* session = s.get();
+  options.gate = [session, &ex](double& rate) { return session->gate(ex.now_ns(), rate); };
+  return s;
 }
 
 }  // namespace cohort

@@ -1,18 +1,27 @@
-// `--live [ADDR:]PORT` for the commands that run a graph: the live server (framework/live)
-// wired to the executor, its RunOptions and the run's stop flag.
+// `--live [ADDR:]PORT` for the commands that run a graph or replay a recording: the live session
+// (framework/live) wired to the run loop, its RunOptions and the run's stop flag.
 //
 //   LiveArgs live;  add_live_options(cmd, live);                  // when the command is declared
-//   std::unique_ptr<LiveRun> l;                                   // after the sinks, before ex.run(ro)
-//   if (live.on() && !(l = start_live(live, ex, ro, quiet, code))) return code;
+//   std::unique_ptr<live::LiveSession> l;                         // after the sinks, before ex.run(ro)
+//   if (live.on() && !(l = start_live(live, ex, reg, ro, {}, quiet, code))) return code;
+//   ... run ...;  if (l) l->finish();
 #pragma once
 
 #include <atomic>
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "framework/core/registry.h"
+#include "framework/core/run_gate.h"
 #include "framework/exec/executor.h"
+#include "framework/live/live_session.h"
 
 namespace cohort {
 
@@ -30,24 +39,29 @@ void add_live_options(CLI::App* cmd, LiveArgs& args);
 /// it is not of that form or the port is not in 0..65535 (0: any free port).
 bool parse_live_address(const std::string& where, std::string& address, int& port);
 
-/// The live server of one run: stops it (closing every connection) when destroyed.
-class LiveRun {
- public:
-  struct Parts;
-  explicit LiveRun(std::unique_ptr<Parts> parts);
-  ~LiveRun();
-  LiveRun(const LiveRun&) = delete;
-  LiveRun& operator=(const LiveRun&) = delete;
+/// The page bundle served when --live-root is not given: `<exe dir>/web`, else
+/// `<exe dir>/../share/cohort/web` (an installed binary), whichever holds index.html; "" when
+/// neither does.
+std::string default_live_root();
 
- private:
-  std::unique_ptr<Parts> parts_;
+/// What a graph's live session has besides the graph.
+struct LiveGraphExtras {
+  /// A replay: seeks within [first, second] [ns]; a seek backwards refused with no_seek_back
+  /// unless that is empty.
+  std::optional<std::pair<std::int64_t, std::int64_t>> seek_range;
+  std::string no_seek_back;
+  std::vector<std::string> unfed;  ///< external channels nothing feeds: not served
+  std::vector<live::LiveSession::Drops> drops;
+  std::vector<std::pair<std::string, std::string>> metadata;  ///< serverInfo metadata
 };
 
-/// Subscribes the live feed to every topic of `ex`, starts the server, sets options.gate (and
-/// options.rate to 1 on a simulated run unless --rate or --realtime was given) and prints the
-/// URL to stderr (unless `quiet`). On failure prints "cohort: error: ..." and returns null with
-/// `exit_code` set (2: a bad address, 1: it cannot be bound). Destroy the result after the run.
-std::unique_ptr<LiveRun> start_live(const LiveArgs& args, Executor& ex, RunOptions& options, bool quiet,
-                                    int& exit_code);
+/// cohort run and cohort replay --graph: serves every topic and external channel of `ex` and the
+/// live graph, sets options.gate (and options.rate to 1 on a simulated run unless --rate or
+/// --realtime was given) and prints the URLs to stderr (unless `quiet`). On failure prints
+/// "cohort: error: ..." and returns null with `exit_code` set (2: a bad address, 1: it cannot be
+/// bound). The executor must outlive the session; call finish() after the run.
+std::unique_ptr<live::LiveSession> start_live(const LiveArgs& args, Executor& ex, const Registry& reg,
+                                              RunOptions& options, LiveGraphExtras extras, bool quiet,
+                                              int& exit_code);
 
 }  // namespace cohort

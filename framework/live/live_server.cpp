@@ -16,6 +16,7 @@
 #include <websocketpp/server.hpp>
 
 #include "framework/live/client_queue.h"
+#include "framework/live/graph_schema.h"
 #include "framework/live/static_files.h"
 
 namespace cohort::live {
@@ -27,13 +28,14 @@ using Opcode = websocketpp::frame::opcode::value;
 
 constexpr long kPollMs = 5;                        // the server takes the feed's batch this often [ms]
 constexpr long kTimeMs = 20;                       // time frames at most this often [ms]
+constexpr long kGraphMs = 500;                     // the live graph about this often [ms]
 constexpr std::uint64_t kMaxStep = 1000000000ULL;  // ticks in one step request
 
-std::vector<ServiceInfo> run_services() {
+std::vector<ServiceInfo> run_services(bool seek) {
   const std::string state =
       R"({"type":"object","properties":{"paused":{"type":"boolean"},"rate":{"type":"number"},)"
       R"("time_ns":{"type":"integer"}}})";
-  return {
+  std::vector<ServiceInfo> s = {
       {1, "pause", "cohort/Pause", R"({"type":"object"})", state},
       {2, "resume", "cohort/Resume", R"({"type":"object"})", state},
       {3, "step", "cohort/Step",
@@ -41,6 +43,12 @@ std::vector<ServiceInfo> run_services() {
       {4, "rate", "cohort/Rate",
        R"({"type":"object","properties":{"rate":{"type":"number","minimum":0}},"required":["rate"]})", state},
   };
+  if (seek)
+    s.push_back(
+        {5, "seek", "cohort/Seek",
+         R"({"type":"object","properties":{"time_ns":{"type":"integer","minimum":0}},"required":["time_ns"]})",
+         state});
+  return s;
 }
 
 /// A short, printable rendering of what a client sent, for status messages.
@@ -49,6 +57,13 @@ std::string printable(const std::string& s) {
   for (char c : s.substr(0, 64)) out += (c >= 0x20 && c < 0x7F) ? c : '?';
   return out;
 }
+
+/// A seek asked for and not answered yet.
+struct PendingSeek {
+  Hdl client;
+  std::uint32_t service = 0, call = 0;
+  std::uint64_t ticket = 0;
+};
 
 std::string state_json(const RunControl::State& s) {
   std::ostringstream o;
@@ -68,8 +83,9 @@ std::vector<TopicEdges> topic_edges(const GraphSpec& spec, const std::vector<Fee
     e.topic = t.name;
     e.publishers.push_back(t.name.substr(0, t.name.find('.')));
     std::set<std::string> readers;
-    for (const ConnectionSpec& c : spec.connections)
-      if (c.from_component + "." + c.from_port == t.name) readers.insert(c.to_component);
+    for (const auto* list : {&spec.connections, &spec.external_connections})
+      for (const ConnectionSpec& c : *list)
+        if (c.from_component + "." + c.from_port == t.name) readers.insert(c.to_component);
     e.subscribers.assign(readers.begin(), readers.end());
     out.push_back(std::move(e));
   }
@@ -87,8 +103,18 @@ struct LiveServer::Impl {
   RunControl& control;
   std::vector<TopicEdges> graph;
   LiveOptions opt;
-  std::vector<ServiceInfo> services = run_services();
+  std::vector<ServiceInfo> services;
   std::string hello_info, hello_channels, hello_services, graph_update;
+  // The live graph channel: topic index graph_topic (after the feed's), when served.
+  int graph_topic = -1;
+  std::string graph_schema;
+  GraphMessage graph_message;
+  std::function<void()> graph_prepare;
+  bool graph_prepared = false;                            // server thread
+  std::string graph_latest;                               // server thread
+  std::chrono::steady_clock::time_point graph_sent_at{};  // server thread
+  std::vector<std::uint64_t> client_dropped;              // server thread: by topic index
+  std::vector<PendingSeek> pending_seeks;                 // server thread
 
   WsServer ws;
   std::thread thread;
@@ -124,18 +150,25 @@ struct LiveServer::Impl {
     (void)c.con->send(f.data(), f.size(), websocketpp::frame::opcode::binary);
   }
 
-  void deliver(Client& c, const FeedSample& s) {
-    const std::int64_t sub = c.queue.subscription(s.topic);
+  /// One sample of `topic` to a client subscribed to it: sent, or held while the client is slow.
+  void send_sample(Client& c, int topic, std::int64_t stamp_ns, const void* data, std::size_t size) {
+    const std::int64_t sub = c.queue.subscription(topic);
     if (sub < 0) return;
-    frame.resize(kMessageDataHeader + s.size);
+    frame.resize(kMessageDataHeader + size);
     put_message_data_header(static_cast<std::uint32_t>(sub),
-                            static_cast<std::uint64_t>(std::max<std::int64_t>(s.stamp_ns, 0)), &frame[0]);
-    if (s.size) std::memcpy(&frame[kMessageDataHeader], batch.bytes.data() + s.offset, s.size);
-    if (c.queue.holding(s.topic) || slow(c)) {
-      if (c.queue.hold(s.topic, frame)) ++dropped_by_clients;
+                            static_cast<std::uint64_t>(std::max<std::int64_t>(stamp_ns, 0)), &frame[0]);
+    if (size) std::memcpy(&frame[kMessageDataHeader], data, size);
+    if (c.queue.holding(topic) || slow(c)) {
+      if (c.queue.hold(topic, frame)) {
+        ++dropped_by_clients;
+        ++client_dropped[static_cast<std::size_t>(topic)];
+      }
     } else {
       send_data(c, frame);
     }
+  }
+  void deliver(Client& c, const FeedSample& s) {
+    send_sample(c, s.topic, s.stamp_ns, batch.bytes.data() + s.offset, s.size);
   }
 
   void release_held(Client& c) {
@@ -169,10 +202,72 @@ struct LiveServer::Impl {
       if (c.open) release_held(c);
   }
 
+  // --- the live graph ------------------------------------------------------------------------
+  void build_graph_message() { graph_latest = graph_message(client_dropped); }
+  void send_graph(Client& c) {
+    if (graph_latest.empty()) build_graph_message();
+    send_sample(c, graph_topic, control.now_ns(), graph_latest.data(), graph_latest.size());
+  }
+  /// About every kGraphMs: a new message to every client subscribed to the graph channel.
+  void on_graph_timer() {
+    const auto wall = std::chrono::steady_clock::now();
+    if (graph_topic < 0) return;
+    if (!graph_prepared && wall - graph_sent_at >= std::chrono::milliseconds(kGraphMs - 2 * kPollMs)) {
+      graph_prepared = true;
+      if (graph_prepare) graph_prepare();
+    }
+    if (wall - graph_sent_at < std::chrono::milliseconds(kGraphMs)) return;
+    graph_sent_at = wall;
+    graph_prepared = false;
+    build_graph_message();
+    for (auto& [h, c] : clients)
+      if (c.open) send_graph(c);
+  }
+
+  // --- seeks ---------------------------------------------------------------------------------
+  /// Answers every seek the loop has done. Called before the batch is taken: the latest samples
+  /// at the time reached are in it by then, and go out before the answer.
+  std::vector<PendingSeek> finished_seeks() {
+    std::vector<PendingSeek> done;
+    for (std::size_t i = 0; i < pending_seeks.size();) {
+      if (control.seek_finished(pending_seeks[i].ticket)) {
+        done.push_back(pending_seeks[i]);
+        pending_seeks.erase(pending_seeks.begin() + static_cast<std::ptrdiff_t>(i));
+      } else {
+        ++i;
+      }
+    }
+    return done;
+  }
+  void answer_seeks(const std::vector<PendingSeek>& done) {
+    if (done.empty()) return;
+    RunControl::State st = control.state();
+    st.time_ns = control.seek_reached_ns();
+    for (const PendingSeek& p : done) {
+      auto it = clients.find(p.client);
+      if (it == clients.end() || !it->second.open) continue;
+      send_control(it->second, service_call_response(p.service, p.call, "json", state_json(st)),
+                   websocketpp::frame::opcode::binary);
+    }
+  }
+  /// At the end: the seeks the loop did not get to.
+  void refuse_pending_seeks() {
+    for (const PendingSeek& p : pending_seeks) {
+      auto it = clients.find(p.client);
+      if (it != clients.end() && it->second.open)
+        send_control(it->second, service_call_failure_json(p.service, p.call, "seek: the run ended first"),
+                     websocketpp::frame::opcode::text);
+    }
+    pending_seeks.clear();
+  }
+
   void on_timer() {
     if (stopping.load()) return;
     arm_timer();  // first, so that a batch that throws does not end the polling
+    const std::vector<PendingSeek> done = finished_seeks();
     on_batch();
+    answer_seeks(done);
+    on_graph_timer();
   }
   void arm_timer() {
     ws.set_timer(kPollMs, [this](const websocketpp::lib::error_code& ec) {
@@ -201,7 +296,7 @@ struct LiveServer::Impl {
       return false;
     }
     con->select_subprotocol(kSubprotocol);
-    clients.emplace(h, Client{con, ClientQueue(feed.topics().size())});
+    clients.emplace(h, Client{con, ClientQueue(client_dropped.size())});
     return true;
   }
 
@@ -222,7 +317,8 @@ struct LiveServer::Impl {
   void on_gone(Hdl h) {
     auto it = clients.find(h);
     if (it == clients.end()) return;
-    for (int t : it->second.queue.subscribed_topics()) feed.want(t, -1);
+    for (int t : it->second.queue.subscribed_topics())
+      if (t != graph_topic) feed.want(t, -1);
     clients.erase(it);
     if (stopping.load() && clients.empty()) ws.stop();  // the last one has gone: done
   }
@@ -291,8 +387,9 @@ struct LiveServer::Impl {
     const auto& topics = feed.topics();
     for (const Subscription& s : subs) {
       const std::int64_t topic = static_cast<std::int64_t>(s.channel) - 1;
-      if (topic < 0 || topic >= static_cast<std::int64_t>(topics.size()) ||
-          topics[static_cast<std::size_t>(topic)].name.empty()) {
+      const bool graph_channel = graph_topic >= 0 && topic == graph_topic;
+      if (!graph_channel && (topic < 0 || topic >= static_cast<std::int64_t>(topics.size()) ||
+                             topics[static_cast<std::size_t>(topic)].name.empty())) {
         status(c, 2, "subscribe: no channel " + std::to_string(s.channel));
         continue;
       }
@@ -300,7 +397,10 @@ struct LiveServer::Impl {
         status(c, 2, error);
         continue;
       }
-      feed.want(static_cast<int>(topic), +1);
+      if (graph_channel)
+        send_graph(c);  // the latest, at once
+      else
+        feed.want(static_cast<int>(topic), +1);
     }
   }
 
@@ -312,7 +412,7 @@ struct LiveServer::Impl {
       const int topic = c.queue.unsubscribe(id);
       if (topic < 0)
         status(c, 1, "unsubscribe: no subscription " + std::to_string(id));
-      else
+      else if (topic != graph_topic)
         feed.want(topic, -1);
     }
   }
@@ -345,9 +445,29 @@ struct LiveServer::Impl {
     } else if (!parse_json(req.payload, args, error) || !args.is_object()) {
       return fail("the request must be a JSON object" + (error.empty() ? std::string() : ": " + error));
     }
+    if (service->name == "seek") return on_seek(c, req, args);
     if (!call(*service, args, error)) return fail(error);
     send_control(c, service_call_response(req.service, req.call, "json", state_json(control.state())),
                  websocketpp::frame::opcode::binary);
+  }
+
+  /// A seek is answered when the loop has done it (finished_seeks).
+  void on_seek(Client& c, const ServiceCallRequest& req, const JsonValue& args) {
+    const JsonValue* t = args.get("time_ns");
+    std::string error;
+    std::uint64_t ticket = 0;
+    if (t == nullptr || !t->is_number() || !std::isfinite(t->number) || std::floor(t->number) != t->number ||
+        std::fabs(t->number) > 9e15) {
+      error = "seek: \"time_ns\" must be a whole number of nanoseconds from " +
+              std::to_string(control.seek_start_ns()) + " to " + std::to_string(control.seek_end_ns());
+    } else if ((ticket = control.seek(static_cast<std::int64_t>(t->number), error)) == 0) {
+      error = "seek: " + error;
+    }
+    if (ticket == 0)
+      return send_control(c, service_call_failure_json(req.service, req.call, error),
+                          websocketpp::frame::opcode::text);
+    for (auto& [h, cl] : clients)
+      if (&cl == &c) pending_seeks.push_back({h, req.service, req.call, ticket});
   }
 
   bool call(const ServiceInfo& s, const JsonValue& args, std::string& error) {
@@ -433,11 +553,18 @@ struct LiveServer::Impl {
 
   void build_hello() {
     const auto& topics = feed.topics();
+    services = run_services(control.seek_allowed());
     std::vector<ChannelInfo> channels;
     for (std::size_t k = 0; k < topics.size(); ++k)
       if (!topics[k].name.empty())
-        channels.push_back({static_cast<std::uint32_t>(k + 1), topics[k].name, topics[k].type->name,
-                            topics[k].type->idl ? topics[k].type->idl() : std::string()});
+        channels.push_back({static_cast<std::uint32_t>(k + 1), topics[k].name, topics[k].schema_name,
+                            topics[k].schema, topics[k].encoding, topics[k].schema_encoding});
+    if (graph_message) {
+      graph_topic = static_cast<int>(topics.size());
+      channels.push_back({static_cast<std::uint32_t>(graph_topic + 1), kGraphTopic, kGraphSchemaName,
+                          graph_schema, "json", "jsonschema"});
+    }
+    client_dropped.assign(topics.size() + (graph_message ? 1 : 0), 0);
     const auto session = std::chrono::duration_cast<std::chrono::nanoseconds>(
                              std::chrono::system_clock::now().time_since_epoch())
                              .count();
@@ -475,7 +602,15 @@ struct LiveServer::Impl {
   /// Sends what the feed holds, then closes every connection; a second later the io loop ends
   /// whatever is left.
   void close_all() {
+    const std::vector<PendingSeek> done = finished_seeks();
     on_batch();  // what the run published last goes out before the close
+    answer_seeks(done);
+    refuse_pending_seeks();
+    if (graph_topic >= 0) {  // and the graph as it ended
+      build_graph_message();
+      for (auto& [h, c] : clients)
+        if (c.open) send_graph(c);
+    }
     websocketpp::lib::error_code ec;
     ws.stop_listening(ec);
     for (auto& [h, c] : clients) c.con->close(websocketpp::close::status::going_away, "the run ended", ec);
@@ -490,6 +625,12 @@ LiveServer::LiveServer(LiveFeed& feed, RunControl& control, std::vector<TopicEdg
 
 LiveServer::~LiveServer() {
   stop();
+}
+
+void LiveServer::serve_graph(std::string schema, std::function<void()> prepare, GraphMessage message) {
+  impl_->graph_schema = std::move(schema);
+  impl_->graph_prepare = std::move(prepare);
+  impl_->graph_message = std::move(message);
 }
 
 void LiveServer::start() {

@@ -3,11 +3,19 @@
 //
 // What a client gets: serverInfo (capabilities time, services, connectionGraph), one channel
 // per topic ("component.port", encoding cdr, schemaName the message's IDL name, schemaEncoding
-// omgidl, the IDL text) and the services pause, resume, step ({"ticks": N}) and rate
-// ({"rate": R}), JSON in and out. Message Data frames carry the recorder's CDR bytes, stamped
-// with simulated time [ns]; Time frames carry the latest tick's time, at most every 20 ms.
-// The connection graph names components: each topic is published by its component and read by
-// the components whose inputs are connected to it.
+// omgidl, the IDL text; a dry replay's channels as recorded) and the services pause, resume,
+// step ({"ticks": N}) and rate ({"rate": R}), JSON in and out, and seek ({"time_ns": N}) when
+// the run control allows seeking (a replay). Message Data frames carry the recorder's CDR bytes,
+// stamped with simulated time [ns]; Time frames carry the latest tick's time, at most every
+// 20 ms. The connection graph names components: each topic is published by its component and
+// read by the components whose inputs are connected to it.
+//
+// With serve_graph(), one more channel, /cohort/graph (encoding json, schemaEncoding jsonschema):
+// a message from the given function goes to a client when it subscribes, then about every half
+// second and once more at the end (graph_schema.h).
+//
+// A seek is answered once the loop has done it (RunControl::seek_finished), after the latest
+// sample of every channel at the time reached has been sent.
 //
 // Robustness: bound to 127.0.0.1 unless told otherwise; at most max_clients WebSocket clients
 // (more get HTTP 503); a client must offer the subprotocol (else HTTP 400); malformed JSON,
@@ -18,6 +26,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,7 +52,7 @@ struct LiveOptions {
 };
 
 /// Who publishes and who reads each topic of `topics` (by index, names empty where not
-/// subscribed), from the graph's connections.
+/// subscribed), from the graph's connections (those out of external channels too).
 std::vector<TopicEdges> topic_edges(const GraphSpec& spec, const std::vector<FeedTopic>& topics);
 
 class LiveServer {
@@ -54,6 +63,14 @@ class LiveServer {
   ~LiveServer();
   LiveServer(const LiveServer&) = delete;
   LiveServer& operator=(const LiveServer&) = delete;
+
+  /// The live graph's message, built on the server thread; `client_dropped` are the samples that
+  /// slow clients missed so far, by topic index.
+  using GraphMessage = std::function<std::string(const std::vector<std::uint64_t>& client_dropped)>;
+  /// Before start(): serves the channel /cohort/graph with this JSON Schema and messages;
+  /// `prepare` is called on the server thread about 10 ms before each message is built (to ask
+  /// the loop for fresh counts).
+  void serve_graph(std::string schema, std::function<void()> prepare, GraphMessage message);
 
   /// Binds, listens and starts the server thread. Throws std::runtime_error when the address
   /// cannot be bound.

@@ -64,9 +64,13 @@ std::string advertise_json(const std::vector<ChannelInfo>& channels) {
     append_uint(out, c.id);
     out += ",\"topic\":";
     append_json_string(out, c.topic);
-    out += ",\"encoding\":\"cdr\",\"schemaName\":";
+    out += ",\"encoding\":";
+    append_json_string(out, c.encoding);
+    out += ",\"schemaName\":";
     append_json_string(out, c.schema_name);
-    out += ",\"schemaEncoding\":\"omgidl\",\"schema\":";
+    out += ",\"schemaEncoding\":";
+    append_json_string(out, c.schema_encoding);
+    out += ",\"schema\":";
     append_json_string(out, c.schema);
     out += '}';
   }

@@ -15,19 +15,21 @@ namespace cohort::live {
 /// The WebSocket subprotocol a client must offer.
 inline constexpr const char* kSubprotocol = "foxglove.websocket.v1";
 
-/// One channel as advertised: a topic of the running graph.
+/// One channel as advertised: a topic of the running graph (or of a recording).
 struct ChannelInfo {
   std::uint32_t id = 0;
-  std::string topic;        ///< "component.port"
-  std::string schema_name;  ///< the message's IDL name, e.g. "cohort::msgs::Scalar"
-  std::string schema;       ///< its OMG IDL text (schemaEncoding "omgidl"; messages are "cdr")
+  std::string topic;                       ///< "component.port"
+  std::string schema_name;                 ///< the message's IDL name, e.g. "cohort::msgs::Scalar"
+  std::string schema;                      ///< its schema text, e.g. OMG IDL
+  std::string encoding = "cdr";            ///< of the messages
+  std::string schema_encoding = "omgidl";  ///< of the schema
 };
 
 /// One service as advertised; requests and responses are JSON objects (encoding "json") whose
 /// JSON Schemas are given here.
 struct ServiceInfo {
   std::uint32_t id = 0;
-  std::string name;             ///< "pause", "resume", "step", "rate"
+  std::string name;             ///< "pause", "resume", "step", "rate", "seek"
   std::string type;             ///< "cohort/Pause", ...
   std::string request_schema;   ///< JSON Schema text
   std::string response_schema;  ///< JSON Schema text

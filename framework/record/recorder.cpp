@@ -30,6 +30,11 @@ Recorder::Slot* Recorder::slot(std::uint16_t id) const {
   return block == nullptr ? nullptr : &block[id % kBlock];
 }
 
+std::uint64_t Recorder::dropped(std::uint16_t id) const {
+  const Slot* s = slot(id);
+  return s ? s->dropped.load(std::memory_order_relaxed) : 0;
+}
+
 std::uint16_t Recorder::add_channel(const std::string& topic, const MsgType* type) {
   if (type == nullptr) throw std::invalid_argument("recorder: channel " + topic + " has no message type");
   if (options_.encode_in == EncodeIn::Writer && type->size > ring_.max_payload())

@@ -83,6 +83,8 @@ class Recorder {
   bool push(std::uint16_t id, std::int64_t log_time_ns, const void* msg);
   /// As push(), but a full queue is not counted as a drop: for callers that retry (benchmarks).
   bool try_push(std::uint16_t id, std::int64_t log_time_ns, const void* msg);
+  /// Messages of channel `id` dropped so far (0 for an unknown id). Thread-safe.
+  std::uint64_t dropped(std::uint16_t id) const;
   /// Queues a Metadata record. Thread-safe.
   void add_metadata(const Metadata& m);
 

@@ -39,6 +39,11 @@ void RunRecording::on_subscribe(const Topic& topic) {
   channel_[k] = recorder_->add_channel(topic.name, topic.type);
 }
 
+void RunRecording::add_dropped(std::vector<std::uint64_t>& by_topic) const {
+  for (std::size_t k = 0; k < channel_.size() && k < by_topic.size(); ++k)
+    if (channel_[k] != 0) by_topic[k] += recorder_->dropped(channel_[k]);
+}
+
 bool RunRecording::finish(std::FILE* err, bool quiet) {
   if (!finished_) {
     finished_ = true;

@@ -43,6 +43,9 @@ class RunRecording final : public Sink {
   void on_sample(const Topic& topic, const Slot& s) override {
     recorder_->push(channel_[static_cast<std::size_t>(topic.index)], s.stamp_ns, s.data);
   }
+  /// Adds the samples dropped so far (a full queue) to by_topic[Topic::index], for the topics
+  /// recorded. Thread-safe.
+  void add_dropped(std::vector<std::uint64_t>& by_topic) const;
   /// Finishes the file and prints what was recorded to `err` ("recorded N messages on K
   /// channels to FILE (M MB)", unless quiet) and any drops as warnings, per channel (always).
   /// Returns false if writing failed (the error is printed).

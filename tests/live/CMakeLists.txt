@@ -1,8 +1,8 @@
 # Live-server tests. live_test: the parts alone (JSON reader, protocol frames, static files,
-# client queue, run control) and a LiveServer with a real WebSocket client in process.
+# client queue, run control, the live graph's counts, message and schema, seeks) and a LiveServer with a real WebSocket client in process.
 # live_protocol and live_robust: Node clients built on Foxglove's own packages (pinned in
 # client/) against `cohort run --live`; they need node and npm.
-cohort_test(live_test SOURCES live_parts_test.cpp DEPS cohort_live)
+cohort_test(live_test SOURCES live_parts_test.cpp live_graph_test.cpp DEPS cohort_live)
 
 find_program(NODE_EXECUTABLE node)
 find_program(NPM_EXECUTABLE npm)

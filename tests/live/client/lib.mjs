@@ -40,7 +40,7 @@ export async function startCohort(cohort, args, { cwd } = {}) {
   let url = null;
   proc.stderr.on("data", (d) => {
     stderr += d.toString();
-    const m = /live: (ws:\/\/\S+)/.exec(stderr);
+    const m = /^live: .*?(ws:\/\/[^\s;)]+)/m.exec(stderr);
     if (m && !url) url = m[1];
   });
   proc.stdout.on("data", () => {});

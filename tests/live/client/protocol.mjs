@@ -39,7 +39,7 @@ async function main() {
   const run = await startCohort(cohort, ["run", "graphs/examples/integrator.yaml", "--live", "127.0.0.1:0", "--rate", "1",
     "--record", mcap], { cwd: repo });
   const c = connect(run.url);
-  await waitFor(() => c.serverInfo && c.channels.length === 5 && c.services.length === 4, "serverInfo, 5 channels, 4 services");
+  await waitFor(() => c.serverInfo && c.channels.length === 6 && c.services.length === 4, "serverInfo, 6 channels, 4 services");
   const paused = await c.call("pause");
   check(paused.paused === true, `pause answered ${JSON.stringify(paused)}`);
 
@@ -51,6 +51,9 @@ async function main() {
 
   // channels: topics, encodings, schemas that parse
   const readers = new Map();
+  const graphChannel = c.channels.find((ch) => ch.topic === "/cohort/graph") ?? fail("no /cohort/graph channel");
+  check(graphChannel.encoding === "json" && graphChannel.schemaEncoding === "jsonschema", "the graph channel is JSON");
+  c.channels = c.channels.filter((ch) => ch !== graphChannel);
   for (const ch of c.channels) {
     check(ch.topic in expectedGraph, `unexpected channel ${ch.topic}`);
     check(ch.encoding === "cdr" && ch.schemaEncoding === "omgidl", `${ch.topic}: ${ch.encoding}/${ch.schemaEncoding}`);

@@ -178,7 +178,7 @@ async function main() {
     "--record", liveMcap, "--live-root", www], { cwd: repo });
   const port = Number(new URL(run.url).port);
   const ctl = connect(run.url);
-  await waitFor(() => ctl.services.length === 4 && ctl.channels.length === 5, "the controller's hello");
+  await waitFor(() => ctl.services.length === 4 && ctl.channels.length === 6, "the controller's hello");
   await ctl.call("pause");
 
   await httpChecks(port);
