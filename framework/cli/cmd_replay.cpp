@@ -25,6 +25,12 @@
 // graph: a graph's state does not rewind with the recording. --record OUT records the graph's
 // own outputs as cohort run --record does (deterministic: the same recording, graph and seed
 // give the same file, byte for byte).
+//
+// --live [ADDR:]PORT serves the replay as cohort run --live serves a run (framework/cli/live_run.h),
+// paced at --rate (1 unless given), with one more service, seek ({"time_ns": N}): a dry replay
+// serves the recorded channels with their recorded schemas and bytes, and the recording's graph
+// when it holds a cohort run's; with --graph, G's outputs and the channels fed, and a seek back
+// runs G again from the start (refused with --record, whose file would hold that stretch twice).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -34,10 +40,11 @@
 #include <vector>
 
 #include "framework/cli/commands.h"
+#include "framework/cli/live_run.h"
 #include "framework/cli/load.h"
+#include "framework/cli/replay_player.h"
 #include "framework/cli/run_support.h"
 #include "framework/exec/executor.h"
-#include "framework/exec/pacer.h"
 #include "framework/record/mcap_reader.h"
 #include "framework/record/open_or_report.h"
 #include "framework/record/replay_source.h"
@@ -62,14 +69,10 @@ struct ReplayArgs {
   std::string record;   ///< MCAP file for the graph's outputs
   std::string record_topics;
   bool quiet = false;
+  LiveArgs live;  ///< --live
 };
 
 constexpr const char* kCommand = "cohort replay";
-
-struct ChannelCount {
-  std::uint64_t count = 0;
-  std::uint64_t first_ns = 0, last_ns = 0;  // recorded log times [ns]
-};
 
 std::string seconds(std::int64_t ns) {
   char b[32];
@@ -158,6 +161,29 @@ record::Metadata replay_metadata(const ReplayArgs& a, const GraphSpec& spec, con
   return meta;
 }
 
+/// The live session of a replay with a graph: the graph as cohort run --live serves it, the fed
+/// channels too, seeks within the window.
+std::unique_ptr<live::LiveSession> start_live_graph(const ReplayArgs& a, Executor& ex, const Registry& reg,
+                                                    const record::ReplaySource& source, const Window& w,
+                                                    record::RunRecording* recording, RunOptions& ro,
+                                                    int& code) {
+  LiveGraphExtras x;
+  x.seek_range = std::make_pair(w.start_ns, w.end_ns);
+  if (recording) {
+    x.no_seek_back =
+        "a seek back is refused while recording (--record): the file would hold that stretch twice";
+    x.drops.push_back(
+        [recording](std::vector<std::uint64_t>& by_topic) { recording->add_dropped(by_topic); });
+  }
+  for (Inlet* in : ex.inlets()) {
+    bool fed = false;
+    for (const auto& f : source.fed()) fed = fed || f.topic == in->topic;
+    if (!fed) x.unfed.push_back(in->topic);
+  }
+  x.metadata = {{"recording", a.file}};
+  return start_live(a.live, ex, reg, ro, std::move(x), a.quiet, code);
+}
+
 void print_fed(const ReplayArgs& a, const record::ReplaySource& source, const RunResult& r) {
   std::uint64_t total = 0;
   for (const auto& f : source.fed()) {
@@ -209,12 +235,17 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
   ro.end_ns = w->end_ns;
   ro.rate = a.rate;
   ro.stop = signals.flag();
+  std::unique_ptr<live::LiveSession> live;
+  int live_failed = kOk;
+  if (a.live.on() && !(live = start_live_graph(a, ex, reg, source, *w, recording.get(), ro, live_failed)))
+    return live_failed;
   RunDisplay display;
   display.command = kCommand;
   display.progress = !a.quiet;
   display.quiet = a.quiet;
   display.total_s = static_cast<double>(w->end_ns) * 1e-9;
   const std::optional<RunResult> r = run_graph(ex, ro, display, recording.get());
+  if (live) live->finish();
   if (!r) return kFailure;
   if (recording && !recording->finish(stderr, a.quiet)) return kFailure;
   print_fed(a, source, *r);
@@ -223,58 +254,89 @@ int replay_graph(const ReplayArgs& a, const Registry& reg) {
   return kOk;
 }
 
-/// cohort replay FILE (no graph): releases the messages paced by their log times and counts them.
-int replay_messages(const ReplayArgs& a) {
-  record::McapReader reader;
-  if (!record::open_or_report(a.file, reader, "replay")) return kBadInput;
-  const std::size_t reported = reader.issues().size();
-
+/// The messages a dry replay plays: the channels --topics selects, from --start to --end (from
+/// the recording's first message); false (after saying why) when no channel matches.
+bool dry_window(const ReplayArgs& a, const record::McapReader& reader, record::ReadOptions& ro) {
   const record::TopicFilter filter(a.topics);
-  record::ReadOptions ro;
   for (const auto& [id, ch] : reader.channels())
     if (filter.matches(ch.topic)) ro.channels.push_back(id);
   if (ro.channels.empty()) {
     std::fprintf(stderr, "%s: error: no channel of %s matches --topics '%s'\n", kCommand, a.file.c_str(),
                  a.topics.c_str());
-    return kBadInput;
+    return false;
   }
-  // Times are relative to the first message of the file (the statistics' start time).
   const std::uint64_t t0 = reader.statistics().message_start_time;
   ro.start = t0 + static_cast<std::uint64_t>(a.start * 1e9 + 0.5);
   if (a.end >= 0) ro.end = t0 + static_cast<std::uint64_t>(a.end * 1e9 + 0.5);
+  return true;
+}
 
-  const StopOnSignal signals;
-  std::map<std::uint16_t, ChannelCount> counts;
-  double worst_late_s = 0;
-  const Pacer pacer(a.rate > 0 ? a.rate : 1.0);
-  double offset_s = 0;  // recorded time of earlier loops [s]
-  do {
-    auto cursor = reader.messages(ro);
-    double pass_span_s = 0;
-    while (const record::Message* m = cursor.next()) {
-      if (signals.flag()->load()) break;
-      const double rel_s = double(m->log_time - ro.start) * 1e-9;
-      pass_span_s = rel_s;
-      if (a.rate > 0) worst_late_s = std::max(worst_late_s, pacer.wait(offset_s + rel_s));
-      ChannelCount& c = counts[m->channel_id];
-      if (c.count == 0) c.first_ns = m->log_time;
-      c.last_ns = m->log_time;
-      ++c.count;
-    }
-    offset_s += pass_span_s;
-  } while (a.loop && !signals.flag()->load());
-  const double wall_s = pacer.elapsed_s();
+/// The live session of a dry replay, and each played channel's index in its feed (by channel id).
+std::unique_ptr<live::LiveSession> start_live_dry(const ReplayArgs& a, record::McapReader& reader,
+                                                  const record::ReadOptions& ro, const Registry& reg,
+                                                  const std::atomic<bool>* stop, std::vector<int>& index,
+                                                  int& code) {
+  LiveRecording rec;
+  rec.reader = &reader;
+  rec.file = a.file;
+  rec.channels = ro.channels;
+  rec.origin_ns = record::time_origin(reader);
+  const std::uint64_t from = std::max(ro.start, rec.origin_ns);
+  const std::uint64_t to = std::max(std::min(ro.end, reader.statistics().message_end_time), from);
+  rec.range = {static_cast<std::int64_t>(from - rec.origin_ns),
+               static_cast<std::int64_t>(to - rec.origin_ns)};
+  rec.rate = a.rate;
+  rec.stop = stop;
+  return start_live_replay(a.live, rec, reg, index, a.quiet, code);
+}
 
+void print_played(const ReplayArgs& a, const record::McapReader& reader, const record::ReadOptions& ro,
+                  const PlayResult& r) {
+  const std::uint64_t t0 = reader.statistics().message_start_time;
   std::uint64_t total = 0;
   for (std::uint16_t id : ro.channels) {
-    const ChannelCount& c = counts[id];
+    const auto it = r.channels.find(id);
+    const PlayedChannel c = it != r.channels.end() ? it->second : PlayedChannel{};
     total += c.count;
     std::printf("%-32s %10llu messages  %.6f .. %.6f s\n", reader.channels().at(id).topic.c_str(),
                 static_cast<unsigned long long>(c.count), c.count ? double(c.first_ns - t0) * 1e-9 : 0.0,
                 c.count ? double(c.last_ns - t0) * 1e-9 : 0.0);
   }
   std::printf("replayed %llu messages on %zu channels in %.3f s wall (rate %g, worst lateness %.3f ms)\n",
-              static_cast<unsigned long long>(total), ro.channels.size(), wall_s, a.rate, worst_late_s * 1e3);
+              static_cast<unsigned long long>(total), ro.channels.size(), r.wall_s, a.rate,
+              r.worst_late_s * 1e3);
+}
+
+/// cohort replay FILE (no graph): releases the messages paced by their log times and counts them;
+/// with --live, into the live session.
+int replay_messages(const ReplayArgs& a, const Registry& reg) {
+  record::McapReader reader;
+  if (!record::open_or_report(a.file, reader, "replay")) return kBadInput;
+  const std::size_t reported = reader.issues().size();
+  record::ReadOptions ro;
+  if (!dry_window(a, reader, ro)) return kBadInput;
+
+  const StopOnSignal signals;
+  PlayOptions po;
+  po.rate = a.rate;
+  po.loop = a.loop;
+  po.stop = signals.flag();
+  ReplayPlayer player(reader, ro, record::time_origin(reader));
+  std::unique_ptr<live::LiveSession> live;
+  std::vector<int> index;
+  int live_failed = kOk;
+  if (a.live.on()) {
+    if (!(live = start_live_dry(a, reader, ro, reg, signals.flag(), index, live_failed))) return live_failed;
+    live::LiveSession* s = live.get();
+    po.gate = [s, &player](double& rate) { return s->gate(player.next_ns(), rate); };
+    po.on_message = [s, &index](const record::Message& m, std::int64_t t_ns) {
+      s->feed().push(index[m.channel_id], t_ns, m.data, m.size);
+    };
+    po.on_rewind = [s] { s->feed().on_rewind(); };
+  }
+  const PlayResult r = player.run(po);
+  if (live) live->finish();
+  print_played(a, reader, ro, r);
   record::report_issues(reader, reported);
   return kOk;
 }
@@ -302,7 +364,7 @@ int replay(const ReplayArgs& a, const Registry& reg) {
     std::fprintf(stderr, "%s: error: --set, --seed, --duration and --record need --graph\n", kCommand);
     return kBadInput;
   }
-  return replay_messages(a);
+  return replay_messages(a, reg);
 }
 
 }  // namespace
@@ -330,6 +392,7 @@ void add_replay_command(CLI::App& app, const Registry& reg, int& exit_code) {
   cmd->add_option("--record-topics", a->record_topics,
                   "with --record: comma-separated globs of the graph's topics to record (default all)");
   cmd->add_flag("--quiet,-q", a->quiet, "with --graph: print nothing but errors, warnings and the counts");
+  add_live_options(cmd, a->live);
   cmd->callback([a, &reg, &exit_code] { exit_code = replay(*a, reg); });
 }
 

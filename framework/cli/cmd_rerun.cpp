@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "framework/cli/commands.h"
+#include "framework/cli/load.h"
 #include "framework/cli/run_support.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
@@ -82,36 +83,6 @@ std::string seconds_text(std::int64_t ns) {
   char b[32];
   std::snprintf(b, sizeof b, "%.6f", static_cast<double>(ns) * 1e-9);
   return b;
-}
-
-/// The graph of the recording's "cohort.run" metadata, with its overrides and then --set.
-std::optional<GraphSpec> recorded_graph(const RerunArgs& a, const record::McapReader& reader,
-                                        const Registry& reg) {
-  const record::Metadata* meta = reader.find_metadata(record::kRunMetadataName);
-  if (!meta || !meta->entries.count("graph") || !meta->entries.count("seed")) {
-    std::fprintf(stderr,
-                 "%s: error: %s has no '%s' metadata with the graph and seed (not recorded by cohort run?)\n",
-                 kCommand, a.file.c_str(), record::kRunMetadataName);
-    return std::nullopt;
-  }
-  LoadOptions opts;
-  for (const auto& [k, v] : record::run_overrides(*meta)) opts.overrides.push_back(k + "=" + v);
-  for (const auto& s : a.sets) opts.overrides.push_back(s);
-  try {
-    opts.seed = std::stoull(meta->entries.at("seed"));
-  } catch (const std::exception&) {
-    std::fprintf(stderr, "%s: error: %s: bad seed '%s' in the run metadata\n", kCommand, a.file.c_str(),
-                 meta->entries.at("seed").c_str());
-    return std::nullopt;
-  }
-  const std::string graph_path = meta->entries.count("graph_path") ? meta->entries.at("graph_path") : a.file;
-  Diagnostics diag;
-  auto spec = load_graph_text(meta->entries.at("graph"), graph_path, reg, opts, diag);
-  if (!spec) {
-    diag.print(std::cerr);
-    std::fprintf(stderr, "%s: error: the recorded graph (%s) does not load\n", kCommand, graph_path.c_str());
-  }
-  return spec;
 }
 
 /// The components named by --components, each checked against the graph.
@@ -296,7 +267,7 @@ int rerun(const RerunArgs& a, const Registry& reg) {
   record::McapReader reader;
   if (!record::open_or_report(a.file, reader, "rerun")) return kBadInput;
   const std::size_t reported = reader.issues().size();
-  const auto spec = recorded_graph(a, reader, reg);
+  const auto spec = recorded_graph(reader, a.file, reg, a.sets, kCommand);
   if (!spec) return kBadInput;
   const auto named = named_components(a, *spec);
   if (!named || mixed_inputs_refused(*spec, *named)) return kBadInput;

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "framework/cli/commands.h"
+#include "framework/cli/load.h"
 
 namespace cohort {
 namespace {
@@ -76,6 +77,18 @@ live::LiveSession::Progress executor_progress(const Executor& ex) {
       out[i].warnings.resize(w.size());
       for (std::size_t j = 0; j < w.size(); ++j) out[i].warnings[j] = {w[j].what, w[j].count};
     }
+  };
+}
+
+/// A dry replay's components: the steps the recorded run had made by then (each steps from 0 on
+/// its period); what they warned about is not recorded.
+live::LiveSession::Progress recorded_progress(const live::GraphInfo& g) {
+  std::vector<std::int64_t> periods;
+  for (const auto& c : g.components) periods.push_back(c.period_ns);
+  return [periods](std::int64_t now_ns, std::vector<live::ComponentProgress>& out) {
+    out.resize(periods.size());
+    for (std::size_t i = 0; i < periods.size(); ++i)
+      out[i].steps = now_ns >= 0 ? static_cast<std::uint64_t>(now_ns / periods[i]) + 1 : 0;
   };
 }
 
@@ -155,6 +168,46 @@ std::unique_ptr<live::LiveSession> start_live(const LiveArgs& args, Executor& ex
   if (!start_and_print(*s, so.server, quiet, exit_code)) return nullptr;
   live::LiveSession* session = s.get();
   options.gate = [session, &ex](double& rate) { return session->gate(ex.now_ns(), rate); };
+  return s;
+}
+
+std::unique_ptr<live::LiveSession> start_live_replay(const LiveArgs& args, const LiveRecording& rec,
+                                                     const Registry& reg, std::vector<int>& channel_index,
+                                                     bool quiet, int& exit_code) {
+  live::SessionOptions so;
+  if (!server_options(args, so.server, exit_code)) return nullptr;
+  so.server.metadata = {{"recording", rec.file}};
+  so.rate = rec.rate;
+  so.stop = rec.stop;
+  so.start_ns = rec.range.first;
+  so.seek_range = rec.range;
+
+  auto s = std::make_unique<live::LiveSession>(so);
+  channel_index.clear();
+  for (std::uint16_t id : rec.channels) {
+    const record::Channel& ch = rec.reader->channels().at(id);
+    const auto sc = rec.reader->schemas().find(ch.schema_id);
+    live::FeedTopic t;
+    t.name = ch.topic;
+    t.encoding = ch.message_encoding;
+    if (sc != rec.reader->schemas().end()) {
+      t.schema_name = sc->second.name;
+      t.schema = sc->second.data;
+      t.schema_encoding = sc->second.encoding;
+    } else {
+      t.schema_encoding = "";
+    }
+    if (channel_index.size() <= id) channel_index.resize(id + 1u, -1);
+    channel_index[id] = s->feed().add_channel(std::move(t));
+  }
+  // The recorded graph, when it is a cohort run's that loads; else the channels alone.
+  const std::optional<GraphSpec> spec = recorded_graph(*rec.reader, rec.file, reg, {}, nullptr);
+  live::GraphInfo g;
+  g.graph_file = rec.file;
+  if (spec) g = live::describe_graph(*spec, reg);
+  s->describe(g, live::topic_edges(spec ? *spec : GraphSpec{}, s->feed().topics()));
+  s->on_progress(recorded_progress(g));
+  if (!start_and_print(*s, so.server, quiet, exit_code)) return nullptr;
   return s;
 }
 

@@ -22,6 +22,7 @@
 #include "framework/core/run_gate.h"
 #include "framework/exec/executor.h"
 #include "framework/live/live_session.h"
+#include "framework/record/mcap_reader.h"
 
 namespace cohort {
 
@@ -63,5 +64,23 @@ struct LiveGraphExtras {
 std::unique_ptr<live::LiveSession> start_live(const LiveArgs& args, Executor& ex, const Registry& reg,
                                               RunOptions& options, LiveGraphExtras extras, bool quiet,
                                               int& exit_code);
+
+/// What a dry replay's live session serves: the recording's channels (by channel id) and, when
+/// the recording holds the graph of a cohort run that loads, that graph.
+struct LiveRecording {
+  record::McapReader* reader = nullptr;
+  std::string file;
+  std::vector<std::uint16_t> channels;          ///< channel ids played
+  std::uint64_t origin_ns = 0;                  ///< log time of time 0
+  std::pair<std::int64_t, std::int64_t> range;  ///< what may be sought [ns]
+  double rate = 1;
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// cohort replay FILE --live: the session, its channel index for each played channel id
+/// (`channel_index`, by id), started. Failure as start_live().
+std::unique_ptr<live::LiveSession> start_live_replay(const LiveArgs& args, const LiveRecording& rec,
+                                                     const Registry& reg, std::vector<int>& channel_index,
+                                                     bool quiet, int& exit_code);
 
 }  // namespace cohort

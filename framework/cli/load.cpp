@@ -1,6 +1,9 @@
 #include "framework/cli/load.h"
 
+#include <cstdio>
 #include <iostream>
+
+#include "framework/record/run_metadata.h"
 
 namespace cohort {
 
@@ -24,6 +27,39 @@ ExternalChannels channels_of(const record::McapReader& reader, const std::string
     rc.channels.emplace_back(ch.topic, s != reader.schemas().end() ? s->second.name : std::string());
   }
   return rc;
+}
+
+std::optional<GraphSpec> recorded_graph(const record::McapReader& reader, const std::string& file,
+                                        const Registry& reg, const std::vector<std::string>& sets,
+                                        const char* command) {
+  const record::Metadata* meta = reader.find_metadata(record::kRunMetadataName);
+  if (!meta || !meta->entries.count("graph") || !meta->entries.count("seed")) {
+    if (command)
+      std::fprintf(
+          stderr,
+          "%s: error: %s has no '%s' metadata with the graph and seed (not recorded by cohort run?)\n",
+          command, file.c_str(), record::kRunMetadataName);
+    return std::nullopt;
+  }
+  LoadOptions opts;
+  for (const auto& [k, v] : record::run_overrides(*meta)) opts.overrides.push_back(k + "=" + v);
+  for (const auto& s : sets) opts.overrides.push_back(s);
+  try {
+    opts.seed = std::stoull(meta->entries.at("seed"));
+  } catch (const std::exception&) {
+    if (command)
+      std::fprintf(stderr, "%s: error: %s: bad seed '%s' in the run metadata\n", command, file.c_str(),
+                   meta->entries.at("seed").c_str());
+    return std::nullopt;
+  }
+  const std::string graph_path = meta->entries.count("graph_path") ? meta->entries.at("graph_path") : file;
+  Diagnostics diag;
+  auto spec = load_graph_text(meta->entries.at("graph"), graph_path, reg, opts, diag);
+  if (!spec && command) {
+    diag.print(std::cerr);
+    std::fprintf(stderr, "%s: error: the recorded graph (%s) does not load\n", command, graph_path.c_str());
+  }
+  return spec;
 }
 
 }  // namespace cohort

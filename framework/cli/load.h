@@ -20,4 +20,12 @@ std::optional<GraphSpec> load_or_report(const std::string& path, const Registry&
 /// external channels (LoadOptions::external).
 ExternalChannels channels_of(const record::McapReader& reader, const std::string& file);
 
+/// The graph of the recording's "cohort.run" metadata (graph text, path for includes, seed,
+/// overrides), with `sets` applied after the recorded overrides. When it has none or the graph
+/// does not load, prints why to stderr as "COMMAND: error: ..." (nothing when `command` is null)
+/// and returns nullopt.
+std::optional<GraphSpec> recorded_graph(const record::McapReader& reader, const std::string& file,
+                                        const Registry& reg, const std::vector<std::string>& sets,
+                                        const char* command);
+
 }  // namespace cohort
