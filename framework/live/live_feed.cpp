@@ -7,7 +7,7 @@ LiveFeed::LiveFeed(std::size_t max_batch_bytes) : max_batch_bytes_(max_batch_byt
 std::size_t LiveFeed::slot_of(std::size_t k) {
   if (topics_.size() <= k) topics_.resize(k + 1);
   while (wanted_.size() <= k) wanted_.emplace_back(0);
-  if (at_seek_.size() <= k) at_seek_.resize(k + 1);
+  if (latest_.size() <= k) latest_.resize(k + 1);
   counts_.resize(topics_.size());
   std::lock_guard<std::mutex> lock(mutex_);
   if (overflow_.size() <= k) overflow_.resize(k + 1);
@@ -71,36 +71,33 @@ void LiveFeed::on_sample(const Topic& topic, const Slot& sample) {
 void LiveFeed::push(int topic, std::int64_t stamp_ns, const std::uint8_t* data, std::size_t size) {
   const auto k = static_cast<std::size_t>(topic);
   counts_.count(k, stamp_ns);
-  if (seeking_) {
-    Held& h = at_seek_[k];
-    h.held = true;
-    h.stamp_ns = stamp_ns;
-    h.bytes.assign(data, data + size);
-    return;
-  }
-  if (!wanted(k)) return;
+  Held& h = latest_[k];
+  h.held = true;
+  h.stamp_ns = stamp_ns;
+  h.bytes.assign(data, data + size);
+  if (seeking_ || !wanted(k)) return;
   hand_off(k, stamp_ns, [&](std::vector<std::uint8_t>& out) { out.insert(out.end(), data, data + size); });
 }
 
 void LiveFeed::end_seek() {
   seeking_ = false;
   for (std::size_t k = 0; k < topics_.size(); ++k) {
-    Held& h = at_seek_[k];
+    const Held& h = latest_[k];
     const FeedTopic& t = topics_[k];
-    if (h.held && wanted(k))
+    if (!wanted(k)) continue;
+    if (h.held)
       hand_off(k, h.stamp_ns, [&](std::vector<std::uint8_t>& out) {
         out.insert(out.end(), h.bytes.begin(), h.bytes.end());
       });
-    else if (t.slot && t.slot->seq > 0 && wanted(k))
+    else if (t.slot && t.slot->seq > 0)
       hand_off(k, t.slot->stamp_ns,
                [&](std::vector<std::uint8_t>& out) { t.type->encode_cdr(t.slot->data, out); });
-    h.held = false;
   }
 }
 
 void LiveFeed::on_rewind() {
   counts_.reset(start_ns_);
-  for (Held& h : at_seek_) h.held = false;
+  for (Held& h : latest_) h.held = false;
 }
 
 void LiveFeed::take(FeedBatch& out) {

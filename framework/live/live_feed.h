@@ -72,7 +72,8 @@ class LiveFeed final : public Sink {
 
   /// Before the run: a recorded channel whose messages push() hands over; returns its index.
   int add_channel(FeedTopic topic);
-  /// Loop thread: one recorded message of channel `topic` (its bytes as recorded).
+  /// Loop thread: one recorded message of channel `topic` (its bytes as recorded; the latest of
+  /// each channel is kept for the end of a seek).
   void push(int topic, std::int64_t stamp_ns, const std::uint8_t* data, std::size_t size);
 
   /// Loop thread: a seek starts; samples are counted but not handed off.
@@ -98,7 +99,7 @@ class LiveFeed final : public Sink {
   std::uint64_t dropped() const { return dropped_.load(std::memory_order_relaxed); }
 
  private:
-  struct Held {  // one sample kept aside: an overflow, or a recorded message during a seek
+  struct Held {  // one sample kept aside: an overflow, or a recorded channel's latest message
     bool held = false;
     std::int64_t stamp_ns = 0;
     std::vector<std::uint8_t> bytes;
@@ -113,8 +114,8 @@ class LiveFeed final : public Sink {
   std::deque<std::atomic<int>> wanted_;  // clients subscribed, by topic index
   TopicCounts counts_;                   // loop thread
   std::int64_t start_ns_ = 0;
-  bool seeking_ = false;       // loop thread
-  std::vector<Held> at_seek_;  // loop thread: recorded channels' latest during a seek
+  bool seeking_ = false;      // loop thread
+  std::vector<Held> latest_;  // loop thread: each recorded channel's latest message
   std::mutex mutex_;
   FeedBatch batch_;                 // guarded by mutex_
   std::vector<Held> overflow_;      // guarded by mutex_, by topic index
