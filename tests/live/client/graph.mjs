@@ -3,13 +3,17 @@
 // draft 2020-12), its first message comes on subscribing, every message follows the schema, its
 // components (name, type, rate, every parameter of the type) and connections are those of
 // `cohort graph --dot` and `cohort components TYPE`, counts and steps grow, plant.states runs at
-// the plant's rate, pausing shows, and the last message is the end of the run.
+// the plant's rate, pausing shows, and the last message is the end of the run. Then the page
+// bundle: found next to the executable (<exe dir>/web, <exe dir>/../share/cohort/web), served
+// at http://ADDR:PORT/ and named in the printed line, or said to be missing.
 //
 //   node graph.mjs COHORT REPO_DIR WORK_DIR
 import { execFileSync } from "node:child_process";
+import fs from "node:fs";
+import path from "node:path";
 import { check, connect, fail, killAll, sleep, startCohort, waitFor } from "./lib.mjs";
 
-const [cohort, repo] = process.argv.slice(2);
+const [cohort, repo, work] = process.argv.slice(2);
 const graphFile = "graphs/paper/sim1_convergence.yaml";
 
 /// Checks `v` against the subset of JSON Schema the cohort.Graph schema uses; throws naming the path.
@@ -129,8 +133,38 @@ async function main() {
   const last = decode(c.messages.filter((m) => m.sub === sub).at(-1));
   check(last.time_ns === 3e9 && states(last).count === 301, `the last message: time ${last.time_ns}, ${states(last).count} states`);
   check(c.errors.length === 0, `client errors: ${c.errors.map(String)}`);
-  console.log(`graph: ok (${msgs.length} messages in 2.3 s following the schema; ${second.components.length} components and ` +
-    `${conns.size} connections as cohort graph says; plant.states at ${plant.rate_hz} Hz; pause shown; last at the end)`);
+  return `graph: ok (${msgs.length} messages in 2.3 s following the schema; ${second.components.length} components and ` +
+    `${conns.size} connections as cohort graph says; plant.states at ${plant.rate_hz} Hz; pause shown; last at the end; ` +
+    `the page bundle served from beside the executable or its share/, or said to be missing)`;
 }
 
-main().then(() => { killAll(); process.exit(0); }, (e) => { console.error(`graph: FAIL: ${e.message}`); killAll(); process.exit(1); });
+/// A copy of cohort at `exe` with a page bundle at `bundle` (none when null): what it prints and serves.
+async function pageCheck(exe, bundle) {
+  fs.mkdirSync(path.dirname(exe), { recursive: true });
+  fs.copyFileSync(cohort, exe);
+  fs.chmodSync(exe, 0o755);
+  if (bundle) {
+    fs.mkdirSync(bundle, { recursive: true });
+    fs.writeFileSync(path.join(bundle, "index.html"), "<!doctype html><title>cohort page</title>\n");
+  }
+  const run = await startCohort(exe, ["run", "graphs/examples/integrator.yaml", "--live", "127.0.0.1:0", "--duration", "1"], { cwd: repo });
+  const line = run.stderr().split("\n").find((l) => l.startsWith("live: "));
+  const page = /http:\/\/127\.0\.0\.1:\d+\//.exec(line)?.[0];
+  let body = null;
+  if (page) body = await (await fetch(page)).text();
+  run.proc.kill("SIGINT");
+  await run.exited;
+  return { line, page, body };
+}
+
+async function pages() {
+  fs.rmSync(work, { recursive: true, force: true });
+  const beside = await pageCheck(path.join(work, "build", "cohort"), path.join(work, "build", "web"));
+  check(beside.page && beside.body.includes("cohort page") && beside.line.includes("ws://"), `<exe dir>/web: ${beside.line}`);
+  const installed = await pageCheck(path.join(work, "inst", "bin", "cohort"), path.join(work, "inst", "share", "cohort", "web"));
+  check(installed.page && installed.body.includes("cohort page"), `<exe dir>/../share/cohort/web: ${installed.line}`);
+  const none = await pageCheck(path.join(work, "bare", "cohort"), null);
+  check(!none.page && /no page: no web bundle/.test(none.line) && none.line.includes("ws://"), `no bundle: ${none.line}`);
+}
+
+main().then(async (summary) => { await pages(); console.log(summary); }).then(() => { killAll(); process.exit(0); }, (e) => { console.error(`graph: FAIL: ${e.message}`); killAll(); process.exit(1); });
