@@ -1,5 +1,5 @@
 # cohort: the two set-up commands.
-#   make run    install what is missing, build, run graphs/demo.yaml, record it, print its metrics
+#   make run    install what is missing, build, run graphs/demo.yaml live, record it, print its metrics
 #   make test   install what is missing, build, run every test (release, then sanitizers)
 # Also: make build, make bench, make asan, make format, make references, make clean.
 
@@ -10,6 +10,12 @@ JOBS       ?= $(shell nproc)
 GRAPH      ?= $(if $(wildcard graphs/demo.yaml),graphs/demo.yaml,graphs/examples/integrator.yaml)
 ARGS       ?=
 RECORDING  ?= recordings/$(notdir $(GRAPH:.yaml=.mcap))
+# `make run` serves the run live on LIVE ([ADDR:]PORT): open the http://.../ URL that cohort prints
+# (the page in build/web) or connect Foxglove to the ws://... one. A live run is paced at real time,
+# so the demo takes its 40 simulated seconds, then ends on its own and the metrics follow.
+# `make run LIVE=` runs without the live server, as fast as possible; ARGS="--rate 0" keeps the
+# server but does not pace.
+LIVE       ?= 127.0.0.1:8765
 
 # Debian packages cohort builds and tests with: compilers and build tools, the libraries CMake
 # finds, clang-format (the `format` test), the zstd and lz4 tools (the MCAP conformance test
@@ -33,7 +39,7 @@ GENERATOR = $$(command -v ninja >/dev/null 2>&1 && echo -G Ninja)
 
 run: build
 	@mkdir -p recordings
-	./$(BUILD)/cohort run $(GRAPH) --record $(RECORDING) $(ARGS)
+	./$(BUILD)/cohort run $(GRAPH) --record $(RECORDING) $(if $(LIVE),--live $(LIVE)) $(ARGS)
 	./$(BUILD)/cohort metrics $(RECORDING)
 
 test: test-release test-asan
