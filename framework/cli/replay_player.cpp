@@ -63,6 +63,7 @@ PlayResult ReplayPlayer::run(const PlayOptions& o) {
       if (!o.loop || released_ns_ < 0) break;
       offset_s += pass_s;
       restart();
+      if (o.on_rewind) o.on_rewind();
       continue;
     }
     if (rate > 0) r.worst_late_s = std::max(r.worst_late_s, pacer.wait(played_s(*next_) - paced_from));

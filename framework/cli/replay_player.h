@@ -27,7 +27,8 @@ struct PlayOptions {
   std::function<GateAction(double& rate)> gate;  ///< consulted before each message when set
   /// Each message released, with its time [ns] (log time - origin).
   std::function<void(const record::Message& m, std::int64_t time_ns)> on_message;
-  /// A seek went back: what follows is released again from the window's start.
+  /// A seek went back, or a loop starts over: what follows is released again from the window's
+  /// start.
   std::function<void()> on_rewind;
 };
 
