@@ -1,5 +1,5 @@
 // The live graph channel, end to end, on `cohort run graphs/paper/sim1_convergence.yaml --live
-// --rate 1 --duration 3`: /cohort/graph is advertised (json, cohort.Graph, a JSON Schema of
+// --rate 1 --duration 8`: /cohort/graph is advertised (json, cohort.Graph, a JSON Schema of
 // draft 2020-12), its first message comes on subscribing, every message follows the schema, its
 // components (name, type, rate, every parameter of the type) and connections are those of
 // `cohort graph --dot` and `cohort components TYPE`, counts and steps grow, plant.states runs at
@@ -68,7 +68,7 @@ function paramNames(type) {
 const decode = (m) => JSON.parse(new TextDecoder().decode(m.data));
 
 async function main() {
-  const run = await startCohort(cohort, ["run", graphFile, "--live", "127.0.0.1:0", "--rate", "1", "--duration", "3"], { cwd: repo });
+  const run = await startCohort(cohort, ["run", graphFile, "--live", "127.0.0.1:0", "--rate", "1", "--duration", "8"], { cwd: repo });
   const c = connect(run.url);
   await waitFor(() => c.channels.some((ch) => ch.topic === "/cohort/graph"), "the graph channel");
   const ch = c.channels.find((x) => x.topic === "/cohort/graph");
@@ -126,12 +126,13 @@ async function main() {
   await c.call("pause");
   const n = c.messages.length;
   await waitFor(() => c.messages.slice(n).some((m) => m.sub === sub && decode(m).paused), "a graph message saying paused", 2000);
+  await c.call("rate", { rate: 4 });
   await c.call("resume");
-  await waitFor(() => c.closed, "the end of the run", 10000);
+  await waitFor(() => c.closed, "the end of the run", 20000);
   const code = await run.exited;
   check(code === 0, `cohort exited ${code}:\n${run.stderr()}`);
   const last = decode(c.messages.filter((m) => m.sub === sub).at(-1));
-  check(last.time_ns === 3e9 && states(last).count === 301, `the last message: time ${last.time_ns}, ${states(last).count} states`);
+  check(last.time_ns === 8e9 && states(last).count === 801, `the last message: time ${last.time_ns}, ${states(last).count} states`);
   check(c.errors.length === 0, `client errors: ${c.errors.map(String)}`);
   return `graph: ok (${msgs.length} messages in 2.3 s following the schema; ${second.components.length} components and ` +
     `${conns.size} connections as cohort graph says; plant.states at ${plant.rate_hz} Hz; pause shown; last at the end; ` +
@@ -147,7 +148,7 @@ async function pageCheck(exe, bundle) {
     fs.mkdirSync(bundle, { recursive: true });
     fs.writeFileSync(path.join(bundle, "index.html"), "<!doctype html><title>cohort page</title>\n");
   }
-  const run = await startCohort(exe, ["run", "graphs/examples/integrator.yaml", "--live", "127.0.0.1:0", "--duration", "1"], { cwd: repo });
+  const run = await startCohort(exe, ["run", "graphs/examples/integrator.yaml", "--live", "127.0.0.1:0", "--duration", "5"], { cwd: repo });
   const line = run.stderr().split("\n").find((l) => l.startsWith("live: "));
   const page = /http:\/\/127\.0\.0\.1:\d+\//.exec(line)?.[0];
   let body = null;

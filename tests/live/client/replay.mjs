@@ -1,4 +1,4 @@
-// cohort replay --live, end to end, on a 3 s recording of Simulation 1:
+// cohort replay --live, end to end, on a 6 s recording of Simulation 1:
 // - a dry replay advertises the recorded channels (decodable with their recorded schemas), the
 //   seek service and the recording's graph; a seek ahead and a seek back each deliver, on every
 //   channel, the latest recorded sample at or before the time sought, equal to the recording
@@ -24,6 +24,7 @@ fs.mkdirSync(work, { recursive: true });
 const rec = path.join(work, "sim1.mcap");
 const graph = "graphs/examples/replay_estimators.yaml";
 const S = 1_000_000_000;
+const seconds = 6;  // the recording's length: a replay at rate 1 lasts long enough to be paused
 
 /// Rows of every channel of a recording: topic -> [{ns, row: {column: text}}] in time order.
 function exportCsv(mcap, dir) {
@@ -114,13 +115,13 @@ const graphMessages = (a) => a.c.messages.filter((m) => a.bySub.get(m.sub) === "
 
 async function badSeeks(a) {
   const seekId = a.c.services.find((s) => s.name === "seek").id;
-  const bad = ['{"time_ns": -1}', '{"time_ns": 3000000001}', '{"time_ns": "x"}', '{"time_ns": 1.5}', "{}", '{"time_ns": 1e300}', "[1]"];
+  const bad = ['{"time_ns": -1}', `{"time_ns": ${seconds * S + 1}}`, '{"time_ns": "x"}', '{"time_ns": 1.5}', "{}", '{"time_ns": 1e300}', "[1]"];
   const before = a.c.failures.length;
   bad.forEach((text, i) => a.c.client.sendServiceCallRequest({ serviceId: seekId, callId: 9000 + i, encoding: "json", data: new TextEncoder().encode(text) }));
   await waitFor(() => a.c.failures.length >= before + bad.length, `${bad.length} refused seeks`);
   const msgs = a.c.failures.slice(before).map((f) => f.message);
   check(msgs.every((m) => /seek|JSON object/.test(m)), `refusals: ${msgs}`);
-  check(/outside the replay, 0 \.\. 3000000000 ns/.test(msgs[0]) && /outside/.test(msgs[1]) && /whole number/.test(msgs[2]), `refusals say why: ${msgs}`);
+  check(msgs[0].includes(`outside the replay, 0 .. ${seconds * S} ns`) && /outside/.test(msgs[1]) && /whole number/.test(msgs[2]), `refusals say why: ${msgs}`);
   return bad.length;
 }
 
@@ -136,12 +137,12 @@ async function dryReplay(rows) {
   await seek(a, 0.5 * S);
   await waitFor(() => graphMessages(a).some((g) => g.time_ns === 0.5 * S), "a graph message at the time sought", 3000);
   const g = graphMessages(a).filter((x) => x.time_ns === 0.5 * S).at(-1);
-  check(g.replay?.start_ns === 0 && g.replay?.end_ns === 3 * S, `replay range ${JSON.stringify(g.replay)}`);
+  check(g.replay?.start_ns === 0 && g.replay?.end_ns === seconds * S && g.rate === 1, `replay range ${JSON.stringify(g.replay)}, rate ${g.rate}`);
   check(g.components.length === 10 && g.connections.length > 0, `the recording's graph: ${g.components.length} components`);
   const states = g.topics.find((t) => t.topic === "plant.states");
   check(states.count === 51 && states.last_ns === 0.5 * S, `plant.states after seeking back to 0.5 s: ${JSON.stringify(states)}`);
   const nBad = await badSeeks(a);
-  await seek(a, 2.9 * S);  // still served
+  await seek(a, 5.9 * S);  // still served
   await a.c.call("rate", { rate: 0 });
   await a.c.call("resume");
   check((await run.exited) === 0, `dry replay exited badly:\n${run.stderr()}`);
@@ -175,7 +176,7 @@ async function graphReplay(outRows, { record }) {
 }
 
 async function main() {
-  execFileSync(cohort, ["run", "graphs/paper/sim1_convergence.yaml", "--duration", "3", "--record", rec, "-q"], { cwd: repo });
+  execFileSync(cohort, ["run", "graphs/paper/sim1_convergence.yaml", "--duration", String(seconds), "--record", rec, "-q"], { cwd: repo });
   const rows = exportCsv(rec, path.join(work, "rec_csv"));
   const plain = path.join(work, "plain.mcap");
   execFileSync(cohort, ["replay", rec, "--graph", graph, "--rate", "0", "--record", plain, "-q"], { cwd: repo, stdio: "pipe" });
