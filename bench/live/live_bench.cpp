@@ -7,11 +7,15 @@
 //
 // BM_Sim1/0 is the plain run, BM_Sim1/1 the live one. After them it prints the slowdown from
 // runs that alternate between the two (medians of seven pairs) against its budget, at most 5%
-// slower; with --live_bench_check it exits 1 when the budget is missed.
+// slower; with --live_bench_check it exits 1 when the budget is missed. It also prints the CPU
+// time of the loop's thread alone, which other load on the machine changes less than wall time:
+// on a machine whose cores are all busy, the server's and the clients' threads take wall time
+// from the loop that they do not take on an idle one.
 #include <arpa/inet.h>
 #include <benchmark/benchmark.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -84,8 +88,15 @@ class ReadingClient {
 
 struct Timing {
   double wall = 0;        // [s] of the run loop
+  double cpu = 0;         // [s] of the loop's thread during the run loop
   std::size_t bytes = 0;  // received by the first client
 };
+
+double thread_cpu_s() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
 
 /// One full Sim 1 run at rate 0, with or without the live server and two clients [s].
 Timing run_once(bool live) {
@@ -119,8 +130,9 @@ Timing run_once(bool live) {
     live::LiveSession* s = session.get();
     ro.gate = [s, &ex](double& rate) { return s->gate(ex.now_ns(), rate); };
   }
+  const double cpu0 = thread_cpu_s();
   const RunResult r = ex.run(ro);
-  Timing t{r.wall_s, 0};
+  Timing t{r.wall_s, thread_cpu_s() - cpu0, 0};
   if (live) {
     session->finish();
     t.bytes = clients[0]->bytes();
@@ -148,12 +160,15 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();  // --benchmark_filter=NONE: only the budget below
   benchmark::Shutdown();
   // Alternating runs, so that both see the same load of a shared machine; medians of 7 pairs.
-  std::vector<double> plain, live;
+  std::vector<double> plain, live, plain_cpu, live_cpu;
   std::size_t bytes = 0;
   for (int k = 0; k < 7; ++k) {
-    plain.push_back(run_once(false).wall);
+    const Timing p = run_once(false);
+    plain.push_back(p.wall);
+    plain_cpu.push_back(p.cpu);
     const Timing t = run_once(true);
     live.push_back(t.wall);
+    live_cpu.push_back(t.cpu);
     bytes = t.bytes;
   }
   const double ratio = median(live) / median(plain);
@@ -162,6 +177,8 @@ int main(int argc, char** argv) {
       "\nlive_bench (alternating runs, medians of 7): Sim 1 at rate 0 plain %.3f s, with --live and two "
       "clients %.3f s (each client read %.1f MB)\n",
       median(plain), median(live), static_cast<double>(bytes) / 1e6);
+  std::printf("live_bench: the loop's thread alone: %.3f s CPU plain, %.3f s live (x%.3f)\n",
+              median(plain_cpu), median(live_cpu), median(live_cpu) / median(plain_cpu));
   std::printf("live_bench: budget <= 5%% slower: %s (x%.3f, %+.1f%%)\n", ok ? "met" : "MISSED", ratio,
               100 * (ratio - 1));
   return check && !ok ? 1 : 0;

@@ -205,10 +205,15 @@ struct LiveServer::Impl {
   // --- the live graph ------------------------------------------------------------------------
   void build_graph_message() { graph_latest = graph_message(client_dropped); }
   void send_graph(Client& c) {
-    if (graph_latest.empty()) build_graph_message();
     send_sample(c, graph_topic, control.now_ns(), graph_latest.data(), graph_latest.size());
   }
-  /// About every kGraphMs: a new message to every client subscribed to the graph channel.
+  bool graph_watched() const {
+    for (const auto& [h, c] : clients)
+      if (c.open && c.queue.subscription(graph_topic) >= 0) return true;
+    return false;
+  }
+  /// About every kGraphMs: a new message to every client subscribed to the graph channel (none
+  /// is built while no client is).
   void on_graph_timer() {
     const auto wall = std::chrono::steady_clock::now();
     if (graph_topic < 0) return;
@@ -219,6 +224,7 @@ struct LiveServer::Impl {
     if (wall - graph_sent_at < std::chrono::milliseconds(kGraphMs)) return;
     graph_sent_at = wall;
     graph_prepared = false;
+    if (!graph_watched()) return;
     build_graph_message();
     for (auto& [h, c] : clients)
       if (c.open) send_graph(c);
@@ -397,10 +403,12 @@ struct LiveServer::Impl {
         status(c, 2, error);
         continue;
       }
-      if (graph_channel)
-        send_graph(c);  // the latest, at once
-      else
+      if (graph_channel) {
+        build_graph_message();  // from the latest snapshot, at once
+        send_graph(c);
+      } else {
         feed.want(static_cast<int>(topic), +1);
+      }
     }
   }
 
