@@ -2,8 +2,9 @@
 // into nothing (a dry replay) or into a graph (--graph G).
 //
 // Dry replay: the recording is read through the reader's time window (--start/--end, seeking by
-// the chunk index) and the channel filter (--topics globs over topic names). Each message is
-// released when wall time since the start reaches (log_time - first log_time) / rate; --rate 0
+// the chunk index) and the channel filter (--topics globs over topic names), by ReplayPlayer
+// (replay_player.h). Each message is released when wall time since the start reaches
+// (log_time - window start) / rate; --rate 0
 // releases them as fast as they can be read (useful in tests and to check counts). --loop starts
 // over at the end until interrupted. At the end it prints, per channel, the count and the
 // recorded and replayed time spans, and the worst lateness of a release against its due time.
