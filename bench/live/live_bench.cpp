@@ -1,16 +1,21 @@
 // live_bench: what the live server costs a run. Simulation 1 (graphs/paper/sim1_convergence.yaml,
-// its full 20 s) as fast as possible (rate 0), alone and with the live server as `cohort run
-// --live` wires it (a LiveFeed subscribed to every topic, the RunControl gate consulted every
-// tick) and two WebSocket clients subscribed to every channel, each reading everything on a
-// thread of its own (plain sockets: the handshake, one subscribe, then read until closed).
+// its full 20 s) as fast as possible (rate 0), alone and with the live session as `cohort run
+// --live` wires it (its feed subscribed to every topic, its gate consulted every tick, the live
+// graph's snapshots of counts, steps and warnings) and two WebSocket clients subscribed to every
+// channel, /cohort/graph included, each reading everything on a thread of its own (plain
+// sockets: the handshake, one subscribe, then read until closed).
 //
 // BM_Sim1/0 is the plain run, BM_Sim1/1 the live one. After them it prints the slowdown from
 // runs that alternate between the two (medians of seven pairs) against its budget, at most 5%
-// slower; with --live_bench_check it exits 1 when the budget is missed.
+// slower; with --live_bench_check it exits 1 when the budget is missed. It also prints the CPU
+// time of the loop's thread alone, which other load on the machine changes less than wall time:
+// on a machine whose cores are all busy, the server's and the clients' threads take wall time
+// from the loop that they do not take on an idle one.
 #include <arpa/inet.h>
 #include <benchmark/benchmark.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,7 +32,7 @@
 #include "bench/support/paper_graphs.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
-#include "framework/live/live_server.h"
+#include "framework/live/live_session.h"
 
 namespace {
 
@@ -83,37 +88,53 @@ class ReadingClient {
 
 struct Timing {
   double wall = 0;        // [s] of the run loop
+  double cpu = 0;         // [s] of the loop's thread during the run loop
   std::size_t bytes = 0;  // received by the first client
 };
+
+double thread_cpu_s() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
 
 /// One full Sim 1 run at rate 0, with or without the live server and two clients [s].
 Timing run_once(bool live) {
   Executor ex(sim1(), registry());
   RunOptions ro;
   ro.rate = 0;
-  live::LiveFeed feed;
-  std::unique_ptr<live::RunControl> control;
-  std::unique_ptr<live::LiveServer> server;
+  std::unique_ptr<live::LiveSession> session;
   std::vector<std::unique_ptr<ReadingClient>> clients;
   if (live) {
-    ex.subscribe(feed, [](const Topic&) { return true; });
-    control = std::make_unique<live::RunControl>(0.0, false, nullptr);
-    live::LiveOptions o;
-    o.port = 0;
-    server =
-        std::make_unique<live::LiveServer>(feed, *control, live::topic_edges(ex.spec(), feed.topics()), o);
-    server->start();
+    live::SessionOptions so;
+    so.server.port = 0;
+    so.step_ns = ex.step_ns();
+    session = std::make_unique<live::LiveSession>(so);
+    ex.subscribe(session->feed(), [](const Topic&) { return true; });
+    session->describe(live::describe_graph(ex.spec(), registry()),
+                      live::topic_edges(ex.spec(), session->feed().topics()));
+    session->on_progress([&ex](std::int64_t, std::vector<live::ComponentProgress>& out) {  // as cohort run
+      out.resize(ex.size());
+      for (std::size_t i = 0; i < ex.size(); ++i) {
+        out[i].steps = ex.stats(i).steps;
+        const auto& w = ex.context(i).warnings();
+        out[i].warnings.resize(w.size());
+        for (std::size_t j = 0; j < w.size(); ++j) out[i].warnings[j] = {w[j].what, w[j].count};
+      }
+    });
+    session->start();
     for (int i = 0; i < 2; ++i)
-      clients.push_back(std::make_unique<ReadingClient>(server->port(), ex.topics().size()));
-    while (server->counts().connections < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      clients.push_back(std::make_unique<ReadingClient>(session->port(), ex.topics().size() + 1));
+    while (session->counts().connections < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the subscriptions land
-    live::RunControl* c = control.get();
-    ro.gate = [c, &ex](double& rate) { return c->before_tick(ex.now_ns(), rate); };
+    live::LiveSession* s = session.get();
+    ro.gate = [s, &ex](double& rate) { return s->gate(ex.now_ns(), rate); };
   }
+  const double cpu0 = thread_cpu_s();
   const RunResult r = ex.run(ro);
-  Timing t{r.wall_s, 0};
+  Timing t{r.wall_s, thread_cpu_s() - cpu0, 0};
   if (live) {
-    server->stop();
+    session->finish();
     t.bytes = clients[0]->bytes();
   }
   return t;
@@ -139,12 +160,15 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();  // --benchmark_filter=NONE: only the budget below
   benchmark::Shutdown();
   // Alternating runs, so that both see the same load of a shared machine; medians of 7 pairs.
-  std::vector<double> plain, live;
+  std::vector<double> plain, live, plain_cpu, live_cpu;
   std::size_t bytes = 0;
   for (int k = 0; k < 7; ++k) {
-    plain.push_back(run_once(false).wall);
+    const Timing p = run_once(false);
+    plain.push_back(p.wall);
+    plain_cpu.push_back(p.cpu);
     const Timing t = run_once(true);
     live.push_back(t.wall);
+    live_cpu.push_back(t.cpu);
     bytes = t.bytes;
   }
   const double ratio = median(live) / median(plain);
@@ -153,6 +177,8 @@ int main(int argc, char** argv) {
       "\nlive_bench (alternating runs, medians of 7): Sim 1 at rate 0 plain %.3f s, with --live and two "
       "clients %.3f s (each client read %.1f MB)\n",
       median(plain), median(live), static_cast<double>(bytes) / 1e6);
+  std::printf("live_bench: the loop's thread alone: %.3f s CPU plain, %.3f s live (x%.3f)\n",
+              median(plain_cpu), median(live_cpu), median(live_cpu) / median(plain_cpu));
   std::printf("live_bench: budget <= 5%% slower: %s (x%.3f, %+.1f%%)\n", ok ? "met" : "MISSED", ratio,
               100 * (ratio - 1));
   return check && !ok ? 1 : 0;
