@@ -163,12 +163,13 @@ class Reader {
       return with;
     }
     Env env;
+    const std::size_t errors_before = diag_.size();
     for (const auto& [k, def] : args->entries) {
       auto it = with.find(k.text);
       if (it != with.end())
         env[k.text] = it->second;
       else if (def.kind != YamlNode::Null)
-        env[k.text] = def;
+        env[k.text] = default_value(def, env, errors_before);
       else if (!top)
         diag_.error(from, "including '" + path + "' needs argument '" + k.text + "'");
       else
@@ -181,6 +182,16 @@ class Reader {
         diag_.error(v.loc, "'" + path + "' takes no argument '" + name + "'; it takes: " + known);
       }
     return env;
+  }
+
+  /// An argument's default, which may use the arguments before it; when one of those is
+  /// missing (already reported since errors_before), what that breaks here is not repeated.
+  YamlNode default_value(const YamlNode& def, const Env& env, std::size_t errors_before) {
+    Diagnostics local;
+    YamlNode v = substitute(def, env, local);
+    if (diag_.size() == errors_before)
+      for (const Diagnostic& d : local.items()) diag_.error(d.loc, d.message);
+    return v;
   }
 
   void read_includes(const YamlNode& inc, const Env& env, const std::string& path) {

@@ -116,6 +116,15 @@ bool to_value(const YamlNode& n, const ParamSpec& spec, ParamValue& out, Diagnos
   return false;
 }
 
+/// A process name: a letter or '_', then letters, digits or '_' (it becomes part of DDS topic
+/// names, which take no '-', and a command-line word).
+bool valid_identifier(const std::string& s) {
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
 bool valid_name(const std::string& s) {
   if (s.empty()) return false;
   for (char c : s)
@@ -282,6 +291,12 @@ class Validator {
           seen[rc.name.text] = rc.name.loc;
         }
       }
+      if (rc.process.kind != YamlNode::Null &&
+          (!rc.process.is_scalar() || !valid_identifier(rc.process.text)))
+        diag_.error(rc.process.loc,
+                    "process name " +
+                        (rc.process.is_scalar() ? "'" + rc.process.text + "'" : shown(rc.process)) +
+                        " must be an identifier: a letter or '_', then letters, digits or '_'");
       if (rc.type.kind == YamlNode::Null) continue;
       if (!reg_.has(rc.type.text)) {
         const std::string near = closest(rc.type.text, types);

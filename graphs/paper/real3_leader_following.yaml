@@ -26,6 +26,7 @@ include:
 components:
   - name: plant
     type: omni_plant
+    process: plant
     rate: 100
     params:
       robots: [[1, 3.0, -2.0, 3.141592653589793], [2, 3.0, 0.0, 3.141592653589793],

@@ -23,6 +23,7 @@ include:
 components:
   - name: plant
     type: omni_plant
+    process: plant
     rate: 100
     params:
       robots: [[1, 4.3, 0.0, 3.141592653589793], [2, 4.3, -3.1, 3.141592653589793],

@@ -17,6 +17,7 @@ include:
 components:
   - name: plant
     type: omni_plant
+    process: plant
     rate: 100
     params:
       robots: [[1, -3.0, -1.5, 0.0], [2, -3.0, 0.2, 0.0], [3, -3.0, 1.8, 0.0]]

@@ -19,10 +19,12 @@ include:
 components:
   - name: link
     type: team_dropout
+    process: plant            # the network between the plant and the robots
     rate: 100
     params: {robot: 1, at: 12.0}
   - name: silence_1
     type: cmd_dropout
+    process: robot_1
     rate: 100
     params: {at: 12.0}
 connections:

@@ -10,6 +10,7 @@ args:
   mate_a: null              # the two teammates whose cameras this robot's estimator also fuses
   mate_b: null
   leader: null              # preferred leader in target absence (the paper's fixed leader)
+  process: "robot_${id}"    # the process this robot's components run in when the team is split
   p_val: 0.0                # P_val of (18d): -1 behind the moving ball, 0 beside it, 1 in front
   p_val_follow: 1.0         # P_val of (19c): 1 behind the leader, 0 beside it, -1 ahead of it
   v_max: 1.5                # [m/s] robots in formation: 1.5 in the simulations, 0.7 real (section 3)
@@ -34,10 +35,11 @@ include:
     with: {id: "${id}", mate_a: "${mate_a}", mate_b: "${mate_b}", p_val: "${p_val}",
            p_val_follow: "${p_val_follow}", v_max: "${v_max}", noise: "${noise}",
            vision_range: "${vision_range}", estimator: "${estimator}", cmd_sink: "${cmd_sink}",
-           walls: "${walls}", d_val: "${d_val}"}
+           process: "${process}", walls: "${walls}", d_val: "${d_val}"}
 components:
   - name: "mode_${id}"
     type: mode_switch
+    process: "${process}"
     rate: 100
     params:
       id: "${id}"
@@ -48,16 +50,19 @@ components:
       initial: "${initial}"
   - name: "planner_${id}"
     type: leader_planner
+    process: "${process}"
     rate: 20
     params: {id: "${id}", area: "${area}", margin: "${margin}", spacing: "${spacing}", walls: "${walls}"}
   # Track mode's way round what blocks the line to the target (a barrier's gap the ball rolled
   # through): the NMPFC heads for its waypoint while a detour is active (nmpfc README, decision 12).
   - name: "approach_${id}"
     type: approach
+    process: "${process}"
     rate: 10
     params: {id: "${id}", area: "${area}", walls: "${walls}", d_val: "${d_val}"}
   - name: "follower_${id}"
     type: path_follower
+    process: "${process}"
     rate: 50
     params: {id: "${id}", speed: "${leader_speed}"}
 connections:

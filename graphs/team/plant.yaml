@@ -11,9 +11,11 @@ args:
   pushes: []                # [[t_start, t_end, body, fx, fy]]
   ball_removals: []         # [[t_remove, t_reinsert, x, y]]
   teleports: []             # [[t, body, x, y, theta]]
+  process: plant            # the process the plant runs in when the team is split
 components:
   - name: plant
     type: omni_plant
+    process: "${process}"
     rate: 100                  # 10 ms steps of two 5 ms SemiExplicitEuler substeps
     params:
       robots: "${robots}"

@@ -6,6 +6,7 @@ args:
   id: null                  # robot id (1-based, as in the paper)
   mate_a: null              # the two teammates whose cameras this robot's estimator also fuses
   mate_b: null
+  process: "robot_${id}"  # the process this robot's components run in when the team is split
   p_val: 0.0                # P_val of (18d): -1 behind the moving ball, 0 beside it, 1 in front
   p_val_follow: 1.0         # P_val of (19c): 1 behind the leader, 0 beside it, -1 ahead of it
                             # (used only when a mode switch puts the NMPFC in Follow)
@@ -29,14 +30,17 @@ args:
 components:
   - name: "vision_${id}"
     type: vision
+    process: "${process}"
     rate: 25
     params: {id: "${id}", k1: "${k1}", k2: "${k2}", noise: "${noise}", max_range: "${vision_range}"}
   - name: "estimator_${id}"
     type: estimator
+    process: "${process}"
     rate: 25
     params: {id: "${id}", mode: "${estimator}", velocity_decay: "${velocity_decay}", accel_noise: "${accel_noise}"}
   - name: "nmpfc_${id}"
     type: nmpfc
+    process: "${process}"
     rate: 10
     params: {id: "${id}", p_val: "${p_val}", p_val_follow: "${p_val_follow}", v_max: "${v_max}", k1: "${k1}",
              k2: "${k2}", b_fc: "${b_fc}", lambda_a: "${lambda_a}", d_val: "${d_val}", walls: "${walls}"}

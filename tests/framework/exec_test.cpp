@@ -205,6 +205,9 @@ TEST(Includes, TeamDefinedOnceResolvesArgumentsAndOverrides) {
   EXPECT_EQ(std::get<double>(g->components[3].params.at("k")), 10.0);    // g_2, from `with`
   EXPECT_EQ(std::get<double>(g->components[5].params.at("k")), 1000.0);  // g_3, from --set
   EXPECT_EQ(g->clock.duration_s, 0.05);
+  EXPECT_EQ(g->components[0].process, "member_1");  // the default, from the argument before it
+  EXPECT_EQ(g->components[5].process, "member_3");
+  EXPECT_EQ(g->components[6].process, "");  // total: untagged
   EXPECT_EQ(g->files.size(), 2u);
   EXPECT_EQ(g->overrides, o.overrides);
 
