@@ -9,6 +9,8 @@
 #include "framework/cli/dds_run.h"
 #include "framework/cli/live_run.h"
 #include "framework/cli/load.h"
+#include "framework/cli/lockstep_run.h"
+#include "framework/cli/processes.h"
 #include "framework/cli/run_support.h"
 #include "framework/exec/executor.h"
 #include "framework/exec/tracer.h"
@@ -25,10 +27,12 @@ struct RunArgs {
   double rate = 0;  ///< simulated seconds per wall second; 0 = as fast as possible
   bool realtime = false, quiet = false, profile = false;
   std::string trace;
-  std::string record;  ///< MCAP file to write
-  std::string topics;  ///< comma-separated globs of topics to record
-  LiveArgs live;       ///< --live
-  DdsRunArgs dds;      ///< --dds, --domain, --network
+  std::string record;        ///< MCAP file to write
+  std::string topics;        ///< comma-separated globs of topics to record
+  LiveArgs live;             ///< --live
+  DdsRunArgs dds;            ///< --dds, --domain, --network
+  std::string process;       ///< --process: run this process of the split graph
+  double peer_timeout = 30;  ///< --peer-timeout [s]
 };
 
 void print_profile(const Executor& ex) {
@@ -45,7 +49,8 @@ void print_profile(const Executor& ex) {
 }
 
 void print_summary(const RunArgs& a, const RunResult& r, bool simulated) {
-  std::fprintf(stderr, "%s: %.3f s %s in %.3f s wall (x%.1f real time), %llu ticks%s\n", a.graph.c_str(),
+  const std::string what = a.process.empty() ? a.graph : a.graph + " [" + a.process + "]";
+  std::fprintf(stderr, "%s: %.3f s %s in %.3f s wall (x%.1f real time), %llu ticks%s\n", what.c_str(),
                r.sim_s, simulated ? "simulated" : "on the wall clock", r.wall_s,
                r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, static_cast<unsigned long long>(r.ticks),
                r.stopped ? " (stopped)" : "");
@@ -54,26 +59,77 @@ void print_summary(const RunArgs& a, const RunResult& r, bool simulated) {
                  static_cast<unsigned long long>(r.late_ticks));
 }
 
+/// The command-line mistakes the parser cannot see; prints them and returns false.
+bool arguments_agree(const RunArgs& a) {
+  if (!a.process.empty() && a.dds.on) {
+    std::fprintf(stderr, "cohort run: error: --process carries its channels over DDS itself; drop --dds\n");
+    return false;
+  }
+  if (a.process.empty() && !a.dds.on && a.dds.placed()) {
+    std::fprintf(stderr, "cohort run: error: --domain and --network need --dds or --process\n");
+    return false;
+  }
+  return true;
+}
+
+/// The DDS side of the run: with --dds, or with --process on the wall clock, the bridge
+/// (latest-value topics, each process paced by itself); with --process on the simulated clock,
+/// lockstep. False, printed, when Cyclone refuses.
+bool connect(const RunArgs& a, const GraphSpec& whole, const Registry& reg, Executor& ex,
+             const StopOnSignal& signals, std::unique_ptr<DdsBridge>& bridge,
+             std::unique_ptr<LockstepRun>& lockstep) {
+  try {
+    const bool wall = whole.clock.mode == ClockMode::Wall;
+    if (a.dds.on || (!a.process.empty() && wall)) bridge = std::make_unique<DdsBridge>(a.dds, ex);
+    if (!a.process.empty() && !wall)
+      lockstep = std::make_unique<LockstepRun>(a.dds, whole, a.process, reg, ex, signals);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cohort: error: %s\n", e.what());
+    return false;
+  }
+  return true;
+}
+
+/// The start barrier of a lockstep process; false, printed (and the recording closed), when it
+/// fails. A stop meanwhile is not a failure: the run then ends at once.
+bool start_lockstep(LockstepRun& lockstep, double timeout_s, record::RunRecording* recording, bool quiet) {
+  try {
+    lockstep.start(timeout_s);
+    return true;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cohort: error: %s\n", e.what());
+    lockstep.finish(dds::RunState::Failed);
+    if (recording) recording->finish(stderr, quiet);
+    return false;
+  }
+}
+
+record::Metadata metadata_of(const RunArgs& a, const GraphSpec& spec) {
+  record::Metadata m =
+      record::run_metadata(spec.file, spec.source_text, spec.clock.seed, overrides_of(a.sets, a.duration));
+  if (!a.process.empty()) m.entries["process"] = a.process;
+  return m;
+}
+
 int run(const RunArgs& a, const Registry& reg) {
   // From the start, so that a signal during set-up also ends the run cleanly.
   const StopOnSignal signals;
+  if (!arguments_agree(a)) return kBadInput;
   LoadOptions opts;
   opts.overrides = a.sets;
   if (a.duration > 0) opts.duration_s = a.duration;
   if (a.seed >= 0) opts.seed = static_cast<std::uint64_t>(a.seed);
   if (a.dds.on) opts.external = dds_external_channels(a.graph, reg);
-  auto spec = load_or_report(a.graph, reg, opts);
+  const auto whole = load_or_report(a.graph, reg, opts);
+  if (!whole) return kBadInput;
+  auto spec = a.process.empty() ? whole : process_part(*whole, a.process, reg, "cohort run");
   if (!spec) return kBadInput;
 
   Executor ex(*spec, reg);
   ex.set_profiling(a.profile);
   std::unique_ptr<DdsBridge> dds;
-  try {
-    if (a.dds.on) dds = std::make_unique<DdsBridge>(a.dds, ex);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cohort: error: %s\n", e.what());
-    return kFailure;
-  }
+  std::unique_ptr<LockstepRun> lockstep;
+  if (!connect(a, *whole, reg, ex, signals, dds, lockstep)) return kFailure;
   std::unique_ptr<Tracer> tracer;
   if (!a.trace.empty()) {
     try {
@@ -87,10 +143,7 @@ int run(const RunArgs& a, const Registry& reg) {
   std::unique_ptr<record::RunRecording> recording;
   if (!a.record.empty()) {
     int failed = kOk;
-    recording = start_recording(a.record, a.topics,
-                                record::run_metadata(spec->file, spec->source_text, spec->clock.seed,
-                                                     overrides_of(a.sets, a.duration)),
-                                ex, "cohort", failed);
+    recording = start_recording(a.record, a.topics, metadata_of(a, *spec), ex, "cohort", failed);
     if (!recording) return failed;
   }
 
@@ -101,11 +154,16 @@ int run(const RunArgs& a, const Registry& reg) {
   std::unique_ptr<LiveRun> live;
   int live_failed = kOk;
   if (a.live.on() && !(live = start_live(a.live, ex, ro, a.quiet, live_failed))) return live_failed;
+  if (lockstep && !start_lockstep(*lockstep, a.peer_timeout, recording.get(), a.quiet)) return kFailure;
   RunDisplay display;
   display.progress = !a.quiet && simulated;
   display.quiet = a.quiet;
   display.total_s = spec->clock.duration_s;
   const std::optional<RunResult> r = run_graph(ex, ro, display, recording.get());
+  if (lockstep)
+    lockstep->finish(!r           ? dds::RunState::Failed
+                     : r->stopped ? dds::RunState::Stopped
+                                  : dds::RunState::Finished);
   if (!r) return kFailure;
 
   if (recording && !recording->finish(stderr, a.quiet)) return kFailure;
@@ -115,6 +173,7 @@ int run(const RunArgs& a, const Registry& reg) {
   }
   if (!a.quiet) print_summary(a, *r, simulated);
   if (dds) dds->report(a.quiet);
+  if (lockstep) lockstep->report(a.quiet, r->sim_s - r->start_s);
   // Warnings counted by components, even with --quiet: they mean something went wrong.
   print_warnings(ex);
   if (a.profile) print_profile(ex);
@@ -146,6 +205,15 @@ void add_run_command(CLI::App& app, const Registry& reg, int& exit_code) {
                   "with --record: comma-separated globs of topics to record (default all)");
   add_live_options(cmd, a->live);
   add_dds_run_options(cmd, a->dds);
+  cmd->add_option(
+      "--process", a->process,
+      "run one process of the graph split by its `process:` tags (untagged components: main), its "
+      "connections to the others over DDS: in lockstep on the simulated clock, paced by itself on "
+      "the wall clock");
+  cmd->add_option(
+         "--peer-timeout", a->peer_timeout,
+         "with --process: seconds to wait for the other processes before the run starts (default 30)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([a, &reg, &exit_code] { exit_code = run(*a, reg); });
 }
 

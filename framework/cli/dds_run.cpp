@@ -25,15 +25,14 @@ std::string input_type(const RawGraph& raw, const Registry& registry, const std:
 }  // namespace
 
 void add_dds_run_options(CLI::App* cmd, DdsRunArgs& a) {
-  CLI::Option* dds =
-      cmd->add_flag("--dds", a.on,
-                    "read the graph's external channels from DDS and publish every topic on DDS "
-                    "(topic cohort/<component>/<port>; loopback only unless --network)");
-  cmd->add_option("--domain", a.domain, "with --dds: DDS domain id (default 0)")
-      ->check(CLI::Range(0, 232))
-      ->needs(dds);
-  cmd->add_option("--network", a.network, "with --dds: use this network interface instead of loopback")
-      ->needs(dds);
+  cmd->add_flag("--dds", a.on,
+                "read the graph's external channels from DDS and publish every topic on DDS "
+                "(topic cohort/<component>/<port>; loopback only unless --network)");
+  cmd->add_option("--domain", a.domain, "with --dds or --process: DDS domain id (default 0)")
+      ->check(CLI::Range(0, 232));
+  cmd->add_option("--network", a.network,
+                  "with --dds or --process: use this network interface instead of loopback");
+  a.command = cmd;
 }
 
 ExternalChannels dds_external_channels(const std::string& graph, const Registry& registry) {

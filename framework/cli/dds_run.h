@@ -24,6 +24,11 @@ struct DdsRunArgs {
   bool on = false;      ///< --dds
   unsigned domain = 0;  ///< --domain
   std::string network;  ///< --network IFACE; empty: loopback (or CYCLONEDDS_URI)
+  const CLI::App* command = nullptr;
+  /// --domain or --network was given (they need --dds or --process, which the command checks).
+  bool placed() const {
+    return command && (command->count("--domain") > 0 || command->count("--network") > 0);
+  }
 };
 
 /// Adds --dds, --domain and --network to `cmd`.

@@ -33,6 +33,10 @@ const std::atomic<bool>* StopOnSignal::flag() const {
   return &g_stop;
 }
 
+void StopOnSignal::request() const {
+  g_stop.store(true);
+}
+
 std::map<std::string, std::string> overrides_of(const std::vector<std::string>& sets, double duration_s) {
   std::map<std::string, std::string> m;
   for (const auto& s : sets) {

@@ -24,6 +24,9 @@ class StopOnSignal {
   StopOnSignal(const StopOnSignal&) = delete;
   StopOnSignal& operator=(const StopOnSignal&) = delete;
   const std::atomic<bool>* flag() const;
+  /// Sets flag() as a signal would: a stop asked from within (a peer process that was stopped).
+  /// Safe from any thread.
+  void request() const;
 };
 
 /// The overrides that re-create a run, for its "cohort.run" metadata: every --set line, and
