@@ -74,6 +74,9 @@ LockstepRun::LockstepRun(const DdsRunArgs& dds_args, const GraphSpec& whole, con
   dds::DdsOptions o;
   o.domain = dds_args.domain;
   o.network = dds_args.network;
+  // finish() waits for the peers' acknowledgements itself; lingering in the writers' deletion
+  // would only hold a failed process up for a second per writer that a lost peer never acked.
+  o.writer_linger_s = 0;
   participant_ = std::make_unique<dds::DdsParticipant>(o);
   outbox_ =
       std::make_unique<lockstep::Outbox>(ex, plan_, [this](std::size_t i, const Slot& s) { send(i, s); });
@@ -120,7 +123,8 @@ bool LockstepRun::start(double timeout_s) {
 
 void LockstepRun::finish(dds::RunState end) {
   const lockstep::Report r = outbox_->report();
-  const auto timeout = std::chrono::milliseconds(end == dds::RunState::Finished ? 5000 : 1000);
+  // A failed or stopped run tells the peers that still listen; a lost one never acknowledges.
+  const auto timeout = std::chrono::milliseconds(end == dds::RunState::Finished ? 5000 : 200);
   if (!link_->finish(end, r.steps, r.samples, timeout) && end == dds::RunState::Finished)
     std::fprintf(stderr, "warning: lockstep: not every peer acknowledged the end of the run\n");
 }

@@ -25,11 +25,20 @@ Domains& domains() {
   return d;
 }
 
+/// `xml` (one of the configurations below) with the writers' linger duration of `o`.
+std::string with_linger(std::string xml, const DdsOptions& o) {
+  if (o.writer_linger_s < 0) return xml;
+  const std::size_t end = xml.rfind("</Domain>");
+  xml.insert(end, "<Internal><WriterLingerDuration>" + std::to_string(o.writer_linger_s) +
+                      " s</WriterLingerDuration></Internal>");
+  return xml;
+}
+
 std::string config_for(const DdsOptions& o) {
-  if (!o.network.empty()) return network_config(o.network);
+  if (!o.network.empty()) return with_linger(network_config(o.network), o);
   const char* uri = std::getenv("CYCLONEDDS_URI");
   if (uri && *uri) return std::string();
-  return loopback_config();
+  return with_linger(loopback_config(), o);
 }
 
 }  // namespace
