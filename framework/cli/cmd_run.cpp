@@ -12,6 +12,7 @@
 #include "framework/cli/lockstep_run.h"
 #include "framework/cli/processes.h"
 #include "framework/cli/run_support.h"
+#include "framework/cli/wall_peers.h"
 #include "framework/exec/executor.h"
 #include "framework/exec/tracer.h"
 #include "framework/record/run_metadata.h"
@@ -77,12 +78,14 @@ bool arguments_agree(const RunArgs& a) {
 /// lockstep. False, printed, when Cyclone refuses.
 bool connect(const RunArgs& a, const GraphSpec& whole, const Registry& reg, Executor& ex,
              const StopOnSignal& signals, std::unique_ptr<DdsBridge>& bridge,
-             std::unique_ptr<LockstepRun>& lockstep) {
+             std::unique_ptr<SplitProcess>& split) {
   try {
     const bool wall = whole.clock.mode == ClockMode::Wall;
     if (a.dds.on || (!a.process.empty() && wall)) bridge = std::make_unique<DdsBridge>(a.dds, ex);
+    if (!a.process.empty() && wall)
+      split = std::make_unique<WallPeers>(a.dds, whole, a.process, reg, signals);
     if (!a.process.empty() && !wall)
-      lockstep = std::make_unique<LockstepRun>(a.dds, whole, a.process, reg, ex, signals);
+      split = std::make_unique<LockstepRun>(a.dds, whole, a.process, reg, ex, signals);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cohort: error: %s\n", e.what());
     return false;
@@ -90,15 +93,15 @@ bool connect(const RunArgs& a, const GraphSpec& whole, const Registry& reg, Exec
   return true;
 }
 
-/// The start barrier of a lockstep process; false, printed (and the recording closed), when it
-/// fails. A stop meanwhile is not a failure: the run then ends at once.
-bool start_lockstep(LockstepRun& lockstep, double timeout_s, record::RunRecording* recording, bool quiet) {
+/// The start barrier of a process of a split run; false, printed (and the recording closed), when
+/// it fails. A stop meanwhile is not a failure: the run then ends at once.
+bool start_split(SplitProcess& split, double timeout_s, record::RunRecording* recording, bool quiet) {
   try {
-    lockstep.start(timeout_s);
+    split.start(timeout_s);
     return true;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cohort: error: %s\n", e.what());
-    lockstep.finish(dds::RunState::Failed);
+    split.finish(dds::RunState::Failed);
     if (recording) recording->finish(stderr, quiet);
     return false;
   }
@@ -128,8 +131,8 @@ int run(const RunArgs& a, const Registry& reg) {
   Executor ex(*spec, reg);
   ex.set_profiling(a.profile);
   std::unique_ptr<DdsBridge> dds;
-  std::unique_ptr<LockstepRun> lockstep;
-  if (!connect(a, *whole, reg, ex, signals, dds, lockstep)) return kFailure;
+  std::unique_ptr<SplitProcess> split;
+  if (!connect(a, *whole, reg, ex, signals, dds, split)) return kFailure;
   std::unique_ptr<Tracer> tracer;
   if (!a.trace.empty()) {
     try {
@@ -154,16 +157,14 @@ int run(const RunArgs& a, const Registry& reg) {
   std::unique_ptr<LiveRun> live;
   int live_failed = kOk;
   if (a.live.on() && !(live = start_live(a.live, ex, ro, a.quiet, live_failed))) return live_failed;
-  if (lockstep && !start_lockstep(*lockstep, a.peer_timeout, recording.get(), a.quiet)) return kFailure;
+  if (split && !start_split(*split, a.peer_timeout, recording.get(), a.quiet)) return kFailure;
   RunDisplay display;
   display.progress = !a.quiet && simulated;
   display.quiet = a.quiet;
   display.total_s = spec->clock.duration_s;
   const std::optional<RunResult> r = run_graph(ex, ro, display, recording.get());
-  if (lockstep)
-    lockstep->finish(!r           ? dds::RunState::Failed
-                     : r->stopped ? dds::RunState::Stopped
-                                  : dds::RunState::Finished);
+  if (split)
+    split->finish(!r ? dds::RunState::Failed : r->stopped ? dds::RunState::Stopped : dds::RunState::Finished);
   if (!r) return kFailure;
 
   if (recording && !recording->finish(stderr, a.quiet)) return kFailure;
@@ -173,7 +174,7 @@ int run(const RunArgs& a, const Registry& reg) {
   }
   if (!a.quiet) print_summary(a, *r, simulated);
   if (dds) dds->report(a.quiet);
-  if (lockstep) lockstep->report(a.quiet, r->sim_s - r->start_s);
+  if (split) split->report(a.quiet, r->sim_s - r->start_s);
   // Warnings counted by components, even with --quiet: they mean something went wrong.
   print_warnings(ex);
   if (a.profile) print_profile(ex);

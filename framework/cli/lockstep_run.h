@@ -14,7 +14,7 @@
 
 #include "framework/cli/dds_run.h"
 #include "framework/cli/run_support.h"
-#include "framework/dds/lockstep_status.h"
+#include "framework/cli/split_process.h"
 #include "framework/exec/lockstep.h"
 
 namespace cohort {
@@ -23,25 +23,21 @@ namespace dds {
 class LockstepLink;
 }  // namespace dds
 
-class LockstepRun {
+class LockstepRun final : public SplitProcess {
  public:
   /// Creates the DDS participant and the link, and the lockstep Outbox and Inbox of `ex`, which
   /// runs the part of `whole` (with_main_process applied) that `process` runs. A peer that was
   /// stopped stops this run through `signals`. Throws std::runtime_error when Cyclone refuses.
   LockstepRun(const DdsRunArgs& dds, const GraphSpec& whole, const std::string& process,
               const Registry& registry, Executor& ex, const StopOnSignal& signals);
-  ~LockstepRun();
+  ~LockstepRun() override;
   LockstepRun(const LockstepRun&) = delete;
   LockstepRun& operator=(const LockstepRun&) = delete;
 
-  /// The start barrier, at most timeout_s [s]: false when the run was stopped meanwhile. Throws
-  /// std::runtime_error (naming the processes not seen).
-  bool start(double timeout_s);
-  /// After the run: publishes how it ended and waits until the peers have acknowledged it.
-  void finish(dds::RunState end);
-  /// Prints, unless quiet, what was carried and how often this process waited on its peers
-  /// over sim_s simulated seconds.
-  void report(bool quiet, double sim_s) const;
+  bool start(double timeout_s) override;
+  void finish(dds::RunState end) override;
+  /// Also how often this process waited on its peers.
+  void report(bool quiet, double sim_s) const override;
 
  private:
   /// Before each tick: reports when a producer's last step published nothing on an export.

@@ -45,7 +45,7 @@ std::vector<std::string> LockstepLink::Impl::unmatched() {
         continue;
       }
       if (p->latest.run != plan.run)
-        throw std::runtime_error("lockstep: process " + p->name +
+        throw std::runtime_error("process " + p->name +
                                  " runs another graph, clock or seed than this one; start every process with "
                                  "the same graph file, --set, --duration and --seed");
       guid[p->name] = p->latest.participant;
@@ -90,8 +90,7 @@ bool LockstepLink::start(std::chrono::milliseconds timeout, const std::atomic<bo
   auto timed_out = [&](const std::vector<std::string>& missing) {
     char after[32];
     std::snprintf(after, sizeof after, "%g", std::chrono::duration<double>(timeout).count());
-    return std::runtime_error("lockstep: after " + std::string(after) +
-                              " s, processes not seen: " + joined(missing) +
+    return std::runtime_error("after " + std::string(after) + " s, processes not seen: " + joined(missing) +
                               " (each runs `cohort run GRAPH --process NAME` with the same graph, "
                               "in DDS domain " +
                               std::to_string(m.participant.options().domain) + ", on a network both reach)");

@@ -109,6 +109,7 @@ LockstepLink::Impl::Impl(DdsParticipant& p, LinkPlan pl, LinkHandlers h)
   for (const LinkTopic& t : plan.exports)
     for (const std::string& c : t.consumers) add_unique(peer_names, c);
   for (const LinkTopic& t : plan.imports) add_unique(peer_names, t.producer);
+  for (const std::string& p : plan.peers) add_unique(peer_names, p);
   self = guid_of(participant.entity());
   own.run = plan.run;
   own.participant = self;
@@ -196,7 +197,7 @@ void LockstepLink::Impl::create_status() {
 
 void LockstepLink::Impl::publish(RunState state) {
   own.state = state;
-  checked(dds_write(status_writer, &own), "lockstep: cannot publish the status of " + plan.process);
+  checked(dds_write(status_writer, &own), "cannot publish the status of " + plan.process);
   ++reports;
 }
 
@@ -261,6 +262,7 @@ bool LockstepLink::finish(RunState end, const std::vector<std::uint64_t>& steps,
                           const std::vector<std::uint64_t>& samples, std::chrono::milliseconds timeout) {
   fill(impl_->own.steps, steps);
   fill(impl_->own.samples, samples);
+  impl_->own.reason.assign(end == RunState::Failed ? impl_->failure() : std::string());
   try {
     impl_->publish(end);
   } catch (const std::runtime_error&) {

@@ -17,7 +17,11 @@
 // - A peer that publishes Failed, or is lost (its liveliness lease lapses, its participant goes)
 //   before a final status, is reported through LinkHandlers::fail, a quarter of a second after
 //   the loss so that a final status in flight still counts; one that publishes Stopped through
-//   LinkHandlers::stopped.
+//   LinkHandlers::stopped. A lost peer whose name comes back from another participant (a
+//   restarted process) is taken as that peer again.
+//
+// With no topics (LinkPlan::peers only), the link is the start barrier and peer watch of a
+// wall-clock split run, whose data the DDS bridge carries.
 #pragma once
 
 #include <atomic>
@@ -47,7 +51,10 @@ struct LinkPlan {
   std::string process;             ///< this process
   std::vector<LinkTopic> exports;  ///< written here, in the order of the status' steps and samples
   std::vector<LinkTopic> imports;  ///< read here
-  std::uint64_t run = 0;           ///< hash of the run (graph, clock, seed): every process has the same
+  /// Further processes to wait for and watch (the producers of the imports and the consumers of
+  /// the exports are peers anyway): a wall-clock run carries no topics here.
+  std::vector<std::string> peers;
+  std::uint64_t run = 0;  ///< hash of the run (graph, clock, seed): every process has the same
 };
 
 /// Called from Cyclone's threads.
@@ -90,7 +97,8 @@ class LockstepLink {
   /// Loop thread: publishes this process's progress (state Running).
   void report(const std::vector<std::uint64_t>& steps, const std::vector<std::uint64_t>& samples);
 
-  /// Publishes the final status (Finished, Stopped or Failed) and waits at most `timeout` until
+  /// Publishes the final status (Finished, Stopped or Failed, with the failure this link saw as
+  /// its reason) and waits at most `timeout` until
   /// the peers have acknowledged it and, when Finished, every sample written; false if they did
   /// not all.
   bool finish(RunState end, const std::vector<std::uint64_t>& steps,

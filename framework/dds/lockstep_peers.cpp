@@ -21,22 +21,23 @@ void LockstepLink::Impl::got_status(Peer& peer, const LockstepStatus& s) {
   bool twin = false;  // two writers of one status topic: two processes started under one name
   {
     std::lock_guard<std::mutex> lock(mutex);
-    twin = peer.seen && peer.latest.participant != s.participant;
+    twin = peer.seen && peer.latest.participant != s.participant && !peer.lost;
     if (!twin) {
+      if (peer.seen && peer.latest.participant != s.participant) peer.lost = false;  // restarted
       peer.seen = true;
       peer.latest = s;
     }
   }
   changed.notify_all();
   if (twin) {
-    fail("lockstep: two processes call themselves '" + peer.name +
-         "'; each process of a split run needs its own name");
+    fail("two processes call themselves '" + peer.name + "'; each process of a split run needs its own name");
     return;
   }
   if ((s.state == RunState::Running || s.state == RunState::Finished) && handlers.progress)
     handlers.progress(peer.name, values(s.steps), values(s.samples));
   if (s.state == RunState::Stopped && handlers.stopped) handlers.stopped(peer.name);
-  if (s.state == RunState::Failed) fail("lockstep: process " + peer.name + " failed");
+  if (s.state == RunState::Failed)
+    fail("process " + peer.name + " failed" + (s.reason.view().empty() ? "" : ": " + s.reason.str()));
 }
 
 void LockstepLink::Impl::lost(Peer& peer) {
@@ -62,9 +63,10 @@ void LockstepLink::Impl::watch() {
       continue;
     }
     deadlines.pop_front();
+    if (!peer->lost) continue;                                 // it came back (restarted)
     if (peer->seen && is_final(peer->latest.state)) continue;  // its final status came after all
-    const std::string why = "lockstep: process " + peer->name +
-                            " is gone (its DDS liveliness lapsed: killed, or no longer reachable)";
+    const std::string why =
+        "process " + peer->name + " is gone (its DDS liveliness lapsed: killed, or no longer reachable)";
     lock.unlock();
     fail(why);
     lock.lock();

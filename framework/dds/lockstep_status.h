@@ -30,7 +30,8 @@ struct LockstepStatus {
   std::array<std::uint8_t, 16> participant{};           ///< GUID of the process's DDS participant
   Bounded<std::uint64_t, kMaxLockstepExports> steps;    ///< per export: steps of its producer done
   Bounded<std::uint64_t, kMaxLockstepExports> samples;  ///< per export: samples published
-  COHORT_MESSAGE("cohort::lockstep::Status", state, run, participant, steps, samples)
+  FixedString<255> reason;  ///< Failed: why, when a peer made it fail (it names that peer)
+  COHORT_MESSAGE("cohort::lockstep::Status", state, run, participant, steps, samples, reason)
 };
 
 }  // namespace cohort::dds

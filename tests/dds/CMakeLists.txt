@@ -4,3 +4,6 @@ cohort_test(dds_codec_test SOURCES codec_test.cpp DEPS cohort_dds cohort_msgs)
 cohort_test(dds_bridge_test SOURCES bridge_test.cpp child_process.cpp DEPS cohort_dds cohort_msgs cohort_test_support
             LABELS "e2e")
 add_dependencies(dds_bridge_test cohort)
+cohort_test(dds_split_test SOURCES split_test.cpp split_support.cpp child_process.cpp
+            DEPS cohort_record cohort_test_support cohort_test_graph_run LABELS "e2e")
+add_dependencies(dds_split_test cohort)

@@ -1,0 +1,42 @@
+#include "framework/cli/wall_peers.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "framework/cli/processes.h"
+#include "framework/dds/lockstep_link.h"
+#include "framework/dds/participant.h"
+#include "framework/exec/lockstep.h"
+
+namespace cohort {
+
+WallPeers::WallPeers(const DdsRunArgs& dds_args, const GraphSpec& whole, const std::string& process,
+                     const Registry& registry, const StopOnSignal& signals)
+    : signals_(signals) {
+  const lockstep::Plan plan = lockstep::make_plan(with_main_process(whole), process, registry);
+  dds::LinkPlan p;
+  p.process = process;
+  p.peers = plan.senders;
+  for (const std::string& r : plan.receivers) p.peers.push_back(r);
+  p.run = run_hash(whole);
+  dds::DdsOptions o;
+  o.domain = dds_args.domain;
+  o.network = dds_args.network;
+  participant_ = std::make_unique<dds::DdsParticipant>(o);
+  dds::LinkHandlers h;
+  h.fail = [](const std::string& why) { std::fprintf(stderr, "warning: %s\n", why.c_str()); };
+  h.stopped = [this](const std::string&) { signals_.request(); };
+  link_ = std::make_unique<dds::LockstepLink>(*participant_, std::move(p), std::move(h));
+}
+
+WallPeers::~WallPeers() = default;
+
+bool WallPeers::start(double timeout_s) {
+  return link_->start(std::chrono::milliseconds(static_cast<long long>(timeout_s * 1e3)), signals_.flag());
+}
+
+void WallPeers::finish(dds::RunState end) {
+  link_->finish(end, {}, {}, std::chrono::milliseconds(200));
+}
+
+}  // namespace cohort
