@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "framework/cli/check_partition.h"
 #include "framework/cli/commands.h"
 #include "framework/cli/load.h"
 #include "framework/record/open_or_report.h"
@@ -118,6 +119,8 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
         std::cout << ", " << spec->external.size() << " external channels, "
                   << spec->external_connections.size() << " external connections";
       std::cout << ")\n";
+      std::cout.flush();
+      if (!untagged(*spec) && !check_partition(*spec, reg)) ++bad;
     }
     exit_code = bad ? kBadInput : kOk;
   });

@@ -19,6 +19,7 @@ WallPeers::WallPeers(const DdsRunArgs& dds_args, const GraphSpec& whole, const s
   p.peers = plan.senders;
   for (const std::string& r : plan.receivers) p.peers.push_back(r);
   p.run = run_hash(whole);
+  p.rejoin = true;
   dds::DdsOptions o;
   o.domain = dds_args.domain;
   o.network = dds_args.network;
@@ -26,6 +27,9 @@ WallPeers::WallPeers(const DdsRunArgs& dds_args, const GraphSpec& whole, const s
   dds::LinkHandlers h;
   h.fail = [](const std::string& why) { std::fprintf(stderr, "warning: %s\n", why.c_str()); };
   h.stopped = [this](const std::string&) { signals_.request(); };
+  h.rejoined = [](const std::string& peer) {
+    std::fprintf(stderr, "process %s rejoined the run\n", peer.c_str());
+  };
   link_ = std::make_unique<dds::LockstepLink>(*participant_, std::move(p), std::move(h));
 }
 

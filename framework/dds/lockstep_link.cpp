@@ -75,12 +75,12 @@ void on_status(dds_entity_t reader, void* arg) {
 
 void on_liveliness(dds_entity_t, const dds_liveliness_changed_status_t status, void* arg) {
   auto* peer = static_cast<LockstepLink::Impl::Peer*>(arg);
-  if (status.alive_count_change < 0) peer->link->lost(*peer);
+  if (status.alive_count_change < 0 && status.alive_count == 0) peer->link->lost(*peer);
 }
 
 void on_matched(dds_entity_t, const dds_subscription_matched_status_t status, void* arg) {
   auto* peer = static_cast<LockstepLink::Impl::Peer*>(arg);
-  if (status.current_count_change < 0) peer->link->lost(*peer);
+  if (status.current_count_change < 0 && status.current_count == 0) peer->link->lost(*peer);
 }
 
 dds_entity_t make_reader(dds_entity_t participant, dds_entity_t topic, dds_qos_t* qos,

@@ -17,8 +17,8 @@
 // - A peer that publishes Failed, or is lost (its liveliness lease lapses, its participant goes)
 //   before a final status, is reported through LinkHandlers::fail, a quarter of a second after
 //   the loss so that a final status in flight still counts; one that publishes Stopped through
-//   LinkHandlers::stopped. A lost peer whose name comes back from another participant (a
-//   restarted process) is taken as that peer again.
+//   LinkHandlers::stopped. A peer counts as lost when none of its status writers is alive (a
+//   restarted peer's new one may be alive before the old one's lease has lapsed).
 //
 // With no topics (LinkPlan::peers only), the link is the start barrier and peer watch of a
 // wall-clock split run, whose data the DDS bridge carries.
@@ -55,6 +55,9 @@ struct LinkPlan {
   /// the exports are peers anyway): a wall-clock run carries no topics here.
   std::vector<std::string> peers;
   std::uint64_t run = 0;  ///< hash of the run (graph, clock, seed): every process has the same
+  /// A peer's name heard from a new participant is that peer restarted (LinkHandlers::rejoined),
+  /// not a second process of that name (an error): a wall-clock run, where a process may restart.
+  bool rejoin = false;
 };
 
 /// Called from Cyclone's threads.
@@ -70,6 +73,8 @@ struct LinkHandlers {
   std::function<void(const std::string& why)> fail;
   /// A peer was stopped before the end of the run.
   std::function<void(const std::string& peer)> stopped;
+  /// A peer came back under a new participant (LinkPlan::rejoin).
+  std::function<void(const std::string& peer)> rejoined;
 };
 
 class LockstepLink {

@@ -18,12 +18,15 @@ std::vector<std::uint64_t> values(const Bounded<std::uint64_t, kMaxLockstepExpor
 }  // namespace
 
 void LockstepLink::Impl::got_status(Peer& peer, const LockstepStatus& s) {
-  bool twin = false;  // two writers of one status topic: two processes started under one name
+  bool twin = false;      // two writers of one status topic: two processes started under one name
+  bool rejoined = false;  // a peer restarted under a new participant
   {
     std::lock_guard<std::mutex> lock(mutex);
-    twin = peer.seen && peer.latest.participant != s.participant && !peer.lost;
+    const bool other = peer.seen && peer.latest.participant != s.participant;
+    twin = other && !plan.rejoin && !peer.lost;
+    rejoined = other && !twin;
     if (!twin) {
-      if (peer.seen && peer.latest.participant != s.participant) peer.lost = false;  // restarted
+      if (rejoined) peer.lost = false;
       peer.seen = true;
       peer.latest = s;
     }
@@ -33,6 +36,7 @@ void LockstepLink::Impl::got_status(Peer& peer, const LockstepStatus& s) {
     fail("two processes call themselves '" + peer.name + "'; each process of a split run needs its own name");
     return;
   }
+  if (rejoined && handlers.rejoined) handlers.rejoined(peer.name);
   if ((s.state == RunState::Running || s.state == RunState::Finished) && handlers.progress)
     handlers.progress(peer.name, values(s.steps), values(s.samples));
   if (s.state == RunState::Stopped && handlers.stopped) handlers.stopped(peer.name);

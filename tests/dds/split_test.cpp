@@ -148,6 +148,17 @@ TEST(Lockstep, ProcessesOfAnotherRunAreRefused) {
   EXPECT_NE(all.find("runs another graph, clock or seed than this one"), std::string::npos) << all;
 }
 
+TEST(SplitCli, CheckNamesTheProcessesAndTheTopicsBetweenThem) {
+  const CliResult r = run_cohort("check " + kSim1);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("  4 processes: robot_1, robot_2, robot_3, plant; 10 topics read across processes"),
+            std::string::npos)
+      << r.out;
+  const CliResult one =
+      run_cohort("check " + std::string(COHORT_SOURCE_DIR) + "/graphs/examples/integrator.yaml");
+  EXPECT_EQ(one.out.find("processes"), std::string::npos) << one.out;  // untagged: nothing to split
+}
+
 TEST(SplitCli, MistakesAreBadInput) {
   const CliResult unknown = run_cohort("run " + kSim1 + " --process robot_9");
   EXPECT_EQ(unknown.code, 2);
