@@ -25,12 +25,14 @@ dds::LinkPlan link_plan(const lockstep::Plan& plan, std::uint64_t run) {
 
 }  // namespace
 
-/// The lockstep rule reports only before a wait. A producer whose step publishes nothing on an
-/// export (plant.obstacles, published once a second) then leaves that topic's consumers waiting
-/// until this process itself waits, idle while it computes. So before each tick, when the
-/// producer of an export has stepped past its last sample since the last report, this process
-/// reports at once; topics that publish on every step cost no report. A source that provides
-/// nothing: Source::advance_to is the executor's call before each tick.
+/// When this process reports. The lockstep rule reports only before a wait. A producer whose step
+/// publishes nothing on an export (plant.obstacles, published once a second) then leaves that
+/// topic's consumers waiting until this process itself waits, idle while it computes. So before
+/// each tick, when the producer of an export has stepped past its last sample since the last
+/// report, this process reports at once; and before a wait it reports only then too, since a
+/// sample stamped at its producer's last step tells the consumers as much (robots, whose cameras
+/// and controllers publish on every step, then never report). A source that provides nothing:
+/// Source::advance_to is the executor's call before each tick.
 class LockstepRun::Reporter final : public Source {
  public:
   Reporter(LockstepRun& run, Executor& ex, const lockstep::Plan& plan) : run_(run), ex_(ex) {
@@ -44,14 +46,18 @@ class LockstepRun::Reporter final : public Source {
   void reported() {
     for (Export& e : exports_) e.reported_steps = ex_.stats(e.producer).steps;
   }
-  void advance_to(std::int64_t) override {
+  /// Would a report tell a consumer anything its samples do not: has an export's producer
+  /// stepped past its last sample since the last report?
+  bool needed() const {
     for (const Export& e : exports_) {
       const std::uint64_t steps = ex_.stats(e.producer).steps;
-      if (steps > e.reported_steps && static_cast<std::int64_t>(steps - 1) * e.period_ns > e.last_stamp_ns) {
-        run_.tell_peers();
-        return;
-      }
+      if (steps > e.reported_steps && static_cast<std::int64_t>(steps - 1) * e.period_ns > e.last_stamp_ns)
+        return true;
     }
+    return false;
+  }
+  void advance_to(std::int64_t) override {
+    if (needed()) run_.tell_peers();
   }
 
  private:
@@ -82,9 +88,9 @@ LockstepRun::LockstepRun(const DdsRunArgs& dds_args, const GraphSpec& whole, con
       std::make_unique<lockstep::Outbox>(ex, plan_, [this](std::size_t i, const Slot& s) { send(i, s); });
   inbox_ = std::make_unique<lockstep::Inbox>(
       ex, plan_,
-      [this] {
+      [this] {  // the rule's report before a wait, when it says more than the samples sent
         ++waits_;
-        tell_peers();
+        if (reporter_->needed()) tell_peers();
       },
       signals.flag());
   dds::LinkHandlers h;
