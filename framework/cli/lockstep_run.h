@@ -22,6 +22,7 @@ namespace cohort {
 namespace dds {
 class LockstepLink;
 }  // namespace dds
+class LockstepExports;
 
 class LockstepRun final : public SplitProcess {
  public:
@@ -40,19 +41,15 @@ class LockstepRun final : public SplitProcess {
   void report(bool quiet, double sim_s) const override;
 
  private:
-  /// Before each tick: reports when a producer's last step published nothing on an export.
-  class Reporter;
-  void send(std::size_t i, const Slot& sample);
   void tell_peers();
 
   lockstep::Plan plan_;
   const StopOnSignal& signals_;
-  Executor& ex_;
   std::unique_ptr<dds::DdsParticipant> participant_;
+  std::unique_ptr<LockstepExports> exports_;
   std::unique_ptr<lockstep::Outbox> outbox_;
   std::unique_ptr<lockstep::Inbox> inbox_;
   std::unique_ptr<dds::LockstepLink> link_;
-  std::unique_ptr<Reporter> reporter_;
   std::uint64_t waits_ = 0;
   std::uint64_t reports_ = 0;
 };
