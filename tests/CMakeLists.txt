@@ -10,6 +10,7 @@ cohort_test(exec_test SOURCES framework/exec_test.cpp DEPS cohort_graph cohort_e
 cohort_test(external_test SOURCES framework/external_test.cpp DEPS cohort_graph cohort_exec cohort_msgs)
 if(NOT COHORT_MINIMAL)  # splits the paper's team
   cohort_test(lockstep_test SOURCES framework/lockstep_test.cpp DEPS cohort_test_graph_run)
+  cohort_test(consumer_reads_test SOURCES framework/consumer_reads_test.cpp DEPS cohort_test_graph_run)
 endif()
 cohort_test(cli_test SOURCES framework/cli_test.cpp DEPS cohort_core cohort_test_support LABELS "e2e")
 cohort_test(reference_test SOURCES framework/reference_test.cpp DEPS cohort_test_support LABELS "e2e")
