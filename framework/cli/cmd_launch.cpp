@@ -2,6 +2,7 @@
 // `process:` tags; untagged components are the process "main"), run as one (framework/cli/supervisor.h).
 #include <unistd.h>
 
+#include <algorithm>
 #include <climits>
 #include <cstdio>
 #include <filesystem>
@@ -27,6 +28,7 @@ struct LaunchArgs {
   std::string record_dir;             ///< each process records its own topics to DIR/<process>.mcap
   std::string topics;                 ///< with --record-dir: globs of topics to record
   std::vector<std::string> restarts;  ///< NAME or NAME=N
+  std::vector<std::string> skip;      ///< processes that run elsewhere
   double rate = 0;
   bool realtime = false, quiet = false;
   double peer_timeout = 30;
@@ -101,6 +103,21 @@ bool read_restarts(const LaunchArgs& a, const std::vector<std::string>& names, b
   return true;
 }
 
+/// The processes to start here: `names` without --skip; false, printed, for a name the graph does
+/// not have.
+bool without_skipped(const LaunchArgs& a, const std::vector<std::string>& names,
+                     std::vector<std::string>& here) {
+  for (const std::string& s : a.skip)
+    if (std::find(names.begin(), names.end(), s) == names.end()) {
+      std::fprintf(stderr, "cohort launch: error: --skip %s: %s has no process '%s'; its processes: %s\n",
+                   s.c_str(), a.graph.c_str(), s.c_str(), joined(names).c_str());
+      return false;
+    }
+  for (const std::string& n : names)
+    if (std::find(a.skip.begin(), a.skip.end(), n) == a.skip.end()) here.push_back(n);
+  return true;
+}
+
 int launch(const LaunchArgs& a, const Registry& reg) {
   const StopOnSignal signals;
   LoadOptions opts;
@@ -113,6 +130,8 @@ int launch(const LaunchArgs& a, const Registry& reg) {
   const std::vector<std::string> names = process_list(*spec);
   std::map<std::string, int> restarts;
   if (!read_restarts(a, names, simulated, restarts)) return kBadInput;
+  std::vector<std::string> here;
+  if (!without_skipped(a, names, here)) return kBadInput;
   if (!a.record_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(a.record_dir, ec);
@@ -123,11 +142,11 @@ int launch(const LaunchArgs& a, const Registry& reg) {
     }
   }
   std::vector<ChildSpec> children;
-  for (const std::string& name : names)
+  for (const std::string& name : here)
     children.push_back({name, run_argv(a, name), restarts.count(name) ? restarts[name] : 0});
   if (!a.quiet)
-    std::fprintf(stderr, "launch: %zu processes (%s) of %s, %s, DDS domain %u\n", names.size(),
-                 joined(names).c_str(), a.graph.c_str(),
+    std::fprintf(stderr, "launch: %zu processes (%s) of %s, %s, DDS domain %u\n", here.size(),
+                 joined(here).c_str(), a.graph.c_str(),
                  simulated ? "in lockstep on the simulated clock" : "on the wall clock", a.domain);
   SuperviseOptions so;
   so.stop = signals.flag();
@@ -173,6 +192,8 @@ void add_launch_command(CLI::App& app, const Registry& reg, int& exit_code) {
          "--restart", a->restarts,
          "restart process NAME when it fails, at most N times (default: every time); wall clock only; "
          "repeatable")
+      ->allow_extra_args(false);
+  cmd->add_option("--skip", a->skip, "a process not to start here (it runs elsewhere); repeatable")
       ->allow_extra_args(false);
   cmd->add_option("--rate", a->rate,
                   "pace a simulated run: simulated seconds per wall second (0: as fast as possible)")

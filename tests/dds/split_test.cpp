@@ -148,6 +148,15 @@ TEST(Lockstep, ProcessesOfAnotherRunAreRefused) {
   EXPECT_NE(all.find("runs another graph, clock or seed than this one"), std::string::npos) << all;
 }
 
+TEST(Lockstep, LaunchSkipsAProcessThatRunsElsewhere) {
+  auto elsewhere = start_process(kSim1, "robot_2", {"--duration", "2", "-q"});
+  const CliResult rest =
+      run_cohort("launch " + kSim1 + " --duration 2 --domain " + domain() + " --skip robot_2");
+  EXPECT_EQ(rest.code, 0) << rest.err;
+  EXPECT_NE(rest.err.find("launch: 3 processes (robot_1, robot_3, plant)"), std::string::npos) << rest.err;
+  EXPECT_EQ(elsewhere->wait(20s), 0) << err_of("robot_2");
+}
+
 TEST(SplitCli, CheckNamesTheProcessesAndTheTopicsBetweenThem) {
   const CliResult r = run_cohort("check " + kSim1);
   EXPECT_EQ(r.code, 0) << r.err;
@@ -177,6 +186,9 @@ TEST(SplitCli, MistakesAreBadInput) {
       run_cohort("launch " + kSim1 + " --set clock.mode=wall --restart robot_9=2");
   EXPECT_EQ(restart_unknown.code, 2);
   EXPECT_NE(restart_unknown.err.find("has no process 'robot_9'"), std::string::npos) << restart_unknown.err;
+  const CliResult skip_unknown = run_cohort("launch " + kSim1 + " --skip robot9");
+  EXPECT_EQ(skip_unknown.code, 2);
+  EXPECT_NE(skip_unknown.err.find("--skip robot9: "), std::string::npos) << skip_unknown.err;
 }
 
 }  // namespace
