@@ -80,7 +80,7 @@ bool connect(const RunArgs& a, const GraphSpec& whole, const Registry& reg, Exec
              std::unique_ptr<LockstepRun>& lockstep) {
   try {
     const bool wall = whole.clock.mode == ClockMode::Wall;
-    if (a.dds.on || (!a.process.empty() && wall)) bridge = std::make_unique<DdsBridge>(a.dds, ex);
+    if (a.dds.on || (!a.process.empty() && wall)) bridge = std::make_unique<DdsBridge>(a.dds, a.process, ex);
     if (!a.process.empty() && !wall)
       lockstep = std::make_unique<LockstepRun>(a.dds, whole, a.process, reg, ex, signals);
   } catch (const std::exception& e) {

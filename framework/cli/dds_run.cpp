@@ -55,10 +55,11 @@ ExternalChannels dds_external_channels(const std::string& graph, const Registry&
   return rc;
 }
 
-DdsBridge::DdsBridge(const DdsRunArgs& a, Executor& ex) {
+DdsBridge::DdsBridge(const DdsRunArgs& a, const std::string& process, Executor& ex) {
   dds::DdsOptions o;
   o.domain = a.domain;
   o.network = a.network;
+  o.process = process;
   participant_ = std::make_unique<dds::DdsParticipant>(o);
   writer_ = std::make_unique<dds::DdsWriter>(*participant_);
   ex.subscribe(*writer_, [](const Topic&) { return true; });
@@ -83,6 +84,9 @@ void DdsBridge::report(bool quiet) const {
                    s.channel.c_str(), s.dds_topic.c_str(), static_cast<unsigned long long>(s.received),
                    static_cast<unsigned long long>(s.superseded), s.alive_writers);
   }
+  for (const auto& p : reader_->presence())
+    std::fprintf(stderr, "dds: %s was gone %u time%s and came back %u time%s\n", p.process.c_str(), p.gone,
+                 p.gone == 1 ? "" : "s", p.back, p.back == 1 ? "" : "s");
   unsigned long long written = 0, topics = 0;
   for (const auto& s : writer_->stats()) {
     if (s.failed > 0)

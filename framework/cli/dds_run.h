@@ -42,11 +42,13 @@ ExternalChannels dds_external_channels(const std::string& graph, const Registry&
 /// reader feeding every external channel, registered as its source.
 class DdsBridge {
  public:
-  /// Throws std::runtime_error when Cyclone refuses the domain, a topic or an endpoint.
-  DdsBridge(const DdsRunArgs& args, Executor& ex);
+  /// `process`: the name this process's writers carry (its --process; "" with --dds). Throws
+  /// std::runtime_error when Cyclone refuses the domain, a topic or an endpoint.
+  DdsBridge(const DdsRunArgs& args, const std::string& process, Executor& ex);
   ~DdsBridge();
-  /// Prints to stderr a warning for each channel that dropped samples and, unless quiet, what
-  /// each DDS topic carried.
+  /// Prints to stderr a warning for each channel that dropped samples, how often each writing
+  /// process was seen gone and back (even when quiet) and, unless quiet, what each DDS topic
+  /// carried.
   void report(bool quiet) const;
 
  private:

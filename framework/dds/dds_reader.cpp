@@ -23,6 +23,18 @@ struct Received {
   dds_instance_handle_t publication;
 };
 
+/// One liveliness status change, as Cyclone's listener reports it.
+struct LivelinessEvent {
+  dds_instance_handle_t publication;
+  std::int32_t alive_change;
+  std::int32_t not_alive_change;
+};
+
+/// The component of channel "component.port": the name of a writer without a process name.
+std::string producer_of(const std::string& channel) {
+  return channel.substr(0, channel.find('.'));
+}
+
 std::string hex(std::uint64_t v) {
   char buf[24];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
@@ -30,6 +42,12 @@ std::string hex(std::uint64_t v) {
 }
 
 }  // namespace
+
+/// What a matched writer's user data says, looked up once.
+struct DdsReader::WriterInfo {
+  bool agrees = true;   // its IDL hash is the channel's, or it carries none
+  std::string process;  // its process, or "" when it names none
+};
 
 /// Set by the listener threads when something arrived, for wait().
 struct DdsReader::Wakeup {
@@ -50,8 +68,8 @@ struct DdsReader::Channel {
   Stats stats;
   Inlet* inlet = nullptr;
   std::uint64_t hash = 0;
-  std::unique_ptr<Slot> scratch;                  // decode target, so a bad sample leaves the inlet alone
-  std::map<dds_instance_handle_t, bool> writers;  // publication -> its IDL agrees
+  std::unique_ptr<Slot> scratch;  // decode target, so a bad sample leaves the inlet alone
+  std::map<dds_instance_handle_t, WriterInfo> writers;  // publication -> its user data
   dds_entity_t topic = 0;
   dds_entity_t reader = 0;
   const ddsi_sertype* sertype = nullptr;
@@ -59,6 +77,7 @@ struct DdsReader::Channel {
   Wakeup* wakeup = nullptr;
   std::mutex mutex;
   std::deque<Received> queue;
+  std::vector<LivelinessEvent> liveliness;
   std::uint64_t superseded = 0;
   std::atomic<std::uint32_t> alive{0};
 
@@ -99,13 +118,29 @@ void on_data_available(dds_entity_t reader, void* arg) {
 }
 
 void on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t status, void* arg) {
-  static_cast<DdsReader::Channel*>(arg)->alive.store(status.alive_count, std::memory_order_relaxed);
+  auto* c = static_cast<DdsReader::Channel*>(arg);
+  c->alive.store(status.alive_count, std::memory_order_relaxed);
+  std::lock_guard<std::mutex> lock(c->mutex);
+  c->liveliness.push_back(
+      {status.last_publication_handle, status.alive_count_change, status.not_alive_count_change});
 }
 
 }  // namespace
 
-DdsReader::DdsReader(DdsParticipant& participant, Warn warn)
-    : participant_(participant), warn_(std::move(warn)), wakeup_(std::make_unique<Wakeup>()) {
+namespace {
+
+DdsReader::Note or_stderr(DdsReader::Note note) {
+  if (note) return note;
+  return [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+}
+
+}  // namespace
+
+DdsReader::DdsReader(DdsParticipant& participant, Warn warn, Note note)
+    : participant_(participant),
+      warn_(std::move(warn)),
+      presence_(or_stderr(std::move(note))),
+      wakeup_(std::make_unique<Wakeup>()) {
   if (!warn_) warn_ = [](const std::string& m) { std::fprintf(stderr, "warning: %s\n", m.c_str()); };
 }
 
@@ -141,26 +176,45 @@ void DdsReader::feed(Inlet& inlet, const DdsQos& q) {
   channels_.push_back(std::move(c));
 }
 
-bool DdsReader::writer_agrees(Channel& c, std::int64_t publication) {
-  const auto known = c.writers.find(static_cast<dds_instance_handle_t>(publication));
+const DdsReader::WriterInfo& DdsReader::writer_info(Channel& c, std::uint64_t publication) {
+  const auto handle = static_cast<dds_instance_handle_t>(publication);
+  const auto known = c.writers.find(handle);
   if (known != c.writers.end()) return known->second;
-  dds_builtintopic_endpoint_t* ep =
-      dds_get_matched_publication_data(c.reader, static_cast<dds_instance_handle_t>(publication));
-  if (!ep) return true;  // already gone: its samples are judged by decoding alone
+  static const WriterInfo unknown;  // already gone: its samples are judged by decoding alone
+  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(c.reader, handle);
+  if (!ep) return unknown;
   void* ud = nullptr;
   std::size_t size = 0;
   std::optional<std::uint64_t> theirs;
-  if (ep->qos && dds_qget_userdata(ep->qos, &ud, &size)) theirs = parse_idl_user_data(ud, size);
+  WriterInfo info;
+  if (ep->qos && dds_qget_userdata(ep->qos, &ud, &size)) {
+    theirs = parse_idl_user_data(ud, size);
+    info.process = parse_process_user_data(ud, size);
+  }
   dds_free(ud);
-  const bool agrees = !theirs || *theirs == c.hash;
-  if (!agrees)
+  dds_builtintopic_free_endpoint(ep);
+  info.agrees = !theirs || *theirs == c.hash;
+  if (!info.agrees)
     warn_("DDS topic " + c.stats.dds_topic + ": a writer publishes " + c.inlet->staged->type->name +
           " with a different IDL (hash " + hex(*theirs) + ", here " + hex(c.hash) +
           "); its samples are dropped (compare `cohort idl " + c.inlet->staged->type->name +
           "` on both sides)");
-  dds_builtintopic_free_endpoint(ep);
-  c.writers.emplace(static_cast<dds_instance_handle_t>(publication), agrees);
-  return agrees;
+  return c.writers.emplace(handle, std::move(info)).first->second;
+}
+
+void DdsReader::track_liveliness(Channel& c, std::int64_t now_ns) {
+  std::vector<LivelinessEvent> events;
+  {
+    std::lock_guard<std::mutex> lock(c.mutex);
+    events.swap(c.liveliness);
+  }
+  for (const LivelinessEvent& e : events) {
+    const WriterInfo& info = writer_info(c, e.publication);
+    const std::string process = info.process.empty() ? producer_of(c.stats.channel) : info.process;
+    const WriterPresence::Change change = liveliness_change(e.alive_change, e.not_alive_change);
+    presence_.update(e.publication, process, c.stats.dds_topic, change, now_ns);
+    if (change == WriterPresence::Change::Removed) c.writers.erase(e.publication);
+  }
 }
 
 void DdsReader::process(Channel& c, std::int64_t now_ns) {
@@ -174,7 +228,7 @@ void DdsReader::process(Channel& c, std::int64_t now_ns) {
   const MsgType& type = *staged.type;
   bool fresh = false;
   for (const Received& r : got) {
-    if (!writer_agrees(c, static_cast<std::int64_t>(r.publication))) {
+    if (!writer_info(c, r.publication).agrees) {
       ++c.stats.other_idl;
     } else {
       const SerializedView bytes = serdata_bytes(r.data);
@@ -199,7 +253,10 @@ void DdsReader::advance_to(std::int64_t now_ns) {
     std::lock_guard<std::mutex> lock(wakeup_->mutex);
     wakeup_->pending = false;
   }
-  for (auto& c : channels_) process(*c, now_ns);
+  for (auto& c : channels_) {
+    track_liveliness(*c, now_ns);
+    process(*c, now_ns);
+  }
 }
 
 bool DdsReader::wait(std::chrono::nanoseconds timeout) {

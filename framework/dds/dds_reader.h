@@ -8,7 +8,9 @@
 // or from a writer of another struct) is dropped and counted per channel and never reaches a
 // component; a writer whose IDL hash differs from the channel's is reported once as a warning
 // and its samples are counted and dropped. Writers that carry no hash (programs built by idlc)
-// are read when their samples decode.
+// are read when their samples decode. The writers' liveliness changes are queued the same way and
+// judged before each tick by a WriterPresence: a process whose writers all lost their liveliness
+// is reported gone in one line, and back when one of its writers is alive again.
 #pragma once
 
 #include <chrono>
@@ -21,6 +23,7 @@
 #include "framework/core/io.h"
 #include "framework/dds/participant.h"
 #include "framework/dds/qos.h"
+#include "framework/dds/writer_presence.h"
 
 namespace cohort::dds {
 
@@ -29,9 +32,12 @@ class DdsReader final : public Source {
   /// Receives one line per problem found while reading (a writer of another struct); unset:
   /// printed to stderr as "warning: ...".
   using Warn = std::function<void(const std::string& message)>;
+  /// Receives the line of each writing process seen gone or back (WriterPresence::Note); unset:
+  /// printed to stderr.
+  using Note = WriterPresence::Note;
 
   /// The participant must outlive the reader.
-  explicit DdsReader(DdsParticipant& participant, Warn warn = {});
+  explicit DdsReader(DdsParticipant& participant, Warn warn = {}, Note note = {});
   ~DdsReader() override;
   DdsReader(const DdsReader&) = delete;
   DdsReader& operator=(const DdsReader&) = delete;
@@ -62,14 +68,19 @@ class DdsReader final : public Source {
   };
   /// Per fed channel, in feed order.
   std::vector<Stats> stats() const;
+  /// How often each writing process was seen gone and back (those ever gone).
+  std::vector<WriterPresence::Count> presence() const { return presence_.counts(); }
 
   struct Channel;  // one fed channel (defined in dds_reader.cpp)
 
  private:
   void process(Channel& c, std::int64_t now_ns);
-  bool writer_agrees(Channel& c, std::int64_t publication);
+  struct WriterInfo;
+  const WriterInfo& writer_info(Channel& c, std::uint64_t publication);
+  void track_liveliness(Channel& c, std::int64_t now_ns);
   DdsParticipant& participant_;
   Warn warn_;
+  WriterPresence presence_;
   std::vector<std::unique_ptr<Channel>> channels_;
   struct Wakeup;
   std::unique_ptr<Wakeup> wakeup_;

@@ -31,7 +31,10 @@ void DdsWriter::on_subscribe(const Topic& topic) {
   const ddsi_sertype* sertype = nullptr;
   c->topic = create_topic(participant_.entity(), c->stats.dds_topic, topic.type->name, topic.type, &sertype);
   const DdsQos q = qos_for_ ? qos_for_(topic.name) : default_qos(DdsKind::State);
-  dds_qos_t* qos = new_qos(q, End::Writer, participant_.options().lease_s, idl_hash(*topic.type));
+  const std::uint64_t hash = idl_hash(*topic.type);
+  dds_qos_t* qos = new_qos(q, End::Writer, participant_.options().lease_s, hash);
+  const std::string ud = idl_user_data(hash, participant_.options().process);
+  dds_qset_userdata(qos, ud.data(), ud.size());
   c->writer = dds_create_writer(participant_.entity(), c->topic, qos, nullptr);
   dds_delete_qos(qos);
   if (c->writer < 0) {

@@ -3,7 +3,8 @@
 // Each subscribed topic "component.port" gets a DDS topic (dds_topic_name) typed by its
 // message's IDL name, and a writer that offers an AUTOMATIC liveliness lease of the
 // participant's DdsOptions::lease_s and carries the hash of the message's IDL as user data, so a
-// reader with a different struct of the same name notices. on_sample encodes the sample straight
+// reader with a different struct of the same name notices, with the participant's
+// DdsOptions::process, so a reader can say which process went silent. on_sample encodes the sample straight
 // into Cyclone's serdata and writes it (about 2 us): it runs on the loop thread and does not
 // block on best-effort topics; on reliable ones Cyclone may block for up to 100 ms when a
 // reader's buffer is full.

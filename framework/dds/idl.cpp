@@ -8,6 +8,8 @@ namespace cohort::dds {
 namespace {
 
 constexpr const char* kUserDataPrefix = "cohort.idl=";
+constexpr const char* kProcessPrefix = ";process=";
+constexpr std::size_t kHashDigits = 16;
 
 /// Splits IDL text as IdlBuilder writes it into its top-level definitions (one struct each,
 /// wrapped in its modules).
@@ -68,18 +70,27 @@ std::uint64_t idl_hash(const MsgType& type) {
   return h;
 }
 
-std::string idl_user_data(std::uint64_t hash) {
+std::string idl_user_data(std::uint64_t hash, const std::string& process) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
-  return kUserDataPrefix + std::string(buf);
+  std::string ud = kUserDataPrefix + std::string(buf);
+  if (!process.empty()) ud += kProcessPrefix + process;
+  return ud;
 }
 
 std::optional<std::uint64_t> parse_idl_user_data(const void* data, std::size_t size) {
   const std::size_t prefix = std::strlen(kUserDataPrefix);
-  if (!data || size != prefix + 16 || std::memcmp(data, kUserDataPrefix, prefix) != 0) return std::nullopt;
+  if (!data || size < prefix + kHashDigits || std::memcmp(data, kUserDataPrefix, prefix) != 0)
+    return std::nullopt;
+  const char* rest = static_cast<const char*>(data) + prefix + kHashDigits;
+  const std::size_t rest_size = size - prefix - kHashDigits;
+  const std::size_t process_prefix = std::strlen(kProcessPrefix);
+  if (rest_size > 0 &&
+      (rest_size <= process_prefix || std::memcmp(rest, kProcessPrefix, process_prefix) != 0))
+    return std::nullopt;
   std::uint64_t h = 0;
   const char* hex = static_cast<const char*>(data) + prefix;
-  for (std::size_t i = 0; i < 16; ++i) {
+  for (std::size_t i = 0; i < kHashDigits; ++i) {
     const char c = hex[i];
     int v;
     if (c >= '0' && c <= '9') {
@@ -92,6 +103,13 @@ std::optional<std::uint64_t> parse_idl_user_data(const void* data, std::size_t s
     h = h << 4 | static_cast<std::uint64_t>(v);
   }
   return h;
+}
+
+std::string parse_process_user_data(const void* data, std::size_t size) {
+  if (!parse_idl_user_data(data, size)) return "";
+  const std::size_t start = std::strlen(kUserDataPrefix) + kHashDigits + std::strlen(kProcessPrefix);
+  if (size <= start) return "";
+  return std::string(static_cast<const char*>(data) + start, size - start);
 }
 
 }  // namespace cohort::dds

@@ -20,11 +20,16 @@ std::string dds_idl(const std::vector<const MsgType*>& types);
 /// 64-bit FNV-1a hash of MsgType::idl(): equal for the same fields, names and order.
 std::uint64_t idl_hash(const MsgType& type);
 
-/// The user data a cohort endpoint carries: "cohort.idl=" and the hash as 16 hex digits.
-std::string idl_user_data(std::uint64_t hash);
+/// The user data a cohort endpoint carries: "cohort.idl=" and the hash as 16 hex digits, then,
+/// when `process` is not empty, ";process=" and the name of the process that owns the endpoint
+/// (a writer's, so that its readers can say whose liveliness changed).
+std::string idl_user_data(std::uint64_t hash, const std::string& process = "");
 
 /// The hash in user data written by idl_user_data; nullopt for other user data (a foreign
 /// endpoint, which carries none).
 std::optional<std::uint64_t> parse_idl_user_data(const void* data, std::size_t size);
+
+/// The process name in user data written by idl_user_data; "" when there is none.
+std::string parse_process_user_data(const void* data, std::size_t size);
 
 }  // namespace cohort::dds

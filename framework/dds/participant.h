@@ -16,6 +16,9 @@ struct DdsOptions {
   std::uint32_t domain = 0;  ///< DDS domain id (0-232: Cyclone derives UDP ports from it)
   std::string network;       ///< network interface to use ("eth0"); empty: see above
   double lease_s = 0.5;      ///< liveliness lease of this participant's writers [s]
+  /// Name of this process, carried in the user data of its DdsWriter's writers so that their
+  /// readers can say who is gone ("robot_2"); empty: none.
+  std::string process;
   /// How long deleting a reliable writer waits for readers to acknowledge what it wrote [s]
   /// (Cyclone's WriterLingerDuration, set in cohort's own configurations); negative: Cyclone's
   /// default (1 s). Applies to the domain, which the first participant of a process creates.

@@ -4,3 +4,22 @@ cohort_test(dds_codec_test SOURCES codec_test.cpp DEPS cohort_dds cohort_msgs)
 cohort_test(dds_bridge_test SOURCES bridge_test.cpp child_process.cpp DEPS cohort_dds cohort_msgs cohort_test_support
             LABELS "e2e")
 add_dependencies(dds_bridge_test cohort)
+
+# Teams split into processes on the wall clock (bash drivers; e2e_lib.sh): a robot killed with
+# SIGKILL and restarted, and the team across two network namespaces with and without packet loss
+# (root, ip and nft needed; the driver fails saying so). Each runs four cohort processes paced
+# by the wall clock, so they run alone (RUN_SERIAL): timings on a 2-core machine are the point.
+find_program(BASH_EXECUTABLE bash REQUIRED)
+set(dds_e2e_out ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+foreach(t follower_killed leader_killed)
+  add_test(NAME dds_${t}
+           COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.sh $<TARGET_FILE:cohort>
+                   ${PROJECT_SOURCE_DIR} ${dds_e2e_out}/${t})
+  set_tests_properties(dds_${t} PROPERTIES LABELS "e2e" TIMEOUT 120 RUN_SERIAL TRUE)
+endforeach()
+foreach(loss 0 20)
+  add_test(NAME dds_netns_loss${loss}
+           COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh $<TARGET_FILE:cohort>
+                   ${PROJECT_SOURCE_DIR} ${dds_e2e_out}/netns_loss${loss} ${loss})
+  set_tests_properties(dds_netns_loss${loss} PROPERTIES LABELS "e2e" TIMEOUT 120 RUN_SERIAL TRUE)
+endforeach()

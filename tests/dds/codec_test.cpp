@@ -12,6 +12,7 @@
 #include "framework/dds/idl.h"
 #include "framework/dds/sertype.h"
 #include "framework/dds/topic_name.h"
+#include "framework/dds/writer_presence.h"
 
 namespace cohort::dds {
 namespace {
@@ -185,6 +186,46 @@ TEST(DdsIdl, HashTellsStructsApartAndTravelsAsUserData) {
   EXPECT_EQ(parse_idl_user_data("cohort.idl=12", 13), std::nullopt);
   EXPECT_EQ(parse_idl_user_data("something else entirely..", 26), std::nullopt);
   EXPECT_EQ(parse_idl_user_data(nullptr, 0), std::nullopt);
+  EXPECT_EQ(parse_process_user_data(ud.data(), ud.size()), "");
+  const std::string named = idl_user_data(scalar, "robot_2");
+  EXPECT_EQ(parse_idl_user_data(named.data(), named.size()), scalar);
+  EXPECT_EQ(parse_process_user_data(named.data(), named.size()), "robot_2");
+  const std::string other = ud + ";owner=x";
+  EXPECT_EQ(parse_idl_user_data(other.data(), other.size()), std::nullopt);
+  EXPECT_EQ(parse_process_user_data(other.data(), other.size()), "");
+}
+
+TEST(WriterPresence, AProcessIsGoneWhenItsLastWriterLosesLivelinessAndBackWhenOneIsAliveAgain) {
+  using Change = WriterPresence::Change;
+  std::vector<std::string> lines;
+  WriterPresence p([&](const std::string& line) { lines.push_back(line); });
+  p.update(1, "robot_2", "cohort/vision_2/observation", Change::Alive, 0);
+  p.update(2, "robot_2", "cohort/estimator_2/target", Change::Alive, 0);
+  p.update(3, "robot_3", "cohort/vision_3/observation", Change::Alive, 0);
+  p.update(1, "robot_2", "cohort/vision_2/observation", Change::Lost, 2'000'000'000);
+  EXPECT_TRUE(lines.empty());  // robot_2 still has a writer alive
+  p.update(2, "", "cohort/estimator_2/target", Change::Lost, 2'001'000'000);  // named by its first update
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "dds: robot_2 gone (liveliness lost on cohort/estimator_2/target) at t=2.001 s");
+  p.update(4, "robot_2", "cohort/vision_2/observation", Change::Alive, 5'000'000'000);  // restarted
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[1], "dds: robot_2 back (alive on cohort/vision_2/observation) at t=5.000 s");
+  p.update(1, "robot_2", "cohort/vision_2/observation", Change::Removed, 12'000'000'000);  // old lease ends
+  p.update(3, "robot_3", "cohort/vision_3/observation", Change::Removed, 12'000'000'000);  // ended cleanly
+  EXPECT_EQ(lines.size(), 2u);
+  const auto counts = p.counts();
+  ASSERT_EQ(counts.size(), 1u);
+  EXPECT_EQ(counts[0].process, "robot_2");
+  EXPECT_EQ(counts[0].gone, 1u);
+  EXPECT_EQ(counts[0].back, 1u);
+}
+
+TEST(WriterPresence, LivelinessStatusChangesMapToWhatHappenedToTheWriter) {
+  EXPECT_EQ(liveliness_change(1, 0), WriterPresence::Change::Alive);     // matched alive
+  EXPECT_EQ(liveliness_change(1, -1), WriterPresence::Change::Alive);    // regained
+  EXPECT_EQ(liveliness_change(-1, 1), WriterPresence::Change::Lost);     // lease lapsed
+  EXPECT_EQ(liveliness_change(-1, 0), WriterPresence::Change::Removed);  // deleted while alive
+  EXPECT_EQ(liveliness_change(0, -1), WriterPresence::Change::Removed);  // unmatched after its loss
 }
 
 }  // namespace
