@@ -60,7 +60,7 @@ switch_after() {
 }
 for mate in robot_2 robot_3; do
   id=${mate#robot_}
-  "$COHORT" export "$OUT/$mate.mcap" --format csv --out "$OUT/${mate}_csv" >/dev/null
+  "$COHORT" export "$OUT/$mate.mcap" --format csv --out "$OUT/${mate}_csv" >/dev/null 2>&1
   switches=$OUT/${mate}_csv/mode_$id.switches.csv
   [[ -f $switches ]] || fail "no mode_$id.switches in $OUT/$mate.mcap"
   kill_run=$(awk -v k="$kill_at" -v o="${OFFSET[$mate]}" 'BEGIN { printf "%.6f", k - o }')
