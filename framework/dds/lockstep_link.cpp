@@ -75,12 +75,12 @@ void on_status(dds_entity_t reader, void* arg) {
 
 void on_liveliness(dds_entity_t, const dds_liveliness_changed_status_t status, void* arg) {
   auto* peer = static_cast<LockstepLink::Impl::Peer*>(arg);
-  if (status.alive_count_change < 0) peer->link->lost(*peer);
+  if (status.alive_count_change < 0 && status.alive_count == 0) peer->link->lost(*peer);
 }
 
 void on_matched(dds_entity_t, const dds_subscription_matched_status_t status, void* arg) {
   auto* peer = static_cast<LockstepLink::Impl::Peer*>(arg);
-  if (status.current_count_change < 0) peer->link->lost(*peer);
+  if (status.current_count_change < 0 && status.current_count == 0) peer->link->lost(*peer);
 }
 
 dds_entity_t make_reader(dds_entity_t participant, dds_entity_t topic, dds_qos_t* qos,
@@ -109,6 +109,7 @@ LockstepLink::Impl::Impl(DdsParticipant& p, LinkPlan pl, LinkHandlers h)
   for (const LinkTopic& t : plan.exports)
     for (const std::string& c : t.consumers) add_unique(peer_names, c);
   for (const LinkTopic& t : plan.imports) add_unique(peer_names, t.producer);
+  for (const std::string& p : plan.peers) add_unique(peer_names, p);
   self = guid_of(participant.entity());
   own.run = plan.run;
   own.participant = self;
@@ -196,7 +197,7 @@ void LockstepLink::Impl::create_status() {
 
 void LockstepLink::Impl::publish(RunState state) {
   own.state = state;
-  checked(dds_write(status_writer, &own), "lockstep: cannot publish the status of " + plan.process);
+  checked(dds_write(status_writer, &own), "cannot publish the status of " + plan.process);
   ++reports;
 }
 
@@ -261,6 +262,7 @@ bool LockstepLink::finish(RunState end, const std::vector<std::uint64_t>& steps,
                           const std::vector<std::uint64_t>& samples, std::chrono::milliseconds timeout) {
   fill(impl_->own.steps, steps);
   fill(impl_->own.samples, samples);
+  impl_->own.reason.assign(end == RunState::Failed ? impl_->failure() : std::string());
   try {
     impl_->publish(end);
   } catch (const std::runtime_error&) {
