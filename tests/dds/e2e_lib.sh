@@ -86,12 +86,13 @@ csv_column() {
   awk -F, -v name="$2" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == name) c = i; next } c { print $c }' "$1"
 }
 
-# final_distance METRICS_JSON ID: robot ID's final distance [m] in `cohort metrics --json` output.
-final_distance() {
-  awk -v id="$2" '
+# robot_metric METRICS_JSON ID FIELD: a number of robot ID in `cohort metrics --json` output
+# ("final_distance_m", "converged_at_s"); nothing when it is missing or null.
+robot_metric() {
+  awk -v id="$2" -v field="$3" '
     { s = s $0 } END {
       n = split(s, parts, "\"id\": *")
-      for (i = 2; i <= n; ++i) if (parts[i] + 0 == id && match(parts[i], /"final_distance_m": *[-0-9.e]+/)) {
+      for (i = 2; i <= n; ++i) if (parts[i] + 0 == id && match(parts[i], "\"" field "\": *[-0-9.e]+")) {
         v = substr(parts[i], RSTART, RLENGTH); sub(/.*: */, "", v); print v; exit
       }
     }' "$1"
@@ -102,7 +103,7 @@ expect_converged() {
   local json=$1 id d
   shift
   for id in "$@"; do
-    d=$(final_distance "$json" "$id")
+    d=$(robot_metric "$json" "$id" final_distance_m)
     [[ -n $d ]] || fail "no final distance of robot $id in $(cat "$json")"
     awk -v d="$d" 'BEGIN { exit !(d >= 1.1 && d <= 1.3) }' || fail "robot $id ends ${d} m from the ball (1.2 +- 0.1)"
     note "robot $id ends ${d} m from the ball"

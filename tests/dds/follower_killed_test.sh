@@ -2,14 +2,15 @@
 # Sim 1 on the wall clock, split into four processes (plant, robot_1..3) over Cyclone on loopback.
 # robot_2 is killed with SIGKILL after KILL_AT s: its mates print it gone within the liveliness
 # lease (measured from the kill); it is restarted after RESTART_AT s and its mates print it back;
-# at the end robots 1 and 3 are within 1.2 +- 0.1 m of the ball (from the plant's recording).
+# at the end robots 1 and 3 are within 1.2 +- 0.1 m of the ball (from the plant's recording), and
+# robot 2, killed before it got there, reaches the formation after its restart.
 #   follower_killed_test.sh COHORT REPO OUT
 set -euo pipefail
 COHORT=$1 REPO=$2 OUT=$3
 source "$REPO/tests/dds/e2e_lib.sh"
 trap stop_started EXIT
 
-DURATION=10 KILL_AT=2 RESTART_AT=5
+DURATION=10 KILL_AT=1 RESTART_AT=5
 LEASE_MS=500 MARGIN_MS=500  # a busy 2-core machine: the line comes at the mate's next tick
 DOMAIN=$((1 + $$ % 230))
 rm -rf "$OUT" && mkdir -p "$OUT"
@@ -36,15 +37,21 @@ done
 sleep_until "$t0" "$RESTART_AT"
 restart_at=$EPOCHREALTIME
 start robot_2b "$COHORT" run "$GRAPH" --process robot_2 --set clock.mode=wall \
-  --duration "$((DURATION - RESTART_AT))" --domain "$DOMAIN" -q
+  --duration "$DURATION" --domain "$DOMAIN" -q
+declare -A OFFSET  # mate -> wall time at which its run clock read 0
 for mate in robot_1 robot_3; do
   line=$(wait_for "$OUT/$mate.log" 'dds: robot_2 back \(alive on cohort/' 10)
+  OFFSET[$mate]=$(run_clock_offset "$line")
   note "$mate: '${line#* }' $(ms "$restart_at" "${line%% *}") ms after the restart"
 done
 
-for p in plant robot_1 robot_3 robot_2b; do
+for p in plant robot_1 robot_3; do
   wait_end "$p" 30 || fail "$p failed: $(tail -n 5 "$OUT/$p.log")"
 done
+# The restarted process runs the same graph, duration included (its peers check), so it would
+# end RESTART_AT s after them: it is stopped here, and must end cleanly.
+kill -TERM "$PID_robot_2b"
+wait_end robot_2b 30 || fail "the restarted robot_2 failed: $(tail -n 5 "$OUT/robot_2b.log")"
 for mate in robot_1 robot_3; do
   grep -q 'dds: robot_2 was gone 1 time and came back 1 time' "$OUT/$mate.log" ||
     fail "$mate's summary does not count robot_2 gone once and back once: $(cat "$OUT/$mate.log")"
@@ -52,4 +59,13 @@ done
 
 "$COHORT" metrics "$OUT/plant.mcap" --json >"$OUT/metrics.json"
 expect_converged "$OUT/metrics.json" 1 3
+# Killed before it reached the formation, robot 2 reaches it after its restart: its mates'
+# cameras and the plant use it again. (The processes' clocks start together at their barrier.)
+restart_run=$(awk -v r="$restart_at" -v o="${OFFSET[robot_1]}" 'BEGIN { printf "%.3f", r - o }')
+converged=$(robot_metric "$OUT/metrics.json" 2 converged_at_s)
+[[ -n $converged ]] || fail "robot 2 never reached the formation after its restart: $(cat "$OUT/metrics.json")"
+awk -v c="$converged" -v r="$restart_run" 'BEGIN { exit !(c >= r) }' ||
+  fail "robot 2 converged at t=$converged s, before its restart at t=$restart_run s: it was not killed in time"
+expect_converged "$OUT/metrics.json" 2
+note "robot 2 reached the formation at t=$converged s, after its restart at t=$restart_run s"
 echo "PASS"

@@ -39,16 +39,20 @@ done
 
 sleep_until "$t0" "$RESTART_AT"
 restart_at=$EPOCHREALTIME
-start robot_1b "$COHORT" run "$GRAPH" --process robot_1 --duration "$((DURATION - RESTART_AT))" \
+start robot_1b "$COHORT" run "$GRAPH" --process robot_1 --duration "$DURATION" \
   --domain "$DOMAIN" -q
 for mate in robot_2 robot_3; do
   line=$(wait_for "$OUT/$mate.log" 'dds: robot_1 back \(alive on cohort/' 10)
   note "$mate: '${line#* }' $(ms "$restart_at" "${line%% *}") ms after the restart"
 done
 
-for p in plant robot_2 robot_3 robot_1b; do
+for p in plant robot_2 robot_3; do
   wait_end "$p" 30 || fail "$p failed: $(tail -n 5 "$OUT/$p.log")"
 done
+# The restarted process runs the same graph, duration included (its peers check), so it would
+# end RESTART_AT s after them: it is stopped here, and must end cleanly.
+kill -TERM "$PID_robot_1b"
+wait_end robot_1b 30 || fail "the restarted robot_1 failed: $(tail -n 5 "$OUT/robot_1b.log")"
 
 # switch_after CSV REASON LEADER FROM_S: the time [s, run clock] of the first switch at or after
 # FROM_S with that reason and new leader, or nothing.

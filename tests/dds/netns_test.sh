@@ -47,8 +47,6 @@ ip -n "$NS_ROBOTS" addr add "$ADDR_ROBOTS/30" dev "$VETH_ROBOTS"
 for ns in "$NS_PLANT" "$NS_ROBOTS"; do ip -n "$ns" link set lo up; done
 ip -n "$NS_PLANT" link set "$VETH_PLANT" up
 ip -n "$NS_ROBOTS" link set "$VETH_ROBOTS" up
-ip netns exec "$NS_PLANT" ping -c 1 -W 2 "$ADDR_ROBOTS" >/dev/null 2>&1 ||
-  note "(ping $ADDR_ROBOTS from $NS_PLANT did not answer; trying DDS anyway)"
 
 if ((LOSS > 0)); then
   for side in "$NS_PLANT:$VETH_PLANT" "$NS_ROBOTS:$VETH_ROBOTS"; do
@@ -70,6 +68,9 @@ for p in robot_1 robot_2 robot_3; do run_in "$NS_ROBOTS" "$VETH_ROBOTS" "$p"; do
 for p in plant robot_1 robot_2 robot_3; do
   wait_end "$p" $((DURATION + 30)) || fail "$p failed: $(tail -n 5 "$OUT/$p.log")"
 done
+rx=$(ip -n "$NS_PLANT" -s link show dev "$VETH_PLANT" | awk '/RX:/ { getline; print $2; exit }')
+note "the plant's veth received $rx packets from the robots' namespace"
+((rx > 100)) || fail "only $rx packets crossed the veth"
 if ((LOSS > 0)); then
   dropped=$(ip netns exec "$NS_PLANT" nft list table inet "$TABLE" | grep -o 'packets [0-9]*' | head -n 1)
   note "nftables on the plant's side: $dropped dropped"
