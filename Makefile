@@ -12,15 +12,17 @@ ARGS       ?=
 RECORDING  ?= recordings/$(notdir $(GRAPH:.yaml=.mcap))
 
 # Debian packages cohort builds and tests with: compilers and build tools, the libraries CMake
-# finds, clang-format (the `format` test), the zstd and lz4 tools (the MCAP conformance test
-# decompresses with them), gnuplot-nox (`cohort plot`), nodejs (the conformance and graph-schema
-# tests; they also run npm, which NodeSource's nodejs includes and Debian's leaves to the package
-# npm). cyclonedds-dev, cyclonedds-tools, libwebsocketpp-dev and libasio-dev are not used yet:
-# they are there for the DDS bridge and the live server, which come next.
+# finds (cyclonedds-dev for framework/dds, libwebsocketpp-dev and libasio-dev for the live
+# server), clang-format (the `format` test), cyclonedds-tools (idlc for the DDS interop test,
+# ddsperf for the DDS benchmark), the zstd and lz4 tools (the MCAP conformance test decompresses
+# with them), gnuplot-nox (`cohort plot`), nodejs (the conformance, graph-schema and live tests;
+# they also run npm, which NodeSource's nodejs includes and Debian's leaves to the package npm),
+# iproute2 and nftables (the DDS tests across network namespaces: ip netns, a veth pair, packet
+# loss by nft).
 DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config clang-format \
   libeigen3-dev libompl-dev libsimbody-dev libccd-dev cyclonedds-dev cyclonedds-tools \
   libyaml-cpp-dev nlohmann-json3-dev libzstd-dev liblz4-dev libcli11-dev libgtest-dev \
-  libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 gnuplot-nox nodejs
+  libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 gnuplot-nox nodejs iproute2 nftables
 
 # ccache: paths under the checkout count as relative, so clones elsewhere share the cache.
 export CCACHE_BASEDIR ?= $(CURDIR)
