@@ -11,7 +11,7 @@ source "$REPO/tests/dds/e2e_lib.sh"
 trap stop_started EXIT
 
 DURATION=10 KILL_AT=1 RESTART_AT=5
-LEASE_MS=500 MARGIN_MS=500  # a busy 2-core machine: the line comes at the mate's next tick
+LEASE_MS=500 MARGIN_MS=300  # the lease is checked on Cyclone's thread, the line comes at the next tick
 DOMAIN=$((1 + $$ % 230))
 rm -rf "$OUT" && mkdir -p "$OUT"
 GRAPH=$REPO/graphs/paper/sim1_convergence.yaml
@@ -62,7 +62,7 @@ expect_converged "$OUT/metrics.json" 1 3
 # Killed before it reached the formation, robot 2 reaches it after its restart: its mates'
 # cameras and the plant use it again. (The processes' clocks start together at their barrier.)
 restart_run=$(awk -v r="$restart_at" -v o="${OFFSET[robot_1]}" 'BEGIN { printf "%.3f", r - o }')
-converged=$(robot_metric "$OUT/metrics.json" 2 converged_at_s)
+converged=$(robot_metric "$OUT/metrics.json" 2 converged_at_s | awk '{ printf "%.3f", $1 }')
 [[ -n $converged ]] || fail "robot 2 never reached the formation after its restart: $(cat "$OUT/metrics.json")"
 awk -v c="$converged" -v r="$restart_run" 'BEGIN { exit !(c >= r) }' ||
   fail "robot 2 converged at t=$converged s, before its restart at t=$restart_run s: it was not killed in time"

@@ -13,7 +13,8 @@ source "$REPO/tests/dds/e2e_lib.sh"
 trap stop_started EXIT
 
 DURATION=12 KILL_AT=4 RESTART_AT=7
-LEASE_MS=500 T_LEADER_MS=500 MARGIN_MS=500  # margin: a busy 2-core machine
+LEASE_MS=500 T_LEADER_MS=500
+MARGIN_MS=300  # for the gone line: the lease is checked on Cyclone's thread, the line comes at the next tick
 DOMAIN=$((1 + $$ % 230))
 rm -rf "$OUT" && mkdir -p "$OUT"
 GRAPH=$REPO/tests/dds/graphs/search_empty_field.yaml
@@ -60,7 +61,7 @@ switch_after() {
   awk -F, -v reason="$2" -v leader="$3" -v from="$4" '
     NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
     { r = $col["reason"]; gsub(/"/, "", r) }
-    r == reason && $col["leader_id"] == leader && $col["time"] + 0 >= from + 0 { print $col["time"]; exit }' "$1"
+    r == reason && $col["leader_id"] == leader && $col["time"] + 0 >= from + 0 { printf "%.3f\n", $col["time"]; exit }' "$1"
 }
 for mate in robot_2 robot_3; do
   id=${mate#robot_}
@@ -73,7 +74,7 @@ for mate in robot_2 robot_3; do
   took_ms=$(ms "$kill_run" "$took")
   note "mode_$id: robot 2 leads (leader silent) at t=$took s, ${took_ms} ms after the kill" \
     "(lease + t_leader = $((LEASE_MS + T_LEADER_MS)) ms)"
-  ((took_ms <= LEASE_MS + T_LEADER_MS + MARGIN_MS)) || fail "mode_$id took ${took_ms} ms to elect robot 2"
+  ((took_ms <= LEASE_MS + T_LEADER_MS)) || fail "mode_$id took ${took_ms} ms to elect robot 2"
   restart_run=$(awk -v k="$restart_at" -v o="${OFFSET[$mate]}" 'BEGIN { printf "%.6f", k - o }')
   back=$(switch_after "$switches" "leader back" 1 "$restart_run")
   [[ -n $back ]] || fail "mode_$id never handed the lead back to the restarted robot 1: $(cat "$switches")"
