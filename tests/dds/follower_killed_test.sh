@@ -9,6 +9,7 @@ set -euo pipefail
 COHORT=$1 REPO=$2 OUT=$3
 source "$REPO/tests/dds/e2e_lib.sh"
 trap stop_started EXIT
+trap 'exit 1' INT TERM  # so that the EXIT trap runs on a signal too
 
 DURATION=10 KILL_AT=1 RESTART_AT=5
 LEASE_MS=500 MARGIN_MS=300  # the lease is checked on Cyclone's thread, the line comes at the next tick

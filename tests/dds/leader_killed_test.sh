@@ -11,6 +11,7 @@ set -euo pipefail
 COHORT=$1 REPO=$2 OUT=$3
 source "$REPO/tests/dds/e2e_lib.sh"
 trap stop_started EXIT
+trap 'exit 1' INT TERM  # so that the EXIT trap runs on a signal too
 
 DURATION=12 KILL_AT=4 RESTART_AT=7
 LEASE_MS=500 T_LEADER_MS=500

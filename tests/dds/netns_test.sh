@@ -35,6 +35,7 @@ cleanup() {
   if ip netns list | grep -q -e "$NS_PLANT" -e "$NS_ROBOTS"; then echo "warning: namespaces left" >&2; fi
 }
 trap cleanup EXIT
+trap 'exit 1' INT TERM  # so that the EXIT trap runs on a signal too
 
 rm -rf "$OUT" && mkdir -p "$OUT"
 ip netns add "$NS_PLANT"
