@@ -18,16 +18,18 @@ RECORDING  ?= recordings/$(notdir $(GRAPH:.yaml=.mcap))
 LIVE       ?= 127.0.0.1:8765
 
 # Debian packages cohort builds and tests with: compilers and build tools, the libraries CMake
-# finds (cyclonedds-dev for the DDS bridge, libwebsocketpp-dev and libasio-dev for the live
-# server), clang-format (the `format` test), cyclonedds-tools (idlc and ddsperf for the DDS tests
-# and benchmark), the zstd and lz4 tools (the MCAP conformance test decompresses with them),
-# gnuplot-nox (`cohort plot`), nodejs (the live page's bundle, the conformance, graph-schema and
-# browser tests; they also run npm, which NodeSource's nodejs includes and Debian's leaves to the
-# package npm), chromium (the browser tests of the live page run it headless).
+# finds (cyclonedds-dev for framework/dds, libwebsocketpp-dev and libasio-dev for the live
+# server), clang-format (the `format` test), cyclonedds-tools (idlc for the DDS interop test,
+# ddsperf for the DDS benchmark), the zstd and lz4 tools (the MCAP conformance test decompresses
+# with them), gnuplot-nox (`cohort plot`), nodejs (the live page's bundle, the conformance,
+# graph-schema, live and browser tests; they also run npm, which NodeSource's nodejs includes and
+# Debian's leaves to the package npm), chromium (the browser tests run it headless), iproute2 and
+# nftables (the DDS tests across network namespaces: ip netns, a veth pair, packet loss by nft).
 DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config clang-format \
   libeigen3-dev libompl-dev libsimbody-dev libccd-dev cyclonedds-dev cyclonedds-tools \
   libyaml-cpp-dev nlohmann-json3-dev libzstd-dev liblz4-dev libcli11-dev libgtest-dev \
-  libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 gnuplot-nox nodejs chromium
+  libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 gnuplot-nox nodejs chromium \
+  iproute2 nftables
 
 # ccache: paths under the checkout count as relative, so clones elsewhere share the cache.
 export CCACHE_BASEDIR ?= $(CURDIR)

@@ -92,7 +92,7 @@ bool connect(const RunArgs& a, const GraphSpec& whole, const Registry& reg, Exec
              std::unique_ptr<SplitProcess>& split) {
   try {
     const bool wall = whole.clock.mode == ClockMode::Wall;
-    if (a.dds.on || (!a.process.empty() && wall)) bridge = std::make_unique<DdsBridge>(a.dds, ex);
+    if (a.dds.on || (!a.process.empty() && wall)) bridge = std::make_unique<DdsBridge>(a.dds, a.process, ex);
     if (!a.process.empty() && wall)
       split = std::make_unique<WallPeers>(a.dds, whole, a.process, reg, signals);
     if (!a.process.empty() && !wall)
