@@ -1,5 +1,7 @@
 #include "framework/live/graph_json.h"
 
+#include <algorithm>
+
 #include "framework/core/serialize.h"
 
 namespace cohort::live {
@@ -73,7 +75,7 @@ void append_topics(std::string& out, const GraphMessageParts& m) {
     out += ",\"count\":" + std::to_string(c.count) + ",\"rate_hz\":";
     append_number(out, c.rate_hz());
     out += ",\"last_ns\":" + std::to_string(c.last_ns);
-    out += stale(c.last_ns, now, t.period_ns, s.start_ns) ? ",\"stale\":true" : ",\"stale\":false";
+    out += stale(c.last_ns, c.count, now, t.period_ns, s.start_ns) ? ",\"stale\":true" : ",\"stale\":false";
     out += ",\"dropped\":" + std::to_string(dropped) + "}";
   }
   out += ']';
@@ -81,10 +83,14 @@ void append_topics(std::string& out, const GraphMessageParts& m) {
 
 }  // namespace
 
-bool stale(std::int64_t last_ns, std::int64_t now_ns, std::int64_t period_ns, std::int64_t start_ns) {
+bool stale(std::int64_t last_ns, std::uint64_t count, std::int64_t now_ns, std::int64_t period_ns,
+           std::int64_t start_ns) {
   if (period_ns <= 0) return false;
+  std::int64_t interval = period_ns;
+  if (last_ns >= 0 && count > 0)
+    interval = std::max(interval, (last_ns - start_ns) / static_cast<std::int64_t>(count));
   const std::int64_t since = last_ns >= 0 ? last_ns : start_ns;
-  return now_ns - since >= kStalePeriods * period_ns;
+  return now_ns - since >= kStalePeriods * interval;
 }
 
 std::string graph_message_json(const GraphMessageParts& m) {

@@ -14,7 +14,9 @@
 
 namespace cohort::live {
 
-/// A topic is stale when nothing was published on it for this many periods of its producer.
+/// A topic is stale when nothing was published on it for this many of its intervals: its
+/// producer's period, or its own mean interval so far when that is longer (a plant publishes its
+/// obstacles once a second, a mode switch its events when they happen).
 inline constexpr int kStalePeriods = 3;
 
 struct GraphMessageParts {
@@ -29,8 +31,9 @@ struct GraphMessageParts {
 /// The message's JSON text.
 std::string graph_message_json(const GraphMessageParts& parts);
 
-/// Whether a topic last published at last_ns (-1: never) is stale at now_ns, its producer
-/// stepping every period_ns (0: unknown, never stale), counted from start_ns [ns].
-bool stale(std::int64_t last_ns, std::int64_t now_ns, std::int64_t period_ns, std::int64_t start_ns);
+/// Whether a topic last published at last_ns (-1: never) after `count` publishes since start_ns is
+/// stale at now_ns, its producer stepping every period_ns (0: unknown, never stale) [ns].
+bool stale(std::int64_t last_ns, std::uint64_t count, std::int64_t now_ns, std::int64_t period_ns,
+           std::int64_t start_ns);
 
 }  // namespace cohort::live

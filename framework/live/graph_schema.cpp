@@ -68,7 +68,7 @@ const char* graph_json_schema() {
           "count": {"type": "integer", "minimum": 0, "description": "samples published so far"},
           "rate_hz": {"type": "number", "minimum": 0, "description": "publishes per simulated second over the last second of simulated time"},
           "last_ns": {"type": "integer", "minimum": -1, "description": "stamp of the latest sample [ns]; -1: none yet"},
-          "stale": {"type": "boolean", "description": "nothing published for 3 periods of its producer"},
+          "stale": {"type": "boolean", "description": "nothing published for 3 of its intervals (its producer's period, or its own mean interval when longer)"},
           "dropped": {"type": "integer", "minimum": 0, "description": "samples dropped downstream of the loop: slow live clients, the recorder's queue, DDS"}
         }
       }

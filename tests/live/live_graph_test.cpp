@@ -93,12 +93,15 @@ TEST(LiveTopicCounts, RatesOverTheLastWholeSecondOfSimulatedTime) {
   EXPECT_EQ(s[1].last_ns, -1);
 }
 
-TEST(LiveGraphJson, StaleAfterThreePeriodsOfItsProducer) {
-  EXPECT_FALSE(stale(100 * kMs, 120 * kMs, 10 * kMs, 0));
-  EXPECT_TRUE(stale(100 * kMs, 130 * kMs, 10 * kMs, 0));
-  EXPECT_FALSE(stale(-1, 20 * kMs, 10 * kMs, 0));
-  EXPECT_TRUE(stale(-1, 30 * kMs, 10 * kMs, 0));
-  EXPECT_FALSE(stale(-1, 5000 * kMs, 0, 0));  // a producer outside the graph: unknown period
+TEST(LiveGraphJson, StaleAfterThreeOfItsIntervals) {
+  EXPECT_FALSE(stale(100 * kMs, 10, 120 * kMs, 10 * kMs, 0));
+  EXPECT_TRUE(stale(100 * kMs, 10, 130 * kMs, 10 * kMs, 0));
+  EXPECT_FALSE(stale(-1, 0, 20 * kMs, 10 * kMs, 0));
+  EXPECT_TRUE(stale(-1, 0, 30 * kMs, 10 * kMs, 0));
+  EXPECT_FALSE(stale(-1, 0, 5000 * kMs, 0, 0));  // a producer outside the graph: unknown period
+  // Once a second from a 100 Hz producer (obstacles): stale after 3 s of silence, not 30 ms.
+  EXPECT_FALSE(stale(4000 * kMs, 4, 6900 * kMs, 10 * kMs, 0));
+  EXPECT_TRUE(stale(4000 * kMs, 4, 7000 * kMs, 10 * kMs, 0));
 }
 
 GraphSpec two_components() {
