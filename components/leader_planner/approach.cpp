@@ -86,7 +86,7 @@ void Approach::step(Context& ctx) const {
   const msgs::TeamStates* team = ctx.get(team_);
   const msgs::RobotState* me = team ? team->find(id_) : nullptr;
   const msgs::TargetEstimate* target = ctx.get(target_);
-  const bool track = !mode || mode->mode == msgs::FormationMode::Track;
+  const bool track = !mode || mode->formation == msgs::FormationMode::Track;
   const bool finite_target = target && std::isfinite(target->position.x) && std::isfinite(target->position.y);
   if (!track || !me || !finite_target || !std::isfinite(me->pose.x) || !std::isfinite(me->pose.y)) {
     if (track && !me) ctx.warn("approach: own state missing from team");

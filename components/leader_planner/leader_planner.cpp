@@ -122,7 +122,7 @@ void LeaderPlanner::step(Context& ctx) const {
       planner::hear(mem.heard, r.id, r.stamp, {r.pose.x, r.pose.y}, {r.velocity.vx, r.velocity.vy},
                     ctx.time());
   const msgs::Mode* mode = ctx.get(mode_);
-  const bool leading = mode && mode->mode == msgs::FormationMode::Follow && mode->leader_id == id_;
+  const bool leading = mode && mode->formation == msgs::FormationMode::Follow && mode->leader_id == id_;
   if (!leading) {
     if (mem.active) planner::reset_search(mem.search);
     mem.active = false;

@@ -47,7 +47,7 @@ PathFollower::PathFollower(Builder& b)
 void PathFollower::step(Context& ctx) const {
   Memory& mem = ctx.state(memory_);
   const msgs::Mode* mode = ctx.get(mode_);
-  const bool leading = mode && mode->mode == msgs::FormationMode::Follow && mode->leader_id == id_;
+  const bool leading = mode && mode->formation == msgs::FormationMode::Follow && mode->leader_id == id_;
   const msgs::TeamStates* team = ctx.get(team_);
   const msgs::RobotState* me = team ? team->find(id_) : nullptr;
   if (!leading || !me) {

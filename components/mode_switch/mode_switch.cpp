@@ -63,7 +63,7 @@ void ModeSwitch::step(Context& ctx) const {
 
   msgs::Mode& m = ctx.write(mode_);
   m.robot_id = config_.id;
-  m.mode = to_msg(s.mode);
+  m.formation = to_msg(s.mode);
   m.leader_id = s.leader;
   m.stamp = now;
   if (t.changed) {

@@ -18,8 +18,10 @@ struct Box {
 
 /// The static boxes of the world.
 struct Boxes {
-  Bounded<Box, kMaxObstacles> boxes;
-  COHORT_MESSAGE("cohort::msgs::Boxes", boxes)
+  /// Not named `boxes`: IDL identifiers are case-insensitive, and idlc refuses a member named
+  /// as its struct.
+  Bounded<Box, kMaxObstacles> items;
+  COHORT_MESSAGE("cohort::msgs::Boxes", items)
 };
 
 }  // namespace cohort::msgs

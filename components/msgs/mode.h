@@ -15,10 +15,12 @@ enum class FormationMode : std::int32_t {
 /// The mode a robot acts in now.
 struct Mode {
   std::int32_t robot_id = 0;
-  FormationMode mode = FormationMode::Track;
+  /// Not named `mode`: IDL identifiers are case-insensitive, and idlc refuses a member named as
+  /// its struct.
+  FormationMode formation = FormationMode::Track;
   std::int32_t leader_id = 0;  ///< meaningful in Follow
   double stamp = 0;            ///< [s]
-  COHORT_MESSAGE("cohort::msgs::Mode", robot_id, mode, leader_id, stamp)
+  COHORT_MESSAGE("cohort::msgs::Mode", robot_id, formation, leader_id, stamp)
 };
 
 /// A switch between modes, published when it happens.

@@ -85,7 +85,7 @@ UsableObstacles usable_obstacles(const Obstacles* discs, const Boxes* boxes, Con
                                  const char* warning) {
   UsableObstacles out;
   if (discs && append_usable(discs->discs, out.discs)) out.left_out = true;
-  if (boxes && append_usable(boxes->boxes, out.boxes)) out.left_out = true;
+  if (boxes && append_usable(boxes->items, out.boxes)) out.left_out = true;
   if (out.left_out) ctx.warn(warning);
   return out;
 }

@@ -220,7 +220,7 @@ void NmpfcComponent::step(Context& ctx) const {
   mem.sent_last = false;
   // The leader in Follow mode is driven by its path follower: publish no cmd at all.
   const msgs::Mode* mode = ctx.get(mode_);
-  if (mode && mode->mode == msgs::FormationMode::Follow && mode->leader_id == id_) return lead(ctx, mem);
+  if (mode && mode->formation == msgs::FormationMode::Follow && mode->leader_id == id_) return lead(ctx, mem);
 
   StepInput in;
   // Until we know better, braking starts from the last command we sent (or rest).
@@ -250,7 +250,7 @@ std::optional<StopReason> NmpfcComponent::read(Context& ctx, const msgs::Mode* m
                     config_.limits);
   }
   Problem& p = in.problem;
-  in.follow = mode && mode->mode == msgs::FormationMode::Follow;
+  in.follow = mode && mode->formation == msgs::FormationMode::Follow;
   in.leader_id = in.follow ? mode->leader_id : 0;
   p.mode = in.follow ? CostMode::Follow : CostMode::Track;
   p.pose = Pose{own->pose.x, own->pose.y, own->pose.theta};

@@ -271,8 +271,8 @@ void OmniPlant::publish(Context& ctx, const plant::SimbodyWorld& w, PlantRuntime
     obs.discs.clear();
     for (const auto& d : spec_.discs) obs.discs.push_back({{d.x, d.y}, d.a});
     msgs::Boxes& boxes = ctx.write(boxes_);
-    boxes.boxes.clear();
-    for (const auto& bx : spec_.boxes) boxes.boxes.push_back({{bx.x, bx.y}, 2 * bx.a, 2 * bx.b, bx.theta});
+    boxes.items.clear();
+    for (const auto& bx : spec_.boxes) boxes.items.push_back({{bx.x, bx.y}, 2 * bx.a, 2 * bx.b, bx.theta});
   }
 }
 

@@ -196,12 +196,13 @@ TEST(DdsBridge, AWriterOfAnotherStructWithTheSameNameIsReportedAndItsSamplesDrop
 TEST(DdsBridge, AProgramBuiltByIdlcFromCohortIdlWritesAndReadsCohortTopics) {
   const std::string dir = scratch_path("dds", "idlc");
   std::filesystem::create_directories(dir);
-  const CliResult idl = run_cohort("idl cohort::msgs::Scalar");
+  // Every message type, as `cohort idl` prints them: idlc must accept them all.
+  const CliResult idl = run_cohort("idl");
   ASSERT_EQ(idl.code, 0) << idl.err;
-  std::ofstream(dir + "/scalar.idl") << idl.out;
+  std::ofstream(dir + "/cohort.idl") << idl.out;
   const std::string build = "cd '" + dir +
-                            "' && idlc scalar.idl && cc -O1 -o peer '" COHORT_SOURCE_DIR
-                            "/tests/dds/idlc_peer.c' scalar.c -I. -lddsc";
+                            "' && idlc cohort.idl && cc -O1 -Wall -Werror -o peer '" COHORT_SOURCE_DIR
+                            "/tests/dds/idlc_peer.c' cohort.c -I. -lddsc";
   ASSERT_EQ(std::system(build.c_str()), 0) << build;
   std::ofstream(dir + "/loopback.xml") << dds::loopback_config();
 

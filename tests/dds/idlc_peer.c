@@ -1,4 +1,4 @@
-/* A stock Cyclone DDS program built from `cohort idl cohort::msgs::Scalar` by idlc, as a user
+/* A stock Cyclone DDS program built by idlc from `cohort idl` (every message type), as a user
  * would write one: it writes `feed` on cohort/feed/out and waits until cohort/doubled/out
  * carries 2 * feed. Exit status 0 when it did, 1 when it timed out, 2 on a DDS error.
  * Usage: idlc_peer DOMAIN FEED SECONDS (the domain is configured by CYCLONEDDS_URI). */
@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "scalar.h"
+#include "cohort.h"
 
 int main(int argc, char** argv) {
   if (argc != 4) return 2;
@@ -15,8 +15,10 @@ int main(int argc, char** argv) {
   const double seconds = atof(argv[3]);
   const dds_entity_t p = dds_create_participant(domain, NULL, NULL);
   if (p < 0) return 2;
-  const dds_entity_t feed_topic = dds_create_topic(p, &cohort_msgs_Scalar_desc, "cohort/feed/out", NULL, NULL);
-  const dds_entity_t doubled_topic = dds_create_topic(p, &cohort_msgs_Scalar_desc, "cohort/doubled/out", NULL, NULL);
+  const dds_entity_t feed_topic =
+      dds_create_topic(p, &cohort_msgs_Scalar_desc, "cohort/feed/out", NULL, NULL);
+  const dds_entity_t doubled_topic =
+      dds_create_topic(p, &cohort_msgs_Scalar_desc, "cohort/doubled/out", NULL, NULL);
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0); /* cohort's latest-value state */
   const dds_entity_t writer = dds_create_writer(p, feed_topic, qos, NULL);

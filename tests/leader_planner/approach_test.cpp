@@ -37,7 +37,7 @@ msgs::Obstacles wall_of_discs() {  // x = 0, y = -2 .. 2, no gap
 msgs::Mode mode(msgs::FormationMode m) {
   msgs::Mode x;
   x.robot_id = 3;
-  x.mode = m;
+  x.formation = m;
   x.leader_id = 1;
   return x;
 }
@@ -97,7 +97,7 @@ TEST(ApproachComponent, IgnoresNonFiniteAndNegativeObstaclesWithAWarning) {
   o.discs.push_back({{std::nan(""), 0.0}, 0.3});
   h.set("obstacles", o);
   msgs::Boxes b;
-  b.boxes.push_back({{1.0, 0.0}, -1.0, 1.0, 0.0});
+  b.items.push_back({{1.0, 0.0}, -1.0, 1.0, 0.0});
   h.set("boxes", b);
   h.step(0.0);
   const char* what = "approach: an obstacle with a non-finite value or a negative size was ignored";

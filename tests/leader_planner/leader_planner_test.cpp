@@ -25,7 +25,7 @@ msgs::TeamStates team_at(double x, double y, double t = 0) {
 msgs::Mode mode(msgs::FormationMode m, int leader) {
   msgs::Mode x;
   x.robot_id = 2;
-  x.mode = m;
+  x.formation = m;
   x.leader_id = leader;
   return x;
 }
@@ -101,7 +101,7 @@ TEST(LeaderPlannerComponent, AvoidsBoxesFromThePlant) {
   b.center = {2.0, -2.2};
   b.size_x = 0.6;
   b.size_y = 1.0;
-  boxes.boxes.push_back(b);
+  boxes.items.push_back(b);
   h.set("boxes", boxes);
   h.set("team", team_at(4.3, -3.1));
   h.set("mode", mode(msgs::FormationMode::Follow, 2));

@@ -26,7 +26,7 @@ msgs::TeamStates team_with(double x, double y, double theta, double vx = 0) {
 msgs::Mode mode(msgs::FormationMode m, int leader) {
   msgs::Mode x;
   x.robot_id = 2;
-  x.mode = m;
+  x.formation = m;
   x.leader_id = leader;
   return x;
 }

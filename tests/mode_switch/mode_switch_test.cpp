@@ -44,7 +44,7 @@ TEST(ModeSwitchComponent, PublishesModeEveryStepAndEventsOnChange) {
     ASSERT_NE(m, nullptr);
     EXPECT_EQ(m->robot_id, 2);
     EXPECT_DOUBLE_EQ(m->stamp, t);
-    EXPECT_EQ(m->mode, t < 2.0 - 1e-9 ? msgs::FormationMode::Track : msgs::FormationMode::Follow) << t;
+    EXPECT_EQ(m->formation, t < 2.0 - 1e-9 ? msgs::FormationMode::Track : msgs::FormationMode::Follow) << t;
   }
   EXPECT_EQ(h.writes("mode"), 251u);
   ASSERT_EQ(h.writes("switches"), 1u);

@@ -62,9 +62,9 @@ TEST(WorldReading, BadObstaclesAreLeftOutWithOneWarningAStep) {
   discs.discs.push_back({{0, 0}, -0.1});
   discs.discs.push_back({{2, 2}, 0});  // a point: usable
   Boxes boxes;
-  boxes.boxes.push_back({{0, 0}, 1, 1, kNaN});
-  boxes.boxes.push_back({{0, 0}, -1, 1, 0});
-  boxes.boxes.push_back({{3, 3}, 1, 2, 0.5});
+  boxes.items.push_back({{0, 0}, 1, 1, kNaN});
+  boxes.items.push_back({{0, 0}, -1, 1, 0});
+  boxes.items.push_back({{3, 3}, 1, 2, 0.5});
   const ComponentSchema schema;
   Context ctx(schema, 1);
   const UsableObstacles o = usable_obstacles(&discs, &boxes, ctx, what);

@@ -35,7 +35,7 @@ msgs::TargetEstimate ball(double x, double y) {
 
 msgs::Boxes one_box(double cx, double cy, double sx, double sy) {
   msgs::Boxes b;
-  b.boxes.push_back(msgs::Box{{cx, cy}, sx, sy, 0.0});
+  b.items.push_back(msgs::Box{{cx, cy}, sx, sy, 0.0});
   return b;
 }
 

@@ -153,7 +153,7 @@ TEST(NmpfcComponent, TheLeaderPublishesNoCommandInFollowMode) {
   h.set("target", ball());
   msgs::Mode m;
   m.robot_id = 2;
-  m.mode = msgs::FormationMode::Follow;
+  m.formation = msgs::FormationMode::Follow;
   m.leader_id = 2;
   h.set("mode", m);
   h.run(3);
@@ -176,7 +176,7 @@ TEST(NmpfcComponent, TheLeaderPublishesNoCommandInFollowMode) {
   EXPECT_EQ(plan->leader_id, 3);
   EXPECT_EQ(plan->terms.covariance, 0);
   // Back to tracking: a command every step.
-  m.mode = msgs::FormationMode::Track;
+  m.formation = msgs::FormationMode::Track;
   h.set("mode", m);
   h.run(2);
   EXPECT_EQ(h.writes("cmd"), 3u);
@@ -256,7 +256,7 @@ TEST(NmpfcComponent, BadInputsStopSafelyWithACountedWarning) {
   expect_stop(
       [](Harness& h) {
         msgs::Mode m;
-        m.mode = msgs::FormationMode::Follow;
+        m.formation = msgs::FormationMode::Follow;
         m.leader_id = 7;  // not in the team
         h.set("mode", m);
       },
@@ -267,7 +267,7 @@ TEST(NmpfcComponent, BadInputsStopSafelyWithACountedWarning) {
         t.robots[2].pose.theta = kNaN;
         h.set("team", t);
         msgs::Mode m;
-        m.mode = msgs::FormationMode::Follow;
+        m.formation = msgs::FormationMode::Follow;
         m.leader_id = 3;
         h.set("mode", m);
       },

@@ -119,9 +119,9 @@ TEST(OmniPlant, PublishesItsObstacles) {
   ASSERT_EQ(obs->discs.size(), 1u);
   EXPECT_DOUBLE_EQ(obs->discs[0].radius, 0.5);
   const auto* boxes = h.out<msgs::Boxes>("boxes");
-  ASSERT_EQ(boxes->boxes.size(), 1u);
-  EXPECT_DOUBLE_EQ(boxes->boxes[0].size_y, 2.0);
-  EXPECT_DOUBLE_EQ(boxes->boxes[0].theta, 0.5);
+  ASSERT_EQ(boxes->items.size(), 1u);
+  EXPECT_DOUBLE_EQ(boxes->items[0].size_y, 2.0);
+  EXPECT_DOUBLE_EQ(boxes->items[0].theta, 0.5);
 }
 
 TEST(OmniPlant, RejectsBadParametersWithAClearMessage) {

@@ -95,7 +95,7 @@ void write_fixture(const std::string& path, bool follow) {
   discs.discs.push_back({{5.0, 5.0}, 0.5});
   put(w, obstacles, 0.0, discs);
   msgs::Boxes box;
-  box.boxes.push_back({{-4.0, 4.0}, 2.0, 1.0, kPi / 2});
+  box.items.push_back({{-4.0, 4.0}, 2.0, 1.0, kPi / 2});
   put(w, boxes, 0.0, box);
 
   const std::string text = "{\"a\": 1}";
@@ -113,7 +113,7 @@ void write_fixture(const std::string& path, bool follow) {
       for (int i = 0; i < 3; ++i) {
         msgs::Mode md;
         md.robot_id = i + 1;
-        md.mode = k >= 3 ? msgs::FormationMode::Follow : msgs::FormationMode::Track;
+        md.formation = k >= 3 ? msgs::FormationMode::Follow : msgs::FormationMode::Track;
         md.leader_id = k >= 3 ? 2 : 0;
         md.stamp = k;
         put(w, mode_ch[i], k, md);

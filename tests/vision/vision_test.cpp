@@ -81,12 +81,12 @@ TEST(Vision, ABadObstacleIsLeftOutWithACountedWarning) {
   obs.discs.push_back({{-1.5, 0.0}, std::nan("")});
   h.set("obstacles", obs);
   msgs::Boxes boxes;
-  boxes.boxes.push_back({{-1.5, 0.0}, -0.5, 0.5, 0.0});
+  boxes.items.push_back({{-1.5, 0.0}, -0.5, 0.5, 0.0});
   h.set("boxes", boxes);
   h.step(0.0);
   EXPECT_TRUE(h.out<msgs::Observation>("observation")->visible);
   EXPECT_EQ(h.warnings(what), 1u);
-  boxes.boxes.push_back({{-1.5, 0.0}, 0.5, 0.5, 0.0});
+  boxes.items.push_back({{-1.5, 0.0}, 0.5, 0.5, 0.0});
   h.set("boxes", boxes);
   h.step();
   EXPECT_FALSE(h.out<msgs::Observation>("observation")->visible) << "the good box hides the ball";

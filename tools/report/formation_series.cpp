@@ -69,7 +69,7 @@ FormationSeries formation_series(const RunData& run, double min_speed) {
         mi = modes.emplace(r.id, Latest<msgs::Mode>(v == run.modes.end() ? nullptr : &v->second)).first;
       }
       const msgs::Mode* mode = mi->second.at(t);
-      tr.final_mode = mode ? mode->mode : msgs::FormationMode::Track;
+      tr.final_mode = mode ? mode->formation : msgs::FormationMode::Track;
       tr.final_leader = mode ? mode->leader_id : 0;
 
       std::optional<Reference> ref;

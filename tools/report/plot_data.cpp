@@ -37,7 +37,7 @@ bool open(std::ofstream& f, const std::string& path, std::string& error) {
 }  // namespace
 
 bool write_obstacle_data(const RunData& run, const std::string& dir, PlotData& out, std::string& error) {
-  if (run.obstacles.discs.empty() && run.boxes.boxes.empty()) return true;
+  if (run.obstacles.discs.empty() && run.boxes.items.empty()) return true;
   std::ofstream f;
   if (!open(f, dir + "/obstacles.dat", error)) return false;
   f << "# obstacle outlines: x_m y_m, one closed polygon per data set\n";
@@ -52,7 +52,7 @@ bool write_obstacle_data(const RunData& run, const std::string& dir, PlotData& o
     f << "\n\n";
     ++out.obstacles;
   }
-  for (const msgs::Box& b : run.boxes.boxes) {
+  for (const msgs::Box& b : run.boxes.items) {
     const double c = std::cos(b.theta), s = std::sin(b.theta);
     const double corner[5][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}, {1, 1}};
     for (const auto& k : corner) {
