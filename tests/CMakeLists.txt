@@ -7,6 +7,7 @@ add_subdirectory(support)
 cohort_test(core_test SOURCES framework/core_test.cpp DEPS cohort_core cohort_msgs cohort_basic)
 cohort_test(graph_bad_test SOURCES framework/graph_bad_test.cpp DEPS cohort_graph cohort_basic)
 cohort_test(exec_test SOURCES framework/exec_test.cpp DEPS cohort_graph cohort_exec cohort_basic)
+cohort_test(delivery_test SOURCES framework/delivery_test.cpp DEPS cohort_graph cohort_msgs cohort_basic)
 cohort_test(external_test SOURCES framework/external_test.cpp DEPS cohort_graph cohort_exec cohort_msgs)
 if(NOT COHORT_MINIMAL)  # splits the paper's team
   cohort_test(lockstep_test SOURCES framework/lockstep_test.cpp DEPS cohort_test_graph_run)

@@ -87,7 +87,7 @@ int run_pong(unsigned domain) {
   g.external_connections.push_back({"ping", "out", "echo", "in", {}});
   Executor ex(g, reg);
   dds::DdsParticipant p(options(domain));
-  dds::DdsWriter writer(p, [](const std::string&) { return kReliable; });
+  dds::DdsWriter writer(p, [](const Topic&) { return kReliable; });
   ex.subscribe(writer, [](const Topic&) { return true; });
   dds::DdsReader reader(p);
   reader.feed(*ex.inlet("ping.out"), kReliable);
@@ -159,7 +159,7 @@ static void BM_BridgeRoundTrip(benchmark::State& state) {
   const unsigned domain = bench_domain(0);
   PongProcess pong(domain);
   dds::DdsParticipant p(options(domain));
-  dds::DdsWriter writer(p, [](const std::string&) { return kReliable; });
+  dds::DdsWriter writer(p, [](const Topic&) { return kReliable; });
   TypedSlot<Payload> ping(msg_type<Payload>());
   const Topic topic{"ping.out", 0, 0, 0, msg_type<Payload>(), &ping};
   writer.on_subscribe(topic);

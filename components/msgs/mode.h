@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "framework/core/delivery.h"
 #include "framework/core/msg.h"
 
 namespace cohort::msgs {
@@ -23,8 +24,11 @@ struct Mode {
   COHORT_MESSAGE("cohort::msgs::Mode", robot_id, formation, leader_id, stamp)
 };
 
-/// A switch between modes, published when it happens.
+/// A switch between modes, published when it happens. An event across processes: one lost
+/// would be lost for good (nothing repeats it), and a robot that starts late needs the switches
+/// already made.
 struct ModeSwitch {
+  static constexpr Delivery kDelivery = Delivery::Event;
   std::int32_t robot_id = 0;
   double time = 0;  ///< [s]
   FormationMode from = FormationMode::Track;

@@ -69,7 +69,7 @@ int run(const RunArgs& a, const Registry& reg) {
   ex.set_profiling(a.profile);
   std::unique_ptr<DdsBridge> dds;
   try {
-    if (a.dds.on) dds = std::make_unique<DdsBridge>(a.dds, ex);
+    if (a.dds.on) dds = std::make_unique<DdsBridge>(a.dds, ex, a.quiet);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cohort: error: %s\n", e.what());
     return kFailure;

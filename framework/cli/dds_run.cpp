@@ -1,6 +1,8 @@
 #include "framework/cli/dds_run.h"
 
 #include <cstdio>
+#include <map>
+#include <set>
 
 #include "framework/dds/dds_reader.h"
 #include "framework/dds/dds_writer.h"
@@ -20,6 +22,21 @@ std::string input_type(const RawGraph& raw, const Registry& registry, const std:
     return in ? in->type->name : "";
   }
   return "";
+}
+
+/// Notes each topic whose connections ask for different kinds of delivery.
+void note_mixed_deliveries(const GraphSpec& spec) {
+  std::map<std::string, std::set<Delivery>> asked;  // topic -> what its connections ask for
+  for (const auto* list : {&spec.connections, &spec.external_connections})
+    for (const ConnectionSpec& c : *list) asked[c.from_component + "." + c.from_port].insert(c.delivery);
+  for (const auto& [topic, kinds] : asked) {
+    if (kinds.size() < 2) continue;
+    std::string names;
+    for (const Delivery d : kinds) names += (names.empty() ? "" : ", ") + std::string(delivery_name(d));
+    std::fprintf(
+        stderr, "note: dds: the connections out of %s ask for qos %s; DDS carries it as %s (the strongest)\n",
+        topic.c_str(), names.c_str(), delivery_name(*kinds.rbegin()));
+  }
 }
 
 }  // namespace
@@ -56,15 +73,19 @@ ExternalChannels dds_external_channels(const std::string& graph, const Registry&
   return rc;
 }
 
-DdsBridge::DdsBridge(const DdsRunArgs& a, Executor& ex) {
+DdsBridge::DdsBridge(const DdsRunArgs& a, Executor& ex, bool quiet) {
   dds::DdsOptions o;
   o.domain = a.domain;
   o.network = a.network;
+  const GraphSpec& spec = ex.spec();
+  if (!quiet) note_mixed_deliveries(spec);
   participant_ = std::make_unique<dds::DdsParticipant>(o);
-  writer_ = std::make_unique<dds::DdsWriter>(*participant_);
+  writer_ = std::make_unique<dds::DdsWriter>(
+      *participant_, [&spec](const Topic& t) { return dds::dds_qos(spec.delivery_of(t.name, *t.type)); });
   ex.subscribe(*writer_, [](const Topic&) { return true; });
   reader_ = std::make_unique<dds::DdsReader>(*participant_);
-  for (Inlet* in : ex.inlets()) reader_->feed(*in);
+  for (Inlet* in : ex.inlets())
+    reader_->feed(*in, dds::dds_qos(spec.delivery_of(in->topic, *in->staged->type)));
   ex.add_source(*reader_);
 }
 

@@ -37,8 +37,10 @@ ExternalChannels dds_external_channels(const std::string& graph, const Registry&
 /// reader feeding every external channel, registered as its source.
 class DdsBridge {
  public:
-  /// Throws std::runtime_error when Cyclone refuses the domain, a topic or an endpoint.
-  DdsBridge(const DdsRunArgs& args, Executor& ex);
+  /// Each topic gets the QoS of its delivery in ex's graph (GraphSpec::delivery_of); unless
+  /// quiet, a note names each topic whose connections ask for different ones. Throws
+  /// std::runtime_error when Cyclone refuses the domain, a topic or an endpoint.
+  DdsBridge(const DdsRunArgs& args, Executor& ex, bool quiet);
   ~DdsBridge();
   /// Prints to stderr a warning for each channel that dropped samples and, unless quiet, what
   /// each DDS topic carried.

@@ -1,5 +1,7 @@
 #include "framework/core/graph_spec.h"
 
+#include "framework/core/msg_type.h"
+
 namespace cohort {
 
 std::string SourceLoc::str() const {
@@ -12,6 +14,18 @@ const ComponentSpec* GraphSpec::component(const std::string& name) const {
   for (const auto& c : components)
     if (c.name == name) return &c;
   return nullptr;
+}
+
+Delivery GraphSpec::delivery_of(const std::string& topic, const MsgType& type) const {
+  bool any = false;
+  Delivery d = Delivery::State;
+  for (const auto* list : {&connections, &external_connections})
+    for (const ConnectionSpec& c : *list)
+      if (c.from_component + "." + c.from_port == topic) {
+        d = strongest(d, c.delivery);  // State is the weakest: the first one counts
+        any = true;
+      }
+  return any ? d : type.delivery;
 }
 
 }  // namespace cohort

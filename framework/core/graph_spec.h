@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/core/delivery.h"
 #include "framework/core/params.h"
 
 namespace cohort {
@@ -47,6 +48,9 @@ struct ConnectionSpec {
   std::string from_component, from_port;
   std::string to_component, to_port;
   SourceLoc loc;
+  /// How it travels between processes: its `qos:` key, else its message type's default.
+  Delivery delivery = Delivery::State;
+  bool delivery_given = false;  ///< set by a `qos:` key
 };
 
 /// A channel the graph reads from outside (its top-level `external:` list): no component of the
@@ -81,6 +85,11 @@ struct GraphSpec {
   std::vector<std::string> order;
 
   const ComponentSpec* component(const std::string& name) const;
+  /// How topic "component.port" (an output or an external channel) travels between processes:
+  /// the strongest delivery of the connections out of it (connections and
+  /// external_connections), or `type`'s default when none leaves it here. Called on the whole
+  /// graph, before partitioning, it gives every process of a split run the same answer.
+  Delivery delivery_of(const std::string& topic, const MsgType& type) const;
 };
 
 }  // namespace cohort

@@ -10,6 +10,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "framework/core/delivery.h"
 #include "framework/core/serialize.h"
 
 namespace cohort {
@@ -48,9 +49,21 @@ struct MsgType {
   void (*flatten)(const void* msg, void* sink_ctx, void (*num)(void*, const std::string&, double),
                   void (*str)(void*, const std::string&, std::string_view)) = nullptr;
   std::string (*idl)() = nullptr;  ///< OMG IDL schema text
+  /// How its samples travel between processes unless a connection says otherwise: the struct's
+  /// `static constexpr Delivery kDelivery`, State when it declares none.
+  Delivery delivery = Delivery::State;
 };
 
 namespace detail {
+template <class T, class = void>
+struct declared_delivery {
+  static constexpr Delivery value = Delivery::State;
+};
+template <class T>
+struct declared_delivery<T, std::void_t<decltype(T::kDelivery)>> {
+  static constexpr Delivery value = T::kDelivery;
+};
+
 template <class T>
 bool fields_equal(const T& a, const T& b) {
   std::vector<std::uint8_t> ea, eb;
@@ -97,6 +110,7 @@ const MsgType* msg_type() {
       cohort::flatten(*static_cast<const T*>(msg), std::string(), Sink{ctx, num, str});
     };
     m.idl = [] { return idl_schema<T>(); };
+    m.delivery = detail::declared_delivery<T>::value;
     return m;
   }();
   return &t;

@@ -116,6 +116,10 @@ DdsReader::~DdsReader() {
   }
 }
 
+void DdsReader::feed(Inlet& inlet) {
+  feed(inlet, dds_qos(inlet.staged->type->delivery));
+}
+
 void DdsReader::feed(Inlet& inlet, const DdsQos& q) {
   const MsgType* type = inlet.staged->type;
   auto c = std::make_unique<Channel>();

@@ -36,9 +36,12 @@ class DdsReader final : public Source {
   DdsReader(const DdsReader&) = delete;
   DdsReader& operator=(const DdsReader&) = delete;
 
-  /// Feeds `inlet` (which must outlive the reader) from its channel's DDS topic. Throws
-  /// std::runtime_error when Cyclone refuses the topic or reader.
-  void feed(Inlet& inlet, const DdsQos& qos = default_qos(DdsKind::State));
+  /// Feeds `inlet` (which must outlive the reader) from its channel's DDS topic, with `qos`
+  /// (that of the topic's writers). Throws std::runtime_error when Cyclone refuses the topic or
+  /// reader.
+  void feed(Inlet& inlet, const DdsQos& qos);
+  /// The same with dds_qos of the inlet's message type's delivery (MsgType::delivery).
+  void feed(Inlet& inlet);
 
   /// Stages in each inlet the latest good sample received since the last call, stamped now_ns.
   void advance_to(std::int64_t now_ns) override;

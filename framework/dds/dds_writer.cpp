@@ -30,7 +30,7 @@ void DdsWriter::on_subscribe(const Topic& topic) {
   c->stats.dds_topic = dds_topic_name(topic.name);
   const ddsi_sertype* sertype = nullptr;
   c->topic = create_topic(participant_.entity(), c->stats.dds_topic, topic.type->name, topic.type, &sertype);
-  const DdsQos q = qos_for_ ? qos_for_(topic.name) : default_qos(DdsKind::State);
+  const DdsQos q = qos_for_ ? qos_for_(topic) : dds_qos(topic.type->delivery);
   dds_qos_t* qos = new_qos(q, End::Writer, participant_.options().lease_s, idl_hash(*topic.type));
   c->writer = dds_create_writer(participant_.entity(), c->topic, qos, nullptr);
   dds_delete_qos(qos);
@@ -46,7 +46,7 @@ void DdsWriter::on_subscribe(const Topic& topic) {
 
 void DdsWriter::on_sample(const Topic& topic, const Slot& sample) {
   Channel& c = *by_topic_[topic.index];
-  if (dds_write(c.writer, sample.data) < 0) {
+  if (dds_write_ts(c.writer, sample.data, sample.stamp_ns < 0 ? 0 : sample.stamp_ns) < 0) {
     ++c.stats.failed;
   } else {
     ++c.stats.written;

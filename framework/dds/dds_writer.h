@@ -4,9 +4,10 @@
 // message's IDL name, and a writer that offers an AUTOMATIC liveliness lease of the
 // participant's DdsOptions::lease_s and carries the hash of the message's IDL as user data, so a
 // reader with a different struct of the same name notices. on_sample encodes the sample straight
-// into Cyclone's serdata and writes it (about 2 us): it runs on the loop thread and does not
-// block on best-effort topics; on reliable ones Cyclone may block for up to 100 ms when a
-// reader's buffer is full.
+// into Cyclone's serdata and writes it (about 2 us), with the sample's stamp (the run's clock,
+// Slot::stamp_ns) as its DDS source timestamp, so a recorder on the network logs it at the time
+// `cohort run --record` would. It runs on the loop thread and does not block on best-effort
+// topics; on reliable ones Cyclone may block for up to 100 ms when a reader's buffer is full.
 #pragma once
 
 #include <cstdint>
@@ -23,8 +24,9 @@ namespace cohort::dds {
 
 class DdsWriter final : public Sink {
  public:
-  /// QoS of channel "component.port"; unset: default_qos(DdsKind::State) for every channel.
-  using QosFor = std::function<DdsQos(const std::string& channel)>;
+  /// QoS of a topic; unset: dds_qos of its message type's delivery (MsgType::delivery). A run
+  /// of a graph passes dds_qos(spec.delivery_of(topic.name, *topic.type)).
+  using QosFor = std::function<DdsQos(const Topic& topic)>;
 
   /// The participant must outlive the writer.
   explicit DdsWriter(DdsParticipant& participant, QosFor qos_for = {});

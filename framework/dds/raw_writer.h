@@ -21,7 +21,7 @@ class DdsRawWriter {
   /// cohort's user data (nullopt: none, as a program built by idlc). The participant must
   /// outlive it. Throws std::runtime_error when Cyclone refuses the topic or writer.
   DdsRawWriter(DdsParticipant& participant, const std::string& dds_topic, const std::string& type_name,
-               std::optional<std::uint64_t> idl_hash, const DdsQos& qos = default_qos(DdsKind::State));
+               std::optional<std::uint64_t> idl_hash, const DdsQos& qos = dds_qos(Delivery::State));
   ~DdsRawWriter();
   DdsRawWriter(const DdsRawWriter&) = delete;
   DdsRawWriter& operator=(const DdsRawWriter&) = delete;

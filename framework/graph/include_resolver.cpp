@@ -268,8 +268,10 @@ class Reader {
           rc.from = v;
         else if (k.text == "to")
           rc.to = v;
+        else if (k.text == "qos")
+          rc.qos = v;
         else
-          diag_.error(k.loc, "unknown key '" + k.text + "' in connection; expected from, to");
+          diag_.error(k.loc, "unknown key '" + k.text + "' in connection; expected from, to, qos");
       }
       if (rc.from.kind == YamlNode::Null) diag_.error(c.loc, "connection without 'from: component.output'");
       if (rc.to.kind == YamlNode::Null) diag_.error(c.loc, "connection without 'to: component.input'");

@@ -19,6 +19,7 @@ struct RawComponent {
 
 struct RawConnection {
   YamlNode from, to;
+  YamlNode qos;  ///< Null when absent
   SourceLoc loc;
 };
 

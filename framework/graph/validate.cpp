@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "framework/core/schedule.h"
@@ -525,14 +526,26 @@ class Validator {
     return true;
   }
 
+  /// A connection's `qos:` value; false (reported) when it names no kind of delivery.
+  bool read_qos(const YamlNode& n, std::optional<Delivery>& out) {
+    if (n.kind == YamlNode::Null) return true;
+    if (n.poisoned) return false;
+    if (n.is_scalar())
+      if (const auto d = parse_delivery(n.text)) return out = d, true;
+    diag_.error(n.loc, "qos expects a kind of delivery, one of: " + delivery_names() + "; got " + shown(n));
+    return false;
+  }
+
   void read_connections() {
     std::map<std::pair<int, int>, SourceLoc> fed;  // (component, input) -> first connection
     for (const auto& rc : raw_.connections) {
       if (rc.to.is_scalar()) attempted_.insert(rc.to.text);
       Endpoint from, to;
+      std::optional<Delivery> qos;
+      const bool q = read_qos(rc.qos, qos);
       const bool a = rc.from.kind != YamlNode::Null && endpoint(rc.from, true, from);
       const bool b = rc.to.kind != YamlNode::Null && endpoint(rc.to, false, to);
-      if (!a || !b) continue;
+      if (!a || !b || !q) continue;
       if (from.type && from.type != to.type) {
         diag_.error(rc.to.loc, "type mismatch: " + rc.from.text + (from.external >= 0 ? " (external)" : "") +
                                    " carries " + from.type->name + " but " + rc.to.text + " takes " +
@@ -550,6 +563,8 @@ class Validator {
       cs.to_component = out_.components[to.component].name;
       cs.to_port = to.port->name;
       cs.loc = rc.loc;
+      cs.delivery = qos ? *qos : to.type->delivery;
+      cs.delivery_given = qos.has_value();
       if (from.external >= 0) {  // provided from outside, not an edge among the graph's components
         const std::string& topic = out_.external[from.external].topic;
         cs.from_component = topic.substr(0, topic.find('.'));

@@ -12,5 +12,5 @@ mapfile -t good < <(cd "$src" && git ls-files 'graphs/*.yaml' 'tests/graphs/good
 [ ${#good[@]} -gt 0 ] || mapfile -t good < <(find "$src/graphs" "$src/tests/graphs/good" -name '*.yaml')
 bad=("$src/tests/graphs/bad/unknown_top_key.yaml" "$src/tests/graphs/bad/not_a_mapping.yaml"
      "$src/tests/graphs/bad/bad_connection_syntax.yaml" "$src/tests/graphs/bad/clock_bad_mode.yaml"
-     "$src/tests/graphs/bad/clock_bad_step.yaml")
+     "$src/tests/graphs/bad/clock_bad_step.yaml" "$src/tests/graphs/bad/bad_qos.yaml")
 node "$here/check_schema.mjs" "$src/framework/graph/graph.schema.json" --good "${good[@]}" --bad "${bad[@]}"
