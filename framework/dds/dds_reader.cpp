@@ -61,6 +61,9 @@ struct DdsReader::Channel {
   std::deque<Received> queue;
   std::uint64_t superseded = 0;
   std::atomic<std::uint32_t> alive{0};
+  std::atomic<std::uint32_t> incompatible{0};
+  bool incompatible_reported = false;  // loop thread
+  DdsQos qos;
 
   ~Channel() {
     for (Received& r : queue) ddsi_serdata_unref(r.data);
@@ -102,6 +105,16 @@ void on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t s
   static_cast<DdsReader::Channel*>(arg)->alive.store(status.alive_count, std::memory_order_relaxed);
 }
 
+void on_requested_incompatible_qos(dds_entity_t, const dds_requested_incompatible_qos_status_t status,
+                                   void* arg) {
+  static_cast<DdsReader::Channel*>(arg)->incompatible.store(status.total_count, std::memory_order_relaxed);
+}
+
+std::string qos_text(const DdsQos& q) {
+  return std::string(q.reliable ? "reliable" : "best effort") +
+         (q.transient_local ? ", transient-local" : "");
+}
+
 }  // namespace
 
 DdsReader::DdsReader(DdsParticipant& participant, Warn warn)
@@ -129,11 +142,13 @@ void DdsReader::feed(Inlet& inlet, const DdsQos& q) {
   c->hash = idl_hash(*type);
   c->scratch = type->make_slot(type);
   c->wakeup = wakeup_.get();
+  c->qos = q;
   c->topic = create_topic(participant_.entity(), c->stats.dds_topic, type->name, type, &c->sertype);
   dds_qos_t* qos = new_qos(q, End::Reader, participant_.options().lease_s, c->hash);
   dds_listener_t* listener = dds_create_listener(c.get());
   dds_lset_data_available(listener, on_data_available);
   dds_lset_liveliness_changed(listener, on_liveliness_changed);
+  dds_lset_requested_incompatible_qos(listener, on_requested_incompatible_qos);
   c->reader = dds_create_reader(participant_.entity(), c->topic, qos, listener);
   dds_delete_listener(listener);
   dds_delete_qos(qos);
@@ -151,11 +166,7 @@ bool DdsReader::writer_agrees(Channel& c, std::int64_t publication) {
   dds_builtintopic_endpoint_t* ep =
       dds_get_matched_publication_data(c.reader, static_cast<dds_instance_handle_t>(publication));
   if (!ep) return true;  // already gone: its samples are judged by decoding alone
-  void* ud = nullptr;
-  std::size_t size = 0;
-  std::optional<std::uint64_t> theirs;
-  if (ep->qos && dds_qget_userdata(ep->qos, &ud, &size)) theirs = parse_idl_user_data(ud, size);
-  dds_free(ud);
+  const std::optional<std::uint64_t> theirs = idl_hash_of(ep->qos);
   const bool agrees = !theirs || *theirs == c.hash;
   if (!agrees)
     warn_("DDS topic " + c.stats.dds_topic + ": a writer publishes " + c.inlet->staged->type->name +
@@ -167,7 +178,17 @@ bool DdsReader::writer_agrees(Channel& c, std::int64_t publication) {
   return agrees;
 }
 
+void DdsReader::check_incompatible(Channel& c) {
+  if (c.incompatible_reported || c.incompatible.load(std::memory_order_relaxed) == 0) return;
+  c.incompatible_reported = true;
+  warn_("DDS topic " + c.stats.dds_topic + ": a writer offers less than this reader asks (" +
+        qos_text(c.qos) +
+        "), so it is not matched and none of its samples arrive (give the producer's connections the "
+        "same qos)");
+}
+
 void DdsReader::process(Channel& c, std::int64_t now_ns) {
+  check_incompatible(c);
   std::deque<Received> got;
   {
     std::lock_guard<std::mutex> lock(c.mutex);
@@ -217,6 +238,7 @@ std::vector<DdsReader::Stats> DdsReader::stats() const {
     Stats s = c->stats;
     s.refused = refused_samples(c->sertype);
     s.alive_writers = c->alive.load(std::memory_order_relaxed);
+    s.incompatible = c->incompatible.load(std::memory_order_relaxed);
     dds_subscription_matched_status_t st;
     if (dds_get_subscription_matched_status(c->reader, &st) == DDS_RETCODE_OK)
       s.matched_writers = st.current_count;

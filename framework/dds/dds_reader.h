@@ -8,7 +8,9 @@
 // or from a writer of another struct) is dropped and counted per channel and never reaches a
 // component; a writer whose IDL hash differs from the channel's is reported once as a warning
 // and its samples are counted and dropped. Writers that carry no hash (programs built by idlc)
-// are read when their samples decode.
+// are read when their samples decode. A writer offering less than the channel's QoS asks (best
+// effort for reliable, volatile for transient-local) does not match, so none of its samples
+// arrive: that is reported once as a warning too.
 #pragma once
 
 #include <chrono>
@@ -26,7 +28,8 @@ namespace cohort::dds {
 
 class DdsReader final : public Source {
  public:
-  /// Receives one line per problem found while reading (a writer of another struct); unset:
+  /// Receives one line per problem found while reading (a writer of another struct or of
+  /// weaker QoS); unset:
   /// printed to stderr as "warning: ...".
   using Warn = std::function<void(const std::string& message)>;
 
@@ -58,6 +61,7 @@ class DdsReader final : public Source {
     std::uint64_t refused = 0;        ///< dropped on receipt: encapsulation other than XCDR1 LE
     std::uint64_t other_idl = 0;      ///< dropped: from a writer whose IDL hash differs
     std::uint64_t superseded = 0;     ///< more than the queue held between two ticks (oldest left)
+    std::uint32_t incompatible = 0;   ///< writers not matched: they offer less than the QoS asked
     std::uint32_t alive_writers = 0;  ///< writers alive now (liveliness)
     std::uint32_t matched_writers = 0;
     /// Samples dropped because they were bad (not the superseded ones).
@@ -71,6 +75,7 @@ class DdsReader final : public Source {
  private:
   void process(Channel& c, std::int64_t now_ns);
   bool writer_agrees(Channel& c, std::int64_t publication);
+  void check_incompatible(Channel& c);
   DdsParticipant& participant_;
   Warn warn_;
   std::vector<std::unique_ptr<Channel>> channels_;

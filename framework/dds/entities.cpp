@@ -30,6 +30,11 @@ dds_qos_t* new_qos(const DdsQos& q, End end, double lease_s, std::optional<std::
                        DDS_MSECS(100));
   dds_qset_durability(qos, q.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, q.depth);
+  // What a transient-local writer keeps for late joiners is its durability service's history
+  // (Cyclone's default: the last sample only), not its own history.
+  if (q.transient_local)
+    dds_qset_durability_service(qos, 0, DDS_HISTORY_KEEP_LAST, q.depth, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC,
                       end == End::Writer ? static_cast<dds_duration_t>(lease_s * 1e9) : DDS_INFINITY);
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
@@ -39,6 +44,15 @@ dds_qos_t* new_qos(const DdsQos& q, End end, double lease_s, std::optional<std::
     dds_qset_userdata(qos, ud.data(), ud.size());
   }
   return qos;
+}
+
+std::optional<std::uint64_t> idl_hash_of(const dds_qos_t* qos) {
+  void* ud = nullptr;
+  std::size_t size = 0;
+  std::optional<std::uint64_t> hash;
+  if (qos && dds_qget_userdata(qos, &ud, &size)) hash = parse_idl_user_data(ud, size);
+  dds_free(ud);
+  return hash;
 }
 
 }  // namespace cohort::dds

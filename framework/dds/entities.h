@@ -27,6 +27,10 @@ enum class End { Writer, Reader };
 /// (dds_delete_qos it).
 dds_qos_t* new_qos(const DdsQos& q, End end, double lease_s, std::optional<std::uint64_t> idl_hash);
 
+/// The IDL hash a cohort endpoint's QoS carries as user data (new_qos); nullopt for a foreign
+/// endpoint's QoS or a null one.
+std::optional<std::uint64_t> idl_hash_of(const dds_qos_t* qos);
+
 /// Throws std::runtime_error "what: Cyclone's reason" when rc is an error; returns rc.
 dds_entity_t checked(dds_entity_t rc, const std::string& what);
 
