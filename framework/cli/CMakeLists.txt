@@ -2,7 +2,8 @@
 # link-time hook register_all_components, so no framework file includes components/).
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/framework/cli/version.h @ONLY)
 add_executable(cohort main.cpp load.cpp progress.cpp cmd_run.cpp cmd_inspect.cpp cmd_info.cpp cmd_replay.cpp
-                      cmd_rerun.cpp run_support.cpp live_run.cpp cmd_idl.cpp dds_run.cpp)
+                      cmd_rerun.cpp run_support.cpp live_run.cpp cmd_idl.cpp dds_run.cpp
+                      net_record.cpp cmd_record.cpp)
 target_include_directories(cohort PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(cohort PRIVATE cohort_graph cohort_exec cohort_components cohort_report cohort_record cohort_live
                                      cohort_dds CLI11::CLI11)

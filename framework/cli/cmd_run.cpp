@@ -10,6 +10,7 @@
 #include "framework/cli/live_run.h"
 #include "framework/cli/load.h"
 #include "framework/cli/run_support.h"
+#include "framework/dds/run_announcement.h"
 #include "framework/exec/executor.h"
 #include "framework/exec/tracer.h"
 #include "framework/record/run_metadata.h"
@@ -69,7 +70,10 @@ int run(const RunArgs& a, const Registry& reg) {
   ex.set_profiling(a.profile);
   std::unique_ptr<DdsBridge> dds;
   try {
-    if (a.dds.on) dds = std::make_unique<DdsBridge>(a.dds, ex, a.quiet);
+    if (a.dds.on) {
+      dds = std::make_unique<DdsBridge>(a.dds, ex, a.quiet);
+      dds->announce(run_announcement(*spec, overrides_of(a.sets, a.duration), ""));
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cohort: error: %s\n", e.what());
     return kFailure;

@@ -36,5 +36,6 @@ void add_info_command(CLI::App& app, int& exit_code);
 void add_replay_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_rerun_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_idl_command(CLI::App& app, const Registry& reg, int& exit_code);
+void add_record_command(CLI::App& app, const Registry& reg, int& exit_code);
 
 }  // namespace cohort

@@ -7,7 +7,9 @@
 #include "framework/dds/dds_reader.h"
 #include "framework/dds/dds_writer.h"
 #include "framework/dds/participant.h"
+#include "framework/dds/run_announcement.h"
 #include "framework/graph/raw_graph.h"
+#include "framework/record/run_metadata.h"
 
 namespace cohort {
 namespace {
@@ -90,6 +92,20 @@ DdsBridge::DdsBridge(const DdsRunArgs& a, Executor& ex, bool quiet) {
 }
 
 DdsBridge::~DdsBridge() = default;
+
+dds::RunAnnouncement run_announcement(const GraphSpec& spec,
+                                      const std::map<std::string, std::string>& overrides,
+                                      const std::string& process) {
+  dds::RunAnnouncement a;
+  a.process = process;
+  a.files = spec.files;
+  a.entries = record::run_metadata(spec.file, spec.source_text, spec.clock.seed, overrides).entries;
+  return a;
+}
+
+void DdsBridge::announce(const dds::RunAnnouncement& announcement) {
+  announcer_ = std::make_unique<dds::RunAnnouncer>(*participant_, announcement);
+}
 
 void DdsBridge::report(bool quiet) const {
   for (const auto& s : reader_->stats()) {

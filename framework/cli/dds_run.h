@@ -3,6 +3,7 @@
 // other. Kept out of cmd_run.cpp so that the run command stays one page.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -18,6 +19,8 @@ namespace dds {
 class DdsParticipant;
 class DdsReader;
 class DdsWriter;
+class RunAnnouncer;
+struct RunAnnouncement;
 }  // namespace dds
 
 struct DdsRunArgs {
@@ -33,6 +36,13 @@ void add_dds_run_options(CLI::App* cmd, DdsRunArgs& args);
 /// by the inputs it feeds (a channel that feeds no input is left out, so the loader reports it).
 ExternalChannels dds_external_channels(const std::string& graph, const Registry& registry);
 
+/// What a process running `spec` (one process of it: `process`; "" for the whole graph)
+/// announces on DDS: the "cohort.run" metadata `cohort run --record` writes (graph path and
+/// text, seed, `overrides`) and the graph files read.
+dds::RunAnnouncement run_announcement(const GraphSpec& spec,
+                                      const std::map<std::string, std::string>& overrides,
+                                      const std::string& process);
+
 /// The DDS side of a run: one participant, a writer subscribed to every topic of `ex` and a
 /// reader feeding every external channel, registered as its source.
 class DdsBridge {
@@ -45,11 +55,15 @@ class DdsBridge {
   /// Prints to stderr a warning for each channel that dropped samples and, unless quiet, what
   /// each DDS topic carried.
   void report(bool quiet) const;
+  /// Announces the run on the domain while the bridge lives (see run_announcement()), for
+  /// recorders on the network. Throws std::runtime_error when Cyclone refuses.
+  void announce(const dds::RunAnnouncement& announcement);
 
  private:
   std::unique_ptr<dds::DdsParticipant> participant_;
   std::unique_ptr<dds::DdsWriter> writer_;
   std::unique_ptr<dds::DdsReader> reader_;
+  std::unique_ptr<dds::RunAnnouncer> announcer_;
 };
 
 }  // namespace cohort

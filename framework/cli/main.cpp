@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cohort::add_replay_command(app, reg, exit_code);
   cohort::add_rerun_command(app, reg, exit_code);
   cohort::add_idl_command(app, reg, exit_code);
+  cohort::add_record_command(app, reg, exit_code);
   cohort::add_report_commands(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -7,5 +7,6 @@ if(CycloneDDS_VERSION VERSION_LESS 0.10 OR NOT CycloneDDS_VERSION VERSION_LESS 0
 endif()
 cohort_library(cohort_dds
                SOURCES topic_name.cpp idl.cpp qos.cpp participant.cpp sertype.cpp fragchain.c entities.cpp
-                       dds_writer.cpp dds_reader.cpp raw_writer.cpp
+                       dds_writer.cpp dds_reader.cpp raw_writer.cpp dds_tap.cpp discovery.cpp
+                       run_announcement.cpp
                DEPS cohort_core CycloneDDS::ddsc Threads::Threads)

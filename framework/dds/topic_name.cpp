@@ -38,4 +38,28 @@ std::string dds_topic_name(const std::string& channel) {
   return out;
 }
 
+std::optional<std::string> channel_of_dds_topic(const std::string& dds_topic) {
+  const std::string prefix = "cohort/";
+  if (dds_topic.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
+  const std::string rest = dds_topic.substr(prefix.size());
+  const std::size_t last = rest.rfind('/');
+  if (last == std::string::npos || last == 0 || last + 1 == rest.size()) return std::nullopt;
+  std::string channel;
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const char c = rest[i];
+    if (i == last) {
+      channel += '.';
+    } else if (c == '/') {
+      if (i == 0 || rest[i - 1] == '/') return std::nullopt;  // an empty segment
+      channel += '-';
+    } else if (word_char(c)) {
+      channel += c;
+    } else {
+      return std::nullopt;
+    }
+  }
+  if (channel[last - 1] == '-') return std::nullopt;  // "a//port"
+  return channel;
+}
+
 }  // namespace cohort::dds

@@ -7,6 +7,7 @@
 // the last segment is always the port and the mapping is one to one.
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace cohort::dds {
@@ -15,5 +16,10 @@ namespace cohort::dds {
 /// Throws std::invalid_argument for a name that is not component.port of letters, digits, '_'
 /// (and '-' in the component).
 std::string dds_topic_name(const std::string& channel);
+
+/// The channel a DDS topic named by dds_topic_name carries ("cohort/robot/1/pose" ->
+/// "robot-1.pose"); nullopt for any other topic name (another application's, or one of
+/// cohort's own such as the run announcements' "cohort/run", which has a single segment).
+std::optional<std::string> channel_of_dds_topic(const std::string& dds_topic);
 
 }  // namespace cohort::dds

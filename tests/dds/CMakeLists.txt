@@ -4,3 +4,6 @@ cohort_test(dds_codec_test SOURCES codec_test.cpp DEPS cohort_dds cohort_msgs)
 cohort_test(dds_bridge_test SOURCES bridge_test.cpp child_process.cpp DEPS cohort_dds cohort_msgs cohort_test_support
             LABELS "e2e")
 add_dependencies(dds_bridge_test cohort)
+cohort_test(dds_record_test SOURCES record_test.cpp child_process.cpp
+            DEPS cohort_dds cohort_record cohort_msgs cohort_test_support LABELS "e2e")
+add_dependencies(dds_record_test cohort)

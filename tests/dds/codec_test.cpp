@@ -163,6 +163,14 @@ TEST(DdsTopicName, ComponentAndPortUnderCohort) {
   EXPECT_THROW(dds_topic_name("pl ant.states"), std::invalid_argument);
 }
 
+TEST(DdsTopicName, BackFromTheTopicToTheChannel) {
+  for (const char* channel : {"plant.states", "nmpfc_1.cmd", "robot-1.pose", "a-b-c.d_e"})
+    EXPECT_EQ(channel_of_dds_topic(dds_topic_name(channel)), std::optional<std::string>(channel));
+  for (const char* other : {"cohort/run", "cohort/", "cohort//x", "cohort/a//b", "cohort/a/", "chatter",
+                            "rt/cohort/a/b", "cohort/a b/c", "cohort/a/b-c"})
+    EXPECT_EQ(channel_of_dds_topic(other), std::nullopt) << other;
+}
+
 TEST(DdsIdl, EachStructOnceAndFinal) {
   const std::string idl = dds_idl({msg_type<msgs::TeamStates>(), msg_type<msgs::RobotState>()});
   EXPECT_NE(idl.find("@final struct RobotState {"), std::string::npos);
