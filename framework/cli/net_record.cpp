@@ -124,6 +124,7 @@ void NetworkRecording::drain() {
 
 void NetworkRecording::poll(std::chrono::milliseconds wait) {
   wakeup_->wait(wait);
+  wakeup_->clear();  // before taking: what arrives after is taken next time
   drain();
   const auto now = std::chrono::steady_clock::now();
   if (now < next_discovery_) return;

@@ -1,7 +1,6 @@
 #include "framework/dds/dds_reader.h"
 
 #include <atomic>
-#include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <map>
@@ -30,20 +29,6 @@ std::string hex(std::uint64_t v) {
 }
 
 }  // namespace
-
-/// Set by the listener threads when something arrived, for wait().
-struct DdsReader::Wakeup {
-  std::mutex mutex;
-  std::condition_variable cv;
-  bool pending = false;
-  void notify() {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      pending = true;
-    }
-    cv.notify_one();
-  }
-};
 
 struct DdsReader::Channel {
   // Loop thread only.
@@ -220,16 +205,12 @@ void DdsReader::process(Channel& c, std::int64_t now_ns) {
 }
 
 void DdsReader::advance_to(std::int64_t now_ns) {
-  {
-    std::lock_guard<std::mutex> lock(wakeup_->mutex);
-    wakeup_->pending = false;
-  }
+  wakeup_->clear();
   for (auto& c : channels_) process(*c, now_ns);
 }
 
-bool DdsReader::wait(std::chrono::nanoseconds timeout) {
-  std::unique_lock<std::mutex> lock(wakeup_->mutex);
-  return wakeup_->cv.wait_for(lock, timeout, [this] { return wakeup_->pending; });
+bool DdsReader::wait(std::chrono::nanoseconds timeout, std::chrono::nanoseconds spin) {
+  return wakeup_->wait(timeout, spin);
 }
 
 std::vector<DdsReader::Stats> DdsReader::stats() const {

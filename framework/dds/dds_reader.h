@@ -23,6 +23,7 @@
 #include "framework/core/io.h"
 #include "framework/dds/participant.h"
 #include "framework/dds/qos.h"
+#include "framework/dds/wakeup.h"
 
 namespace cohort::dds {
 
@@ -50,8 +51,9 @@ class DdsReader final : public Source {
   void advance_to(std::int64_t now_ns) override;
 
   /// Waits until a sample has arrived on some channel since the last advance_to, at most
-  /// `timeout`; true if one has (to step a graph when its inputs change).
-  bool wait(std::chrono::nanoseconds timeout);
+  /// `timeout`, spinning for up to `spin` before sleeping (see Wakeup); true if one has (to
+  /// step a graph when its inputs change).
+  bool wait(std::chrono::nanoseconds timeout, std::chrono::nanoseconds spin = std::chrono::nanoseconds(0));
 
   struct Stats {
     std::string channel;              ///< "component.port"
@@ -79,7 +81,6 @@ class DdsReader final : public Source {
   DdsParticipant& participant_;
   Warn warn_;
   std::vector<std::unique_ptr<Channel>> channels_;
-  struct Wakeup;
   std::unique_ptr<Wakeup> wakeup_;
 };
 

@@ -11,15 +11,11 @@
 // same loopback configuration); it prints half the round trip, so ddsperf_rtt_us is twice its
 // median. Counters: rtt_us (ours, mean), ddsperf_rtt_us, vs_ddsperf (their ratio).
 //
-// `dds_bench --pong DOMAIN` is the second process (started by the benchmark itself).
+// `dds_bench --pong DOMAIN SPIN_US` is the second process (started by the benchmark itself).
 #include <benchmark/benchmark.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -28,21 +24,14 @@
 #include <string>
 #include <vector>
 
+#include "bench/dds/bench_child.h"
 #include "framework/dds/dds_reader.h"
 #include "framework/dds/dds_writer.h"
 #include "framework/dds/participant.h"
 #include "framework/exec/executor.h"
 
-using namespace cohort;
-
+namespace cohort::bench {
 namespace {
-
-/// 100 bytes on the wire: the encapsulation header, a sequence number and 11 doubles.
-struct Payload {
-  std::uint64_t seq = 0;
-  std::array<double, 11> data{};
-  COHORT_MESSAGE("cohort::bench::Payload", seq, data)
-};
 
 /// Returns each new ping on its output (direct feedthrough).
 class Relay : public Component {
@@ -65,66 +54,6 @@ class Relay : public Component {
 };
 
 const dds::DdsQos kReliable{true, false, 1};  // ddsperf's ping/pong QoS
-
-dds::DdsOptions options(unsigned domain) {
-  dds::DdsOptions o;
-  o.domain = domain;
-  return o;
-}
-
-/// The second process: a graph reading ping.out from DDS, relaying it as echo.out.
-int run_pong(unsigned domain) {
-  Registry reg;
-  reg.add<Relay>("relay", "returns each new ping");
-  GraphSpec g;
-  g.clock.step_ns = 1000000;
-  g.clock.duration_s = 0;
-  g.components.push_back({"echo", "relay", 0, "", {}, {}});
-  ExternalSpec ping;
-  ping.topic = "ping.out";
-  ping.type = msg_type<Payload>();
-  g.external.push_back(ping);
-  g.external_connections.push_back({"ping", "out", "echo", "in", {}});
-  Executor ex(g, reg);
-  dds::DdsParticipant p(options(domain));
-  dds::DdsWriter writer(p, [](const Topic&) { return kReliable; });
-  ex.subscribe(writer, [](const Topic&) { return true; });
-  dds::DdsReader reader(p);
-  reader.feed(*ex.inlet("ping.out"), kReliable);
-  ex.add_source(reader);
-  const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(10);
-  while (std::chrono::steady_clock::now() < until)
-    if (reader.wait(std::chrono::milliseconds(100))) ex.tick();
-  return 0;
-}
-
-/// This executable started as `--pong DOMAIN`, killed with the benchmark (and with its parent).
-class PongProcess {
- public:
-  explicit PongProcess(unsigned domain) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      prctl(PR_SET_PDEATHSIG, SIGKILL);
-      const std::string d = std::to_string(domain);
-      execl("/proc/self/exe", "dds_bench", "--pong", d.c_str(), static_cast<char*>(nullptr));
-      _exit(127);
-    }
-  }
-  ~PongProcess() {
-    if (pid_ <= 0) return;
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-  }
-  PongProcess(const PongProcess&) = delete;
-  PongProcess& operator=(const PongProcess&) = delete;
-
- private:
-  pid_t pid_ = -1;
-};
-
-unsigned bench_domain(unsigned offset) {
-  return 1 + (static_cast<unsigned>(getpid()) + offset) % 230;
-}
 
 /// ddsperf's round trip [us] for 100-byte samples on loopback, twice the median it prints of
 /// its per-second medians; 0 when ddsperf cannot be run.
@@ -150,15 +79,46 @@ double ddsperf_rtt_us() {
 
 }  // namespace
 
-static void BM_BridgeRoundTrip(benchmark::State& state) {
+/// The second process of BM_BridgeRoundTrip: a graph reading ping.out from DDS, relaying it
+/// as echo.out; its loop thread spins for `spin` before it sleeps waiting for a ping.
+int run_pong(unsigned domain, std::chrono::nanoseconds spin) {
+  Registry reg;
+  reg.add<Relay>("relay", "returns each new ping");
+  GraphSpec g;
+  g.clock.step_ns = 1000000;
+  g.clock.duration_s = 0;
+  g.components.push_back({"echo", "relay", 0, "", {}, {}});
+  ExternalSpec ping;
+  ping.topic = "ping.out";
+  ping.type = msg_type<Payload>();
+  g.external.push_back(ping);
+  g.external_connections.push_back({"ping", "out", "echo", "in", {}});
+  Executor ex(g, reg);
+  dds::DdsParticipant p(bench_options(domain));
+  dds::DdsWriter writer(p, [](const Topic&) { return kReliable; });
+  ex.subscribe(writer, [](const Topic&) { return true; });
+  dds::DdsReader reader(p);
+  reader.feed(*ex.inlet("ping.out"), kReliable);
+  ex.add_source(reader);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(10);
+  while (std::chrono::steady_clock::now() < until)
+    if (reader.wait(std::chrono::milliseconds(100), spin)) ex.tick();
+  return 0;
+}
+
+namespace {
+
+/// Round trips with each side's loop thread spinning for `spin_us` before it sleeps.
+void round_trips(benchmark::State& state, int spin_us) {
   const double ddsperf_us = ddsperf_rtt_us();
   if (ddsperf_us <= 0) {
     state.SkipWithError("ddsperf (Debian cyclonedds-tools) did not run");
     return;
   }
   const unsigned domain = bench_domain(0);
-  PongProcess pong(domain);
-  dds::DdsParticipant p(options(domain));
+  const auto spin = std::chrono::microseconds(spin_us);
+  BenchChild pong({"--pong", std::to_string(domain), std::to_string(spin_us)});
+  dds::DdsParticipant p(bench_options(domain));
   dds::DdsWriter writer(p, [](const Topic&) { return kReliable; });
   TypedSlot<Payload> ping(msg_type<Payload>());
   const Topic topic{"ping.out", 0, 0, 0, msg_type<Payload>(), &ping};
@@ -174,7 +134,7 @@ static void BM_BridgeRoundTrip(benchmark::State& state) {
     ++ping.seq;
     writer.on_sample(topic, ping);
     while (echo.value.seq != seq) {
-      if (!reader.wait(patience)) return false;
+      if (!reader.wait(patience, spin)) return false;
       reader.advance_to(0);
     }
     return true;
@@ -201,14 +161,17 @@ static void BM_BridgeRoundTrip(benchmark::State& state) {
   state.counters["ddsperf_rtt_us"] = ddsperf_us;
   state.counters["vs_ddsperf"] = rtt_us / ddsperf_us;
 }
+void BM_BridgeRoundTrip(benchmark::State& state) {
+  round_trips(state, 0);  // as cohort waits: asleep until Cyclone's thread wakes it
+}
 BENCHMARK(BM_BridgeRoundTrip)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
-int main(int argc, char** argv) {
-  if (argc == 3 && std::strcmp(argv[1], "--pong") == 0)
-    return run_pong(static_cast<unsigned>(std::atoi(argv[2])));
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+// Argument: how long each side's loop thread spins before it sleeps waiting for a sample [us]
+// (DdsReader::wait's `spin`).
+void BM_BridgeRoundTripSpinning(benchmark::State& state) {
+  round_trips(state, static_cast<int>(state.range(0)));
 }
+BENCHMARK(BM_BridgeRoundTripSpinning)->Arg(20)->Arg(100)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace cohort::bench
