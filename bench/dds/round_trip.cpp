@@ -10,6 +10,7 @@
 // ddsperf ping/pong runs for a few seconds as two processes before the benchmark (size 100, the
 // same loopback configuration); it prints half the round trip, so ddsperf_rtt_us is twice its
 // median. Counters: rtt_us (ours, mean), ddsperf_rtt_us, vs_ddsperf (their ratio).
+// BM_BridgeRoundTripSpinning/S: the same with both loop threads spinning S us before they sleep.
 //
 // `dds_bench --pong DOMAIN SPIN_US` is the second process (started by the benchmark itself).
 #include <benchmark/benchmark.h>
@@ -167,11 +168,13 @@ void BM_BridgeRoundTrip(benchmark::State& state) {
 BENCHMARK(BM_BridgeRoundTrip)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 // Argument: how long each side's loop thread spins before it sleeps waiting for a sample [us]
-// (DdsReader::wait's `spin`).
+// (DdsReader::wait's `spin`). A spin shorter than the round trip only burns the time the other
+// threads need; a longer one saves the two wake-ups when a core is free to spin on, and costs
+// more than it saves when the machine is busy.
 void BM_BridgeRoundTripSpinning(benchmark::State& state) {
   round_trips(state, static_cast<int>(state.range(0)));
 }
-BENCHMARK(BM_BridgeRoundTripSpinning)->Arg(20)->Arg(100)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BridgeRoundTripSpinning)->Arg(100)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace cohort::bench

@@ -3,8 +3,9 @@
 // notify() sets a flag and takes the mutex and signals the condition variable only when the
 // waiter sleeps on it, so a notifier costs an atomic store while the waiter is busy or spinning.
 // wait() may spin on the flag for a while before it sleeps: a wake-up through the scheduler
-// costs tens of microseconds here, which a round trip through two processes pays twice
-// (BM_BridgeRoundTrip in bench/dds measures both).
+// costs about as much as Cyclone's own delivery, and a round trip through two processes pays it
+// twice. Spinning pays only while a core is free to spin on (BM_BridgeRoundTripSpinning in
+// bench/dds), so cohort itself does not spin.
 #pragma once
 
 #include <atomic>
