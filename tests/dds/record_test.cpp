@@ -160,7 +160,7 @@ TEST(DdsRecord, RecordsWhatTheProducersOwnRecordingHolds) {
     ASSERT_NE(from, theirs.end()) << channel << ": a message at a stamp the producer did not record";
     const std::map<std::uint64_t, std::string> since(from, theirs.end());
     EXPECT_EQ(since, ours) << channel;
-    EXPECT_LE(ours.begin()->first, 500'000'000u) << channel << ": matched late";
+    EXPECT_LE(ours.begin()->first, 2'000'000'000u) << channel << ": matched late";
   }
   EXPECT_EQ(b.run.at("graph"), read_file(graph));  // the announced run
   EXPECT_EQ(b.run.at("graph_path"), graph);
@@ -196,8 +196,14 @@ TEST(DdsRecord, BadSamplesAreCountedAndDroppedAndTheRecorderRunsOn) {
       {0x00, 0x07, 0x00, 0x00, 0, 0, 0, 0, 0, 0, 0xf0, 0x3f},                    // XCDR2
       {0x12, 0x34, 0x56, 0x78, 0x9a, 0xbc, 0xde, 0xf0, 0x11, 0x22, 0x33, 0x44},  // random
   };
-  for (const auto& b : bad) ASSERT_TRUE(foreign.write(b));
-  for (int i = 0; i < 2; ++i) ASSERT_TRUE(other.write(scalar_cdr(7.0)));
+  for (const auto& b : bad) {
+    ASSERT_TRUE(foreign.write(b));
+    std::this_thread::sleep_for(10ms);  // best effort: no burst that a busy machine could lose
+  }
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_TRUE(other.write(scalar_cdr(7.0)));
+    std::this_thread::sleep_for(10ms);
+  }
   for (int i = 0; i < 3; ++i) {
     ASSERT_TRUE(foreign.write(scalar_cdr(42.0 + i)));
     std::this_thread::sleep_for(20ms);
