@@ -22,7 +22,7 @@ Delivery GraphSpec::delivery_of(const std::string& topic, const MsgType& type) c
   for (const auto* list : {&connections, &external_connections})
     for (const ConnectionSpec& c : *list)
       if (c.from_component + "." + c.from_port == topic) {
-        d = strongest(d, c.delivery);  // State is the weakest: the first one counts
+        d = strongest(d, c.delivery);  // State, the weakest, asks for nothing more
         any = true;
       }
   return any ? d : type.delivery;

@@ -541,10 +541,10 @@ class Validator {
     for (const auto& rc : raw_.connections) {
       if (rc.to.is_scalar()) attempted_.insert(rc.to.text);
       Endpoint from, to;
-      std::optional<Delivery> qos;
-      const bool q = read_qos(rc.qos, qos);
       const bool a = rc.from.kind != YamlNode::Null && endpoint(rc.from, true, from);
       const bool b = rc.to.kind != YamlNode::Null && endpoint(rc.to, false, to);
+      std::optional<Delivery> qos;
+      const bool q = read_qos(rc.qos, qos);
       if (!a || !b || !q) continue;
       if (from.type && from.type != to.type) {
         diag_.error(rc.to.loc, "type mismatch: " + rc.from.text + (from.external >= 0 ? " (external)" : "") +
