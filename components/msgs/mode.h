@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "framework/core/delivery.h"
 #include "framework/core/msg.h"
 
 namespace cohort::msgs {
@@ -15,14 +16,19 @@ enum class FormationMode : std::int32_t {
 /// The mode a robot acts in now.
 struct Mode {
   std::int32_t robot_id = 0;
-  FormationMode mode = FormationMode::Track;
+  /// Not named `mode`: IDL identifiers are case-insensitive, and idlc refuses a member named as
+  /// its struct.
+  FormationMode formation = FormationMode::Track;
   std::int32_t leader_id = 0;  ///< meaningful in Follow
   double stamp = 0;            ///< [s]
-  COHORT_MESSAGE("cohort::msgs::Mode", robot_id, mode, leader_id, stamp)
+  COHORT_MESSAGE("cohort::msgs::Mode", robot_id, formation, leader_id, stamp)
 };
 
-/// A switch between modes, published when it happens.
+/// A switch between modes, published when it happens. An event across processes: one lost
+/// would be lost for good (nothing repeats it), and a robot that starts late needs the switches
+/// already made.
 struct ModeSwitch {
+  static constexpr Delivery kDelivery = Delivery::Event;
   std::int32_t robot_id = 0;
   double time = 0;  ///< [s]
   FormationMode from = FormationMode::Track;

@@ -13,6 +13,7 @@
 #include "framework/cli/processes.h"
 #include "framework/cli/run_support.h"
 #include "framework/cli/wall_peers.h"
+#include "framework/dds/run_announcement.h"
 #include "framework/exec/executor.h"
 #include "framework/exec/tracer.h"
 #include "framework/record/run_metadata.h"
@@ -92,7 +93,10 @@ bool connect(const RunArgs& a, const GraphSpec& whole, const Registry& reg, Exec
              std::unique_ptr<SplitProcess>& split) {
   try {
     const bool wall = whole.clock.mode == ClockMode::Wall;
-    if (a.dds.on || (!a.process.empty() && wall)) bridge = std::make_unique<DdsBridge>(a.dds, a.process, ex);
+    if (a.dds.on || (!a.process.empty() && wall)) {
+      bridge = std::make_unique<DdsBridge>(a.dds, a.process, ex, a.quiet);
+      bridge->announce(run_announcement(whole, overrides_of(a.sets, a.duration), a.process));
+    }
     if (!a.process.empty() && wall)
       split = std::make_unique<WallPeers>(a.dds, whole, a.process, reg, signals);
     if (!a.process.empty() && !wall)

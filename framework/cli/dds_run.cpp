@@ -1,11 +1,15 @@
 #include "framework/cli/dds_run.h"
 
 #include <cstdio>
+#include <map>
+#include <set>
 
 #include "framework/dds/dds_reader.h"
 #include "framework/dds/dds_writer.h"
 #include "framework/dds/participant.h"
+#include "framework/dds/run_announcement.h"
 #include "framework/graph/raw_graph.h"
+#include "framework/record/run_metadata.h"
 
 namespace cohort {
 namespace {
@@ -20,6 +24,21 @@ std::string input_type(const RawGraph& raw, const Registry& registry, const std:
     return in ? in->type->name : "";
   }
   return "";
+}
+
+/// Notes each topic whose connections ask for different kinds of delivery.
+void note_mixed_deliveries(const GraphSpec& spec) {
+  std::map<std::string, std::set<Delivery>> asked;  // topic -> what its connections ask for
+  for (const auto* list : {&spec.connections, &spec.external_connections})
+    for (const ConnectionSpec& c : *list) asked[c.from_component + "." + c.from_port].insert(c.delivery);
+  for (const auto& [topic, kinds] : asked) {
+    if (kinds.size() < 2) continue;
+    std::string names;
+    for (const Delivery d : kinds) names += (names.empty() ? "" : ", ") + std::string(delivery_name(d));
+    std::fprintf(
+        stderr, "note: dds: the connections out of %s ask for qos %s; DDS carries it as %s (the strongest)\n",
+        topic.c_str(), names.c_str(), delivery_name(*kinds.rbegin()));
+  }
 }
 
 }  // namespace
@@ -55,16 +74,20 @@ ExternalChannels dds_external_channels(const std::string& graph, const Registry&
   return rc;
 }
 
-DdsBridge::DdsBridge(const DdsRunArgs& a, const std::string& process, Executor& ex) {
+DdsBridge::DdsBridge(const DdsRunArgs& a, const std::string& process, Executor& ex, bool quiet) {
   dds::DdsOptions o;
   o.domain = a.domain;
   o.network = a.network;
   o.process = process;
+  const GraphSpec& spec = ex.spec();
+  if (!quiet) note_mixed_deliveries(spec);
   participant_ = std::make_unique<dds::DdsParticipant>(o);
-  writer_ = std::make_unique<dds::DdsWriter>(*participant_);
+  writer_ = std::make_unique<dds::DdsWriter>(
+      *participant_, [&spec](const Topic& t) { return dds::dds_qos(spec.delivery_of(t.name, *t.type)); });
   ex.subscribe(*writer_, [](const Topic&) { return true; });
   reader_ = std::make_unique<dds::DdsReader>(*participant_);
-  for (Inlet* in : ex.inlets()) reader_->feed(*in);
+  for (Inlet* in : ex.inlets())
+    reader_->feed(*in, dds::dds_qos(spec.delivery_of(in->topic, *in->staged->type)));
   ex.add_source(*reader_);
 }
 
@@ -78,6 +101,20 @@ void DdsBridge::add_dropped(const Executor& ex, std::vector<std::uint64_t>& by_t
   for (const auto& s : reader_->stats())
     for (const Topic& t : ex.external_topics())
       if (t.name == s.channel) add(t.index, s.dropped());
+}
+
+dds::RunAnnouncement run_announcement(const GraphSpec& spec,
+                                      const std::map<std::string, std::string>& overrides,
+                                      const std::string& process) {
+  dds::RunAnnouncement a;
+  a.process = process;
+  a.files = spec.files;
+  a.entries = record::run_metadata(spec.file, spec.source_text, spec.clock.seed, overrides).entries;
+  return a;
+}
+
+void DdsBridge::announce(const dds::RunAnnouncement& announcement) {
+  announcer_ = std::make_unique<dds::RunAnnouncer>(*participant_, announcement);
 }
 
 void DdsBridge::report(bool quiet) const {

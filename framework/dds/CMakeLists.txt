@@ -8,5 +8,6 @@ endif()
 cohort_library(cohort_dds
                SOURCES topic_name.cpp idl.cpp qos.cpp participant.cpp sertype.cpp fragchain.c entities.cpp
                        dds_writer.cpp dds_reader.cpp writer_presence.cpp raw_writer.cpp matched.cpp
-                       lockstep_link.cpp lockstep_peers.cpp lockstep_barrier.cpp
+                       lockstep_link.cpp lockstep_peers.cpp lockstep_barrier.cpp dds_tap.cpp discovery.cpp
+                       run_announcement.cpp
                DEPS cohort_core CycloneDDS::ddsc Threads::Threads)

@@ -1,7 +1,6 @@
 #include "framework/dds/dds_reader.h"
 
 #include <atomic>
-#include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <map>
@@ -49,20 +48,6 @@ struct DdsReader::WriterInfo {
   std::string process;  // its process, or "" when it names none
 };
 
-/// Set by the listener threads when something arrived, for wait().
-struct DdsReader::Wakeup {
-  std::mutex mutex;
-  std::condition_variable cv;
-  bool pending = false;
-  void notify() {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      pending = true;
-    }
-    cv.notify_one();
-  }
-};
-
 struct DdsReader::Channel {
   // Loop thread only.
   Stats stats;
@@ -80,6 +65,9 @@ struct DdsReader::Channel {
   std::vector<LivelinessEvent> liveliness;
   std::uint64_t superseded = 0;
   std::atomic<std::uint32_t> alive{0};
+  std::atomic<std::uint32_t> incompatible{0};
+  bool incompatible_reported = false;  // loop thread
+  DdsQos qos;
 
   ~Channel() {
     for (Received& r : queue) ddsi_serdata_unref(r.data);
@@ -125,6 +113,16 @@ void on_liveliness_changed(dds_entity_t, const dds_liveliness_changed_status_t s
       {status.last_publication_handle, status.alive_count_change, status.not_alive_count_change});
 }
 
+void on_requested_incompatible_qos(dds_entity_t, const dds_requested_incompatible_qos_status_t status,
+                                   void* arg) {
+  static_cast<DdsReader::Channel*>(arg)->incompatible.store(status.total_count, std::memory_order_relaxed);
+}
+
+std::string qos_text(const DdsQos& q) {
+  return std::string(q.reliable ? "reliable" : "best effort") +
+         (q.transient_local ? ", transient-local" : "");
+}
+
 }  // namespace
 
 namespace {
@@ -151,6 +149,10 @@ DdsReader::~DdsReader() {
   }
 }
 
+void DdsReader::feed(Inlet& inlet) {
+  feed(inlet, dds_qos(inlet.staged->type->delivery));
+}
+
 void DdsReader::feed(Inlet& inlet, const DdsQos& q) {
   const MsgType* type = inlet.staged->type;
   auto c = std::make_unique<Channel>();
@@ -160,11 +162,13 @@ void DdsReader::feed(Inlet& inlet, const DdsQos& q) {
   c->hash = idl_hash(*type);
   c->scratch = type->make_slot(type);
   c->wakeup = wakeup_.get();
+  c->qos = q;
   c->topic = create_topic(participant_.entity(), c->stats.dds_topic, type->name, type, &c->sertype);
   dds_qos_t* qos = new_qos(q, End::Reader, participant_.options().lease_s, c->hash);
   dds_listener_t* listener = dds_create_listener(c.get());
   dds_lset_data_available(listener, on_data_available);
   dds_lset_liveliness_changed(listener, on_liveliness_changed);
+  dds_lset_requested_incompatible_qos(listener, on_requested_incompatible_qos);
   c->reader = dds_create_reader(participant_.entity(), c->topic, qos, listener);
   dds_delete_listener(listener);
   dds_delete_qos(qos);
@@ -217,7 +221,17 @@ void DdsReader::track_liveliness(Channel& c, std::int64_t now_ns) {
   }
 }
 
+void DdsReader::check_incompatible(Channel& c) {
+  if (c.incompatible_reported || c.incompatible.load(std::memory_order_relaxed) == 0) return;
+  c.incompatible_reported = true;
+  warn_("DDS topic " + c.stats.dds_topic + ": a writer offers less than this reader asks (" +
+        qos_text(c.qos) +
+        "), so it is not matched and none of its samples arrive (give the producer's connections the "
+        "same qos)");
+}
+
 void DdsReader::process(Channel& c, std::int64_t now_ns) {
+  check_incompatible(c);
   std::deque<Received> got;
   {
     std::lock_guard<std::mutex> lock(c.mutex);
@@ -249,19 +263,15 @@ void DdsReader::process(Channel& c, std::int64_t now_ns) {
 }
 
 void DdsReader::advance_to(std::int64_t now_ns) {
-  {
-    std::lock_guard<std::mutex> lock(wakeup_->mutex);
-    wakeup_->pending = false;
-  }
+  wakeup_->clear();
   for (auto& c : channels_) {
     track_liveliness(*c, now_ns);
     process(*c, now_ns);
   }
 }
 
-bool DdsReader::wait(std::chrono::nanoseconds timeout) {
-  std::unique_lock<std::mutex> lock(wakeup_->mutex);
-  return wakeup_->cv.wait_for(lock, timeout, [this] { return wakeup_->pending; });
+bool DdsReader::wait(std::chrono::nanoseconds timeout, std::chrono::nanoseconds spin) {
+  return wakeup_->wait(timeout, spin);
 }
 
 std::vector<DdsReader::Stats> DdsReader::stats() const {
@@ -270,6 +280,7 @@ std::vector<DdsReader::Stats> DdsReader::stats() const {
     Stats s = c->stats;
     s.refused = refused_samples(c->sertype);
     s.alive_writers = c->alive.load(std::memory_order_relaxed);
+    s.incompatible = c->incompatible.load(std::memory_order_relaxed);
     dds_subscription_matched_status_t st;
     if (dds_get_subscription_matched_status(c->reader, &st) == DDS_RETCODE_OK)
       s.matched_writers = st.current_count;

@@ -30,7 +30,7 @@ void DdsWriter::on_subscribe(const Topic& topic) {
   c->stats.dds_topic = dds_topic_name(topic.name);
   const ddsi_sertype* sertype = nullptr;
   c->topic = create_topic(participant_.entity(), c->stats.dds_topic, topic.type->name, topic.type, &sertype);
-  const DdsQos q = qos_for_ ? qos_for_(topic.name) : default_qos(DdsKind::State);
+  const DdsQos q = qos_for_ ? qos_for_(topic) : dds_qos(topic.type->delivery);
   const std::uint64_t hash = idl_hash(*topic.type);
   dds_qos_t* qos = new_qos(q, End::Writer, participant_.options().lease_s, hash);
   const std::string ud = idl_user_data(hash, participant_.options().process);
@@ -49,7 +49,7 @@ void DdsWriter::on_subscribe(const Topic& topic) {
 
 void DdsWriter::on_sample(const Topic& topic, const Slot& sample) {
   Channel& c = *by_topic_[topic.index];
-  if (dds_write(c.writer, sample.data) < 0) {
+  if (dds_write_ts(c.writer, sample.data, sample.stamp_ns < 0 ? 0 : sample.stamp_ns) < 0) {
     ++c.stats.failed;
   } else {
     ++c.stats.written;

@@ -31,3 +31,6 @@ foreach(loss 0 20)
                    ${PROJECT_SOURCE_DIR} ${dds_e2e_out}/netns_loss${loss} ${loss})
   set_tests_properties(dds_netns_loss${loss} PROPERTIES LABELS "e2e" TIMEOUT 120 RUN_SERIAL TRUE)
 endforeach()
+cohort_test(dds_record_test SOURCES record_test.cpp child_process.cpp
+            DEPS cohort_dds cohort_record cohort_msgs cohort_test_support LABELS "e2e")
+add_dependencies(dds_record_test cohort)
