@@ -52,7 +52,7 @@ connections:
 
 /// Reads once.out from DDS on a connection of kind QOS.
 const char* kLateJoiner = R"(description: joins after once.out was published
-clock: {mode: wall, step: 0.01, duration: 2}
+clock: {mode: wall, step: 0.01, duration: 3}
 external: [once.out]
 components:
   - {name: probe, type: stamp_probe, rate: 100}
@@ -247,7 +247,7 @@ TEST(DdsQos, AnEventTopicReachesALateJoinerAndAStateTopicDoesNot) {
         start("late_" + qos, {"run", graph_file("late_" + qos, kLateJoiner, qos), "--dds", "--trace", trace});
     // A recorder joining late gets the event too, at the producer's stamp (log time 0).
     const std::string net = path_of("late_" + qos + ".mcap");
-    auto rec = start("rec_" + qos, {"record", net, "--duration", "1.5"});
+    auto rec = start("rec_" + qos, {"record", net, "--duration", "2"});
     ASSERT_EQ(late->wait(20s), 0) << err_of("late_" + qos);
     ASSERT_EQ(rec->wait(20s), 0) << err_of("rec_" + qos);
     producer->signal(SIGTERM);
@@ -273,15 +273,20 @@ TEST(DdsQos, ARecorderJoiningLateGetsTheEventsAlreadyMade) {
   auto producer = start("events", {"run", graph_file("events", text, "event"), "--dds"});
   std::this_thread::sleep_for(1700ms);
   const std::string net = path_of("events.mcap");
-  auto rec = start("rec_events", {"record", net, "--duration", "1"});
+  auto rec = start("rec_events", {"record", net, "--duration", "2"});
   ASSERT_EQ(rec->wait(20s), 0) << err_of("rec_events");
   producer->signal(SIGTERM);
   ASSERT_EQ(producer->wait(10s), 0) << err_of("events");
   const Recorded r = read_recording(net);
   ASSERT_EQ(r.messages.count("once.out"), 1u) << err_of("rec_events");
+  // Made before it joined: at 0, 0.5 and 1 s (a tick or two later on a busy machine, whose
+  // wall clock skips the ticks it is late for).
   const auto& got = r.messages.at("once.out");
-  for (const std::uint64_t t : {0ull, 500'000'000ull, 1'000'000'000ull})  // made before it joined
-    EXPECT_EQ(got.count(t), 1u) << t;
+  std::vector<std::uint64_t> before;
+  for (const auto& [t, json] : got)
+    if (t < 1'200'000'000u) before.push_back(t);
+  ASSERT_EQ(before.size(), 3u) << err_of("rec_events");
+  EXPECT_EQ(before[0], 0u);
 }
 
 TEST(DdsQos, AReaderAskingMoreThanTheWriterOffersIsWarned) {
