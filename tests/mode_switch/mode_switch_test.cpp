@@ -114,7 +114,7 @@ TEST(ModeSwitchComponent, MatesThatKeepTalkingChangeNothing) {
     with.step(t);
     without.step(t);
     ASSERT_EQ(with.out<msgs::Mode>("mode")->leader_id, without.out<msgs::Mode>("mode")->leader_id) << t;
-    ASSERT_EQ(with.out<msgs::Mode>("mode")->mode, without.out<msgs::Mode>("mode")->mode) << t;
+    ASSERT_EQ(with.out<msgs::Mode>("mode")->formation, without.out<msgs::Mode>("mode")->formation) << t;
   }
   EXPECT_EQ(with.writes("switches"), without.writes("switches"));
 }

@@ -210,7 +210,7 @@ export class FieldView {
     ctx.setLineDash([6 * this.px, 5 * this.px]);
     for (const [id, p] of world.paths) {
       const m = world.modes.get(id);
-      if (!p.points?.length || !(m && m.mode === 1 && m.leader_id === id)) continue;
+      if (!p.points?.length || !(m && m.formation === 1 && m.leader_id === id)) continue;
       ctx.strokeStyle = robotColor(id);
       ctx.globalAlpha = 0.8;
       ctx.beginPath();
@@ -404,7 +404,7 @@ export class FieldView {
       ctx.fillText(String(r.id), sx, sy + 4);
       const m = world.modes.get(r.id);
       if (!m) continue;
-      const label = m.mode === 1 ? (m.leader_id === r.id ? "leader" : `follow ${m.leader_id}`) : "track";
+      const label = m.formation === 1 ? (m.leader_id === r.id ? "leader" : `follow ${m.leader_id}`) : "track";
       ctx.font = "11px system-ui, sans-serif";
       ctx.fillStyle = COLORS.label;
       ctx.fillText(label, sx, sy + radius * tf.k + 14);

@@ -175,7 +175,7 @@ export class Formation {
   /** What robot `r` watches at t in frame `robots`: {position, velocity} or null. */
   #reference(t, r, robots) {
     const mode = this.modes.get(r.id)?.at(t);
-    if (mode && mode.mode === FOLLOW) {
+    if (mode && mode.formation === FOLLOW) {
       if (mode.leader_id === r.id) return null;
       const l = robots.find((o) => o.id === mode.leader_id);
       return l ? { p: { x: l.pose.x, y: l.pose.y }, v: { x: l.velocity.vx, y: l.velocity.vy } } : null;

@@ -87,7 +87,7 @@ export class World {
         if (topic === this.plant.obstacles) this.discs = msg.discs ?? [];
         break;
       case T.boxes:
-        if (topic === this.plant.boxes) this.boxes = msg.boxes ?? [];
+        if (topic === this.plant.boxes) this.boxes = msg.items ?? [];
         break;
       case T.collisions:
         if (topic === this.plant.collisions) this.#collisions(msg);
@@ -126,7 +126,7 @@ export class World {
   /** The robot ids that some robot in Follow mode follows now. */
   leaders() {
     const s = new Set();
-    for (const m of this.modes.values()) if (m.mode === 1) s.add(m.leader_id);
+    for (const m of this.modes.values()) if (m.formation === 1) s.add(m.leader_id);
     return s;
   }
 
@@ -180,8 +180,8 @@ export class World {
     let seg = this.modeSegments.get(msg.robot_id);
     if (!seg) this.modeSegments.set(msg.robot_id, (seg = []));
     const last = seg[seg.length - 1];
-    if (!last || last.mode !== msg.mode || last.leader !== msg.leader_id || t / 1e9 < last.t) {
-      seg.push({ t: t / 1e9, mode: msg.mode, leader: msg.leader_id });
+    if (!last || last.mode !== msg.formation || last.leader !== msg.leader_id || t / 1e9 < last.t) {
+      seg.push({ t: t / 1e9, mode: msg.formation, leader: msg.leader_id });
       this.modeVersion++;
     }
   }
