@@ -23,7 +23,9 @@ foreach(t follower_killed leader_killed)
   add_test(NAME dds_${t}
            COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.sh $<TARGET_FILE:cohort>
                    ${PROJECT_SOURCE_DIR} ${dds_e2e_out}/${t})
-  set_tests_properties(dds_${t} PROPERTIES LABELS "e2e" TIMEOUT 120 RUN_SERIAL TRUE)
+  # Kill times are set on the wall clock from the start: under the sanitizers the processes may
+  # still be in their start barrier then, where a lost peer fails the run by design.
+  set_tests_properties(dds_${t} PROPERTIES LABELS "e2e;no-sanitize" TIMEOUT 120 RUN_SERIAL TRUE)
 endforeach()
 foreach(loss 0 20)
   add_test(NAME dds_netns_loss${loss}
