@@ -34,12 +34,6 @@ std::string producer_of(const std::string& channel) {
   return channel.substr(0, channel.find('.'));
 }
 
-std::string hex(std::uint64_t v) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
 }  // namespace
 
 /// What a matched writer's user data says, looked up once.
@@ -199,10 +193,7 @@ const DdsReader::WriterInfo& DdsReader::writer_info(Channel& c, std::uint64_t pu
   dds_builtintopic_free_endpoint(ep);
   info.agrees = !theirs || *theirs == c.hash;
   if (!info.agrees)
-    warn_("DDS topic " + c.stats.dds_topic + ": a writer publishes " + c.inlet->staged->type->name +
-          " with a different IDL (hash " + hex(*theirs) + ", here " + hex(c.hash) +
-          "); its samples are dropped (compare `cohort idl " + c.inlet->staged->type->name +
-          "` on both sides)");
+    warn_(idl_mismatch_warning(c.stats.dds_topic, c.inlet->staged->type->name, *theirs, c.hash));
   return c.writers.emplace(handle, std::move(info)).first->second;
 }
 

@@ -21,12 +21,6 @@ struct Received {
   dds_time_t source_ns;
 };
 
-std::string hex(std::uint64_t v) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
 }  // namespace
 
 struct DdsTap::Impl {
@@ -59,10 +53,7 @@ struct DdsTap::Impl {
     const std::optional<std::uint64_t> theirs = idl_hash_of(ep->qos);
     dds_builtintopic_free_endpoint(ep);
     const bool agrees = !theirs || *theirs == hash;
-    if (!agrees)
-      warn("DDS topic " + dds_topic + ": a writer publishes " + type->name + " with a different IDL (hash " +
-           hex(*theirs) + ", here " + hex(hash) + "); its samples are dropped (compare `cohort idl " +
-           type->name + "` on both sides)");
+    if (!agrees) warn(idl_mismatch_warning(dds_topic, type->name, *theirs, hash));
     writers.emplace(publication, agrees);
     return agrees;
   }

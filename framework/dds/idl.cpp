@@ -112,4 +112,17 @@ std::string parse_process_user_data(const void* data, std::size_t size) {
   return std::string(static_cast<const char*>(data) + start, size - start);
 }
 
+std::string idl_hash_hex(std::uint64_t hash) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
+  return buf;
+}
+
+std::string idl_mismatch_warning(const std::string& dds_topic, const std::string& type_name,
+                                 std::uint64_t theirs, std::uint64_t ours) {
+  return "DDS topic " + dds_topic + ": a writer publishes " + type_name + " with a different IDL (hash " +
+         idl_hash_hex(theirs) + ", here " + idl_hash_hex(ours) +
+         "); its samples are dropped (compare `cohort idl " + type_name + "` on both sides)";
+}
+
 }  // namespace cohort::dds

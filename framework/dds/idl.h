@@ -29,6 +29,14 @@ std::string idl_user_data(std::uint64_t hash, const std::string& process = "");
 /// endpoint, which carries none).
 std::optional<std::uint64_t> parse_idl_user_data(const void* data, std::size_t size);
 
+/// A hash as the 16 hex digits users compare.
+std::string idl_hash_hex(std::uint64_t hash);
+
+/// The warning for a writer on `dds_topic` whose `type_name` has another IDL hash than ours:
+/// its samples are dropped.
+std::string idl_mismatch_warning(const std::string& dds_topic, const std::string& type_name,
+                                 std::uint64_t theirs, std::uint64_t ours);
+
 /// The process name in user data written by idl_user_data; "" when there is none.
 std::string parse_process_user_data(const void* data, std::size_t size);
 

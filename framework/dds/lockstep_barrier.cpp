@@ -26,12 +26,6 @@ std::string joined(const std::vector<std::string>& names) {
   return s;
 }
 
-std::string hex(std::uint64_t v) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
-
 }  // namespace
 
 std::vector<std::string> LockstepLink::Impl::unmatched() {
@@ -75,9 +69,9 @@ std::vector<std::string> LockstepLink::Impl::unmatched() {
     const std::uint64_t ours = idl_hash(*im->type);
     if (producer->idl_hash && *producer->idl_hash != ours)
       throw std::runtime_error("lockstep: process " + im->producer + " writes " + im->dds_topic + " as " +
-                               im->type->name + " with another IDL (hash " + hex(*producer->idl_hash) +
-                               ", here " + hex(ours) + "); compare `cohort idl " + im->type->name +
-                               "` on both sides");
+                               im->type->name + " with another IDL (hash " +
+                               idl_hash_hex(*producer->idl_hash) + ", here " + idl_hash_hex(ours) +
+                               "); compare `cohort idl " + im->type->name + "` on both sides");
     im->writer.store(producer->handle, std::memory_order_release);
   }
   return out;
