@@ -94,7 +94,7 @@ bool connect(const RunArgs& a, const GraphSpec& whole, const Registry& reg, Exec
   try {
     const bool wall = whole.clock.mode == ClockMode::Wall;
     if (a.dds.on || (!a.process.empty() && wall)) {
-      bridge = std::make_unique<DdsBridge>(a.dds, a.process, ex, a.quiet);
+      bridge = std::make_unique<DdsBridge>(a.dds, a.process, ex, whole, a.quiet);
       bridge->announce(run_announcement(whole, overrides_of(a.sets, a.duration), a.process));
     }
     if (!a.process.empty() && wall)

@@ -26,13 +26,13 @@ std::string input_type(const RawGraph& raw, const Registry& registry, const std:
   return "";
 }
 
-/// Notes each topic whose connections ask for different kinds of delivery.
-void note_mixed_deliveries(const GraphSpec& spec) {
+/// Notes each of ex's topics whose connections in `whole` ask for different kinds of delivery.
+void note_mixed_deliveries(const GraphSpec& whole, const Executor& ex) {
   std::map<std::string, std::set<Delivery>> asked;  // topic -> what its connections ask for
-  for (const auto* list : {&spec.connections, &spec.external_connections})
+  for (const auto* list : {&whole.connections, &whole.external_connections})
     for (const ConnectionSpec& c : *list) asked[c.from_component + "." + c.from_port].insert(c.delivery);
   for (const auto& [topic, kinds] : asked) {
-    if (kinds.size() < 2) continue;
+    if (kinds.size() < 2 || ex.find_topic(topic) < 0) continue;  // not one of this process's
     std::string names;
     for (const Delivery d : kinds) names += (names.empty() ? "" : ", ") + std::string(delivery_name(d));
     std::fprintf(
@@ -74,20 +74,20 @@ ExternalChannels dds_external_channels(const std::string& graph, const Registry&
   return rc;
 }
 
-DdsBridge::DdsBridge(const DdsRunArgs& a, const std::string& process, Executor& ex, bool quiet) {
+DdsBridge::DdsBridge(const DdsRunArgs& a, const std::string& process, Executor& ex, const GraphSpec& whole,
+                     bool quiet) {
   dds::DdsOptions o;
   o.domain = a.domain;
   o.network = a.network;
   o.process = process;
-  const GraphSpec& spec = ex.spec();
-  if (!quiet) note_mixed_deliveries(spec);
+  if (!quiet) note_mixed_deliveries(whole, ex);
   participant_ = std::make_unique<dds::DdsParticipant>(o);
   writer_ = std::make_unique<dds::DdsWriter>(
-      *participant_, [&spec](const Topic& t) { return dds::dds_qos(spec.delivery_of(t.name, *t.type)); });
+      *participant_, [&whole](const Topic& t) { return dds::dds_qos(whole.delivery_of(t.name, *t.type)); });
   ex.subscribe(*writer_, [](const Topic&) { return true; });
   reader_ = std::make_unique<dds::DdsReader>(*participant_);
   for (Inlet* in : ex.inlets())
-    reader_->feed(*in, dds::dds_qos(spec.delivery_of(in->topic, *in->staged->type)));
+    reader_->feed(*in, dds::dds_qos(whole.delivery_of(in->topic, *in->staged->type)));
   ex.add_source(*reader_);
 }
 

@@ -53,10 +53,12 @@ dds::RunAnnouncement run_announcement(const GraphSpec& spec,
 class DdsBridge {
  public:
   /// `process`: the name this process's writers carry (its --process; "" with --dds). Each topic
-  /// gets the QoS of its delivery in ex's graph (GraphSpec::delivery_of); unless quiet, a note
-  /// names each topic whose connections ask for different ones. Throws std::runtime_error when
-  /// Cyclone refuses the domain, a topic or an endpoint.
-  DdsBridge(const DdsRunArgs& args, const std::string& process, Executor& ex, bool quiet);
+  /// gets the QoS of its delivery in `whole` (GraphSpec::delivery_of), the graph `ex` runs a part
+  /// of (or all of), so that the processes on both ends of a topic ask for the same; unless quiet,
+  /// a note names each of ex's topics whose connections ask for different ones. Throws
+  /// std::runtime_error when Cyclone refuses the domain, a topic or an endpoint.
+  DdsBridge(const DdsRunArgs& args, const std::string& process, Executor& ex, const GraphSpec& whole,
+            bool quiet);
   ~DdsBridge();
   /// Loop thread: adds the samples lost so far to by_topic (indexed as the topics of `ex`): writes
   /// Cyclone refused, and samples read that were dropped as bad (on external channels).

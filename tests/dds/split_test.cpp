@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "components/msgs/scalar.h"
 #include "framework/core/msg_type.h"
 #include "tests/dds/child_process.h"
 #include "tests/dds/split_support.h"
@@ -155,6 +156,24 @@ TEST(Lockstep, LaunchSkipsAProcessThatRunsElsewhere) {
   EXPECT_EQ(rest.code, 0) << rest.err;
   EXPECT_NE(rest.err.find("launch: 3 processes (robot_1, robot_3, plant)"), std::string::npos) << rest.err;
   EXPECT_EQ(elsewhere->wait(20s), 0) << err_of("robot_2");
+}
+
+TEST(WallSplit, BothEndsOfAConnectionAskDdsForItsQos) {
+  // The producer's process has no connection out of level.out (its consumer runs elsewhere): its
+  // writer still offers what the connection asks for, so the consumer's reader is matched.
+  const std::string graph = std::string(COHORT_SOURCE_DIR) + "/tests/dds/graphs/qos_split.yaml";
+  const std::string dir = scratch_path("split", "qos");
+  std::filesystem::create_directories(dir);
+  const CliResult r = run_cohort("launch " + graph + " --domain " + domain() + " --record-dir " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("none of its samples arrive"), std::string::npos) << r.err;
+  const Channels scaled = read_channels({dir + "/scaler.mcap"});
+  const std::vector<Recorded>& out = scaled.messages.at("doubled.out");
+  ASSERT_GT(out.size(), 5u) << r.err;
+  const MsgType* type = all_components().message_types().at(scaled.schema.at("doubled.out"));
+  auto last = type->make_slot(type);
+  ASSERT_TRUE(type->decode_cdr(out.back().data.data(), out.back().data.size(), last->data));
+  EXPECT_EQ(static_cast<const msgs::Scalar*>(last->data)->value, 0.5);
 }
 
 TEST(SplitCli, CheckNamesTheProcessesAndTheTopicsBetweenThem) {
