@@ -14,6 +14,7 @@
 #include "framework/cli/processes.h"
 #include "framework/cli/run_support.h"
 #include "framework/cli/supervisor.h"
+#include "framework/record/mcap_merge.h"
 
 namespace cohort {
 namespace {
@@ -25,8 +26,9 @@ struct LaunchArgs {
   long long seed = -1;
   unsigned domain = 0;
   std::string network;
+  std::string record;                 ///< the whole team's topics to one MCAP file
   std::string record_dir;             ///< each process records its own topics to DIR/<process>.mcap
-  std::string topics;                 ///< with --record-dir: globs of topics to record
+  std::string topics;                 ///< with --record or --record-dir: globs of topics to record
   std::vector<std::string> restarts;  ///< NAME or NAME=N
   std::vector<std::string> skip;      ///< processes that run elsewhere
   double rate = 0;
@@ -118,7 +120,86 @@ bool without_skipped(const LaunchArgs& a, const std::vector<std::string>& names,
   return true;
 }
 
-int launch(const LaunchArgs& a, const Registry& reg) {
+/// `cohort record OUT` on the team's domain: the recording of a wall-clock team, taken from the
+/// network like any recorder's.
+ChildSpec recorder_child(const LaunchArgs& a) {
+  std::vector<std::string> v = {self_path(), "record", a.record, "--domain", std::to_string(a.domain)};
+  if (!a.network.empty()) v.insert(v.end(), {"--network", a.network});
+  if (!a.topics.empty()) v.insert(v.end(), {"--topics", a.topics});
+  if (a.quiet) v.push_back("--quiet");
+  ChildSpec c{"record", v, 0};
+  c.companion = true;
+  return c;
+}
+
+/// Where the processes of a lockstep team record their own topics for --record: next to OUT.
+std::string parts_dir(const LaunchArgs& a) {
+  return a.record + ".parts";
+}
+
+/// Merges the recordings of the processes in `here` from parts_dir into a.record, then removes
+/// them; false, printed, when that fails (the parts are kept then).
+bool merge_parts(const LaunchArgs& a, const std::vector<std::string>& here) {
+  std::vector<std::string> parts;
+  for (const std::string& name : here) {
+    const std::string p = (std::filesystem::path(parts_dir(a)) / (name + ".mcap")).string();
+    if (std::filesystem::exists(p)) parts.push_back(p);
+  }
+  if (parts.empty()) {
+    std::fprintf(stderr, "cohort launch: error: no process recorded anything for %s\n", a.record.c_str());
+    return false;
+  }
+  try {
+    const record::MergeSummary s = record::merge_recordings(parts, a.record);
+    for (const std::string& w : s.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (!a.quiet)
+      std::fprintf(stderr, "launch: recorded %llu messages on %zu channels of %zu processes to %s\n",
+                   static_cast<unsigned long long>(s.messages), s.channels, parts.size(), a.record.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cohort launch: error: %s (the processes' recordings are kept in %s)\n", e.what(),
+                 parts_dir(a).c_str());
+    return false;
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(parts_dir(a), ec);
+  if (!a.skip.empty())
+    std::fprintf(
+        stderr, "note: %s lacks the topics of %s, which ran elsewhere (cohort merge adds their recordings)\n",
+        a.record.c_str(), joined(a.skip).c_str());
+  return true;
+}
+
+/// The --record and --record-dir options made consistent, with the directory created; false,
+/// printed, on a mistake. On the simulated clock --record becomes a record_dir of parts.
+bool plan_recording(LaunchArgs& a, bool simulated) {
+  if (!a.record.empty() && !a.record_dir.empty()) {
+    std::fprintf(stderr, "cohort launch: error: --record and --record-dir: give one of them\n");
+    return false;
+  }
+  if (!a.record.empty() && simulated) a.record_dir = parts_dir(a);
+  if (a.record_dir.empty()) return true;
+  std::error_code ec;
+  std::filesystem::create_directories(a.record_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "cohort launch: error: cannot create %s: %s\n", a.record_dir.c_str(),
+                 ec.message().c_str());
+    return false;
+  }
+  return true;
+}
+
+/// One child per process in `here` (`a` as plan_recording() left it), after the recorder when
+/// a wall-clock team records from the network.
+std::vector<ChildSpec> children_of(const LaunchArgs& a, const std::vector<std::string>& here,
+                                   std::map<std::string, int>& restarts, bool simulated) {
+  std::vector<ChildSpec> children;
+  if (!a.record.empty() && !simulated) children.push_back(recorder_child(a));
+  for (const std::string& name : here)
+    children.push_back({name, run_argv(a, name), restarts.count(name) ? restarts[name] : 0});
+  return children;
+}
+
+int launch(LaunchArgs a, const Registry& reg) {
   const StopOnSignal signals;
   LoadOptions opts;
   opts.overrides = a.sets;
@@ -132,18 +213,8 @@ int launch(const LaunchArgs& a, const Registry& reg) {
   if (!read_restarts(a, names, simulated, restarts)) return kBadInput;
   std::vector<std::string> here;
   if (!without_skipped(a, names, here)) return kBadInput;
-  if (!a.record_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(a.record_dir, ec);
-    if (ec) {
-      std::fprintf(stderr, "cohort launch: error: cannot create %s: %s\n", a.record_dir.c_str(),
-                   ec.message().c_str());
-      return kFailure;
-    }
-  }
-  std::vector<ChildSpec> children;
-  for (const std::string& name : here)
-    children.push_back({name, run_argv(a, name), restarts.count(name) ? restarts[name] : 0});
+  if (!plan_recording(a, simulated)) return kBadInput;
+  const std::vector<ChildSpec> children = children_of(a, here, restarts, simulated);
   if (!a.quiet)
     std::fprintf(stderr, "launch: %zu processes (%s) of %s, %s, DDS domain %u\n", here.size(),
                  joined(here).c_str(), a.graph.c_str(),
@@ -159,13 +230,14 @@ int launch(const LaunchArgs& a, const Registry& reg) {
     std::fprintf(stderr, "cohort launch: error: %s\n", e.what());
     return kFailure;
   }
+  const bool recorded = a.record.empty() || !simulated || merge_parts(a, here);
   bool any_failed = false;
   for (const ChildEnd& e : r.ends) any_failed = any_failed || e.failed();
   if (r.failed) {
     std::fprintf(stderr, "launch: failed: %s failed first\n", r.first_failure.c_str());
     return kFailure;
   }
-  if (any_failed) return kFailure;
+  if (any_failed || !recorded) return kFailure;
   if (!a.quiet) std::fprintf(stderr, "launch: every process %s\n", r.stopped ? "stopped" : "finished");
   return kOk;
 }
@@ -186,8 +258,12 @@ void add_launch_command(CLI::App& app, const Registry& reg, int& exit_code) {
   cmd->add_option("--seed", a->seed, "graph seed (replaces clock.seed)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--domain", a->domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232));
   cmd->add_option("--network", a->network, "use this network interface instead of loopback");
+  cmd->add_option("--record", a->record,
+                  "record the team's topics to this MCAP file (the processes' own recordings merged on the "
+                  "simulated clock, `cohort record` on the network on the wall clock)");
   cmd->add_option("--record-dir", a->record_dir, "each process records its own topics to DIR/<process>.mcap");
-  cmd->add_option("--topics", a->topics, "with --record-dir: comma-separated globs of topics to record");
+  cmd->add_option("--topics", a->topics,
+                  "with --record or --record-dir: comma-separated globs of topics to record");
   cmd->add_option(
          "--restart", a->restarts,
          "restart process NAME when it fails, at most N times (default: every time); wall clock only; "

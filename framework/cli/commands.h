@@ -38,5 +38,6 @@ void add_rerun_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_idl_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_launch_command(CLI::App& app, const Registry& reg, int& exit_code);
 void add_record_command(CLI::App& app, const Registry& reg, int& exit_code);
+void add_merge_command(CLI::App& app, int& exit_code);
 
 }  // namespace cohort

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cohort::add_idl_command(app, reg, exit_code);
   cohort::add_launch_command(app, reg, exit_code);
   cohort::add_record_command(app, reg, exit_code);
+  cohort::add_merge_command(app, exit_code);
   cohort::add_report_commands(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -110,6 +110,7 @@ class Supervisor {
       }
       const auto now = Clock::now();
       if (settling_ && !terminating_ && now >= settle_until_) terminate_all();
+      if (!terminating_ && any_alive() && !team_alive()) terminate_all();  // companions only
       if (terminating_ && now >= kill_at_) kill_all();
       if (!any_alive() && any_stream() && now >= drain_until_) break;  // a grandchild holds a pipe
     }
@@ -204,6 +205,12 @@ class Supervisor {
   bool any_alive() const {
     for (const auto& c : children_)
       if (c->alive) return true;
+    return false;
+  }
+  /// Whether a child other than a companion is alive.
+  bool team_alive() const {
+    for (const auto& c : children_)
+      if (c->alive && !c->spec->companion) return true;
     return false;
   }
   bool any_stream() const {

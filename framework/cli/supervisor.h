@@ -18,6 +18,9 @@ struct ChildSpec {
   /// Restarts left when it fails (exits with a status other than 0, or by a signal); negative:
   /// restart every time.
   int restarts = 0;
+  /// Serves the others (a recorder): it gets SIGTERM once every other child has ended. Its own
+  /// failure counts as any child's.
+  bool companion = false;
 };
 
 struct SuperviseOptions {
@@ -51,7 +54,8 @@ struct SuperviseResult {
 /// process dies) and runs until all have ended: copies each child's stdout to `out` and stderr to
 /// `err`, each line prefixed "[name] ", prints "launch: NAME exited with status N" (or "was
 /// killed by signal N (SIG...)") to `err` when a child fails, restarts it while its policy
-/// allows, and otherwise stops the others as SuperviseOptions says. Throws std::runtime_error
+/// allows, and otherwise stops the others as SuperviseOptions says. Companions are stopped when
+/// the others have ended. Throws std::runtime_error
 /// when a pipe or fork fails.
 SuperviseResult supervise(const std::vector<ChildSpec>& children, const SuperviseOptions& options,
                           std::FILE* out, std::FILE* err);

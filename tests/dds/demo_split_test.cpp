@@ -2,7 +2,7 @@
 // into its processes on the wall clock under `cohort launch`: each process paces itself and the
 // team talks over DDS with real latency, so the run is not the single-process one, but its
 // outcome is of the same class. 26 s of the story (the team has reconverged by ~21 s in one
-// process); each process records its own topics, merged here for `cohort metrics`.
+// process); `cohort launch --record` records the team from the network (`cohort record`).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -11,7 +11,6 @@
 #include <string>
 
 #include "tests/dds/child_process.h"
-#include "tests/dds/split_support.h"
 #include "tests/support/cli_run.h"
 
 namespace cohort::testing {
@@ -22,11 +21,8 @@ TEST(DemoSplit, OnTheWallClockTheTeamLosesFindsAndReconvergesOnTheBall) {
   std::filesystem::create_directories(dir);
   const std::string graph = std::string(COHORT_SOURCE_DIR) + "/graphs/demo.yaml";
   const CliResult launch = run_cohort("launch " + graph + " --set clock.mode=wall --duration 26 --domain " +
-                                      std::to_string(test_domain()) + " --record-dir " + dir + " -q");
+                                      std::to_string(test_domain()) + " --record " + dir + "/team.mcap -q");
   ASSERT_EQ(launch.code, 0) << launch.err;
-  std::vector<std::string> parts;
-  for (const char* p : {"plant", "robot_1", "robot_2", "robot_3"}) parts.push_back(dir + "/" + p + ".mcap");
-  merge_recordings(parts, dir + "/team.mcap");
   const CliResult metrics = run_cohort("metrics " + dir + "/team.mcap --json");
   ASSERT_EQ(metrics.code, 0) << metrics.err;
   const auto m = nlohmann::json::parse(metrics.out);

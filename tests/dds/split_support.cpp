@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include "framework/record/mcap_reader.h"
-#include "framework/record/mcap_writer.h"
 
 namespace cohort::testing {
 namespace {
@@ -67,39 +66,6 @@ Channels read_channels(const std::vector<std::string>& files) {
           {m->log_time, m->publish_time, std::vector<std::uint8_t>(m->data, m->data + m->size)});
   }
   return out;
-}
-
-void merge_recordings(const std::vector<std::string>& inputs, const std::string& output) {
-  struct Entry {
-    std::uint64_t log_time, publish_time;
-    std::uint16_t channel;
-    std::vector<std::uint8_t> data;
-  };
-  record::McapWriter writer(output);
-  std::vector<Entry> all;
-  bool first = true;
-  for (const std::string& f : inputs) {
-    record::McapReader reader;
-    ASSERT_TRUE(reader.open(f)) << f << ": " << reader.error();
-    std::map<std::uint16_t, std::uint16_t> schema_of, channel_of;
-    for (const auto& [id, s] : reader.schemas())
-      schema_of[id] = writer.add_schema(s.name, s.encoding, s.data);
-    for (const auto& [id, ch] : reader.channels())
-      channel_of[id] = writer.add_channel(ch.schema_id ? schema_of[ch.schema_id] : 0, ch.topic,
-                                          ch.message_encoding, ch.metadata);
-    if (first)
-      for (const auto& m : reader.metadata()) writer.add_metadata(m);
-    first = false;
-    auto cursor = reader.messages();
-    while (const record::Message* m = cursor.next())
-      all.push_back({m->log_time, m->publish_time, channel_of[m->channel_id],
-                     std::vector<std::uint8_t>(m->data, m->data + m->size)});
-  }
-  std::stable_sort(all.begin(), all.end(),
-                   [](const Entry& a, const Entry& b) { return a.log_time < b.log_time; });
-  for (const Entry& e : all)
-    writer.write(e.channel, e.log_time, e.publish_time, e.data.data(), e.data.size());
-  writer.finish();
 }
 
 std::map<std::string, pid_t> processes_of(pid_t parent) {

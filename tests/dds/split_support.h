@@ -1,5 +1,5 @@
-// Helpers of the split-run tests: the messages of recordings by channel, merging per-process
-// recordings, and the processes a `cohort launch` started (found in /proc).
+// Helpers of the split-run tests: the messages of recordings by channel, and the processes a `cohort launch`
+// started (found in /proc).
 #pragma once
 
 #include <sys/types.h>
@@ -26,10 +26,6 @@ struct Channels {
 
 /// Every message of the given recordings (a channel in two of them fails the test).
 Channels read_channels(const std::vector<std::string>& files);
-
-/// Writes one MCAP file holding every channel and message of `inputs` (messages in log-time
-/// order, the first file's metadata), so that `cohort metrics` sees a split run as one.
-void merge_recordings(const std::vector<std::string>& inputs, const std::string& output);
 
 /// The children of `parent` whose command line holds the words "--process NAME", by NAME.
 std::map<std::string, pid_t> processes_of(pid_t parent);

@@ -68,18 +68,24 @@ void expect_same_channels(const Channels& whole, const Channels& split) {
 
 TEST(Lockstep, Sim1SplitIntoFourProcessesRecordsWhatOneProcessRecords) {
   const std::string dir = scratch_path("split", "sim1");
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const CliResult split = run_cohort("launch " + kSim1 + " --domain " + domain() + " --record-dir " + dir);
+  const CliResult split =
+      run_cohort("launch " + kSim1 + " --domain " + domain() + " --record " + dir + "/team.mcap");
   ASSERT_EQ(split.code, 0) << split.err;
   const CliResult one = run_cohort("run " + kSim1 + " --record " + dir + "/whole.mcap -q");
   ASSERT_EQ(one.code, 0) << one.err;
 
-  std::vector<std::string> parts;
-  for (const std::string& p : kTeam) parts.push_back(dir + "/" + p + ".mcap");
+  // The processes' own recordings, merged into one file by launch and then removed.
   const Channels whole = read_channels({dir + "/whole.mcap"});
-  expect_same_channels(whole, read_channels(parts));
+  expect_same_channels(whole, read_channels({dir + "/team.mcap"}));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/team.mcap.parts")) << split.err;
+  EXPECT_NE(split.err.find("launch: recorded "), std::string::npos) << split.err;
   EXPECT_EQ(whole.messages.size(), 20u);
   EXPECT_EQ(whole.messages.at("nmpfc_2.cmd").size(), 201u);  // 20 s at 10 Hz
+  // The merged file re-creates the run: its metadata is the whole graph's, not one process's.
+  const CliResult rerun = run_cohort("rerun " + dir + "/team.mcap --components nmpfc_2,estimator_3");
+  EXPECT_EQ(rerun.code, 0) << rerun.out << rerun.err;
   // Every line of each process came through launch with its name in front.
   for (const std::string& p : kTeam)
     EXPECT_NE(split.err.find("[" + p + "] lockstep: " + p + ": "), std::string::npos) << split.err;

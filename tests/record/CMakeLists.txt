@@ -2,7 +2,7 @@
 # conformance with an independent MCAP reader (npm @mcap/core).
 cohort_test(record_test
             SOURCES roundtrip_test.cpp truncation_test.cpp damage_test.cpp recorder_test.cpp run_recording_test.cpp
-                    replay_source_test.cpp open_or_report_test.cpp
+                    replay_source_test.cpp open_or_report_test.cpp merge_test.cpp
             DEPS cohort_record cohort_msgs)
 
 # Conformance: recordings written here are read by npm's @mcap/core (pinned in conformance/),
