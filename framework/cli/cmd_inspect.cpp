@@ -9,6 +9,7 @@
 
 #include "framework/cli/check_partition.h"
 #include "framework/cli/commands.h"
+#include "framework/cli/dds_run.h"
 #include "framework/cli/load.h"
 #include "framework/record/open_or_report.h"
 
@@ -88,6 +89,7 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
   struct Args {
     std::vector<std::string> graphs, sets;
     std::string recording;
+    bool dds = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("check", "Validate graph files without running them");
@@ -97,6 +99,9 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
   cmd->add_option(
       "--recording", a->recording,
       "MCAP recording whose channels provide the graphs' `external:` inputs (as cohort replay --graph)");
+  cmd->add_flag("--dds", a->dds,
+                "the graphs' `external:` inputs are read from DDS (as cohort run --dds or --process)")
+      ->excludes("--recording");
   cmd->callback([a, &reg, &exit_code] {
     int bad = 0;
     std::optional<ExternalChannels> channels;
@@ -107,7 +112,7 @@ void add_check_command(CLI::App& app, const Registry& reg, int& exit_code) {
     for (const auto& g : a->graphs) {
       LoadOptions o;
       o.overrides = a->sets;
-      o.external = channels;
+      o.external = a->dds ? std::optional<ExternalChannels>(dds_external_channels(g, reg)) : channels;
       auto spec = load_or_report(g, reg, o);
       if (!spec) {
         ++bad;

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "framework/cli/commands.h"
+#include "framework/cli/dds_run.h"
 #include "framework/cli/load.h"
 #include "framework/cli/processes.h"
 #include "framework/cli/run_support.h"
@@ -205,6 +206,7 @@ int launch(LaunchArgs a, const Registry& reg) {
   opts.overrides = a.sets;
   if (a.duration > 0) opts.duration_s = a.duration;
   if (a.seed >= 0) opts.seed = static_cast<std::uint64_t>(a.seed);
+  opts.external = dds_external_channels(a.graph, reg);  // what each `cohort run --process` reads
   const auto spec = load_or_report(a.graph, reg, opts);
   if (!spec) return kBadInput;
   const bool simulated = spec->clock.mode == ClockMode::Simulated;

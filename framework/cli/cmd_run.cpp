@@ -85,6 +85,19 @@ bool arguments_agree(const RunArgs& a) {
   return true;
 }
 
+/// A split graph's own `external:` channels come from DDS writers outside the run: on the wall
+/// clock the bridge reads them; in lockstep nothing could say when their next sample is due, so
+/// such a graph is refused there (printed).
+bool external_channels_fed(const RunArgs& a, const GraphSpec& whole) {
+  if (a.process.empty() || whole.external.empty() || whole.clock.mode == ClockMode::Wall) return true;
+  std::fprintf(stderr,
+               "%s: error: external channels (%s) of a graph split into processes are read from DDS on the "
+               "wall clock only: a lockstep run cannot know when a writer outside it sends (--set "
+               "clock.mode=wall)\n",
+               a.graph.c_str(), whole.external.front().topic.c_str());
+  return false;
+}
+
 /// The DDS side of the run: with --dds, or with --process on the wall clock, the bridge
 /// (latest-value topics, each process paced by itself); with --process on the simulated clock,
 /// lockstep. False, printed, when Cyclone refuses.
@@ -137,9 +150,10 @@ int run(const RunArgs& a, const Registry& reg) {
   opts.overrides = a.sets;
   if (a.duration > 0) opts.duration_s = a.duration;
   if (a.seed >= 0) opts.seed = static_cast<std::uint64_t>(a.seed);
-  if (a.dds.on) opts.external = dds_external_channels(a.graph, reg);
+  if (a.dds.on || !a.process.empty()) opts.external = dds_external_channels(a.graph, reg);
   const auto whole = load_or_report(a.graph, reg, opts);
   if (!whole) return kBadInput;
+  if (!external_channels_fed(a, *whole)) return kBadInput;
   auto spec = a.process.empty() ? whole : process_part(*whole, a.process, reg, "cohort run");
   if (!spec) return kBadInput;
 

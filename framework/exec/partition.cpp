@@ -84,6 +84,7 @@ GraphSpec partition(const GraphSpec& whole, const std::string& process, const Re
   part.components.clear();
   part.connections.clear();
   part.external_connections.clear();
+  part.external.clear();
   part.order.clear();
   for (const ComponentSpec& c : whole.components)
     if (c.process == process) part.components.push_back(c);

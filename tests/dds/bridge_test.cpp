@@ -193,10 +193,21 @@ TEST(DdsBridge, AWriterOfAnotherStructWithTheSameNameIsReportedAndItsSamplesDrop
   EXPECT_EQ(v.back(), 8.0);
 }
 
-TEST(DdsBridge, AProgramBuiltByIdlcFromCohortIdlWritesAndReadsCohortTopics) {
-  const std::string dir = scratch_path("dds", "idlc");
+const char* kSplitDoubler = R"(description: a team of two processes fed by a DDS program outside it
+clock: {mode: wall, step: 0.01, duration: 0}
+external: [feed.out]
+components:
+  - {name: doubled, type: gain, rate: 100, process: robot, params: {k: 2.0}}
+  - {name: quadrupled, type: gain, rate: 100, process: base, params: {k: 2.0}}
+connections:
+  - {from: feed.out, to: doubled.in}
+  - {from: doubled.out, to: quadrupled.in}
+)";
+
+/// Builds tests/dds/idlc_peer.c in `dir` against what idlc makes of `cohort idl` (every message
+/// type: idlc must accept them all), with a loopback Cyclone config beside it.
+void build_idlc_peer(const std::string& dir) {
   std::filesystem::create_directories(dir);
-  // Every message type, as `cohort idl` prints them: idlc must accept them all.
   const CliResult idl = run_cohort("idl");
   ASSERT_EQ(idl.code, 0) << idl.err;
   std::ofstream(dir + "/cohort.idl") << idl.out;
@@ -205,16 +216,65 @@ TEST(DdsBridge, AProgramBuiltByIdlcFromCohortIdlWritesAndReadsCohortTopics) {
                             "/tests/dds/idlc_peer.c' cohort.c -I. -lddsc";
   ASSERT_EQ(std::system(build.c_str()), 0) << build;
   std::ofstream(dir + "/loopback.xml") << dds::loopback_config();
+}
 
+/// The peer writes 21 on cohort/feed/out until it reads 42 on cohort/doubled/out (at most 10 s).
+std::unique_ptr<ChildProcess> start_idlc_peer(const std::string& dir) {
+  return std::make_unique<ChildProcess>(
+      std::vector<std::string>{dir + "/peer", std::to_string(test_domain()), "21", "10"}, dir + "/peer.out",
+      dir + "/peer.err",
+      std::vector<std::pair<std::string, std::string>>{
+          {"CYCLONEDDS_URI", "file://" + dir + "/loopback.xml"}});
+}
+
+TEST(DdsBridge, AProgramBuiltByIdlcFromCohortIdlWritesAndReadsCohortTopics) {
+  const std::string dir = scratch_path("dds", "idlc");
+  build_idlc_peer(dir);
   auto doubler = start_cohort(graph_file("doubler", kDoubler, "0"), "doubler");
-  ChildProcess peer({dir + "/peer", std::to_string(test_domain()), "21", "10"}, dir + "/peer.out",
-                    dir + "/peer.err", {{"CYCLONEDDS_URI", "file://" + dir + "/loopback.xml"}});
-  EXPECT_EQ(peer.wait(20s), 0) << read_file(dir + "/peer.err") << err_of("doubler");
+  auto peer = start_idlc_peer(dir);
+  EXPECT_EQ(peer->wait(20s), 0) << read_file(dir + "/peer.err") << err_of("doubler");
   EXPECT_EQ(read_file(dir + "/peer.out"), "received 42\n");
   doubler->signal(SIGTERM);
   ASSERT_EQ(doubler->wait(10s), 0) << err_of("doubler");
   EXPECT_NE(err_of("doubler").find("dds: feed.out <- cohort/feed/out: "), std::string::npos)
       << err_of("doubler");
+}
+
+TEST(DdsBridge, AProgramBuiltByIdlcFeedsATeamSplitIntoProcessesAndReadsIt) {
+  // `cohort run --process`: the idlc program writes the graph's external channel, which process
+  // robot reads; it reads robot's doubled.out, which process base reads too.
+  const std::string dir = scratch_path("dds", "idlc_split");
+  build_idlc_peer(dir);
+  const std::string graph = graph_file("split_doubler", kSplitDoubler, "0");
+  const CliResult check = run_cohort("check " + graph + " --dds");
+  EXPECT_EQ(check.code, 0) << check.out << check.err;
+  ChildProcess launch(
+      {cohort_binary(), "launch", graph, "--domain", std::to_string(test_domain()), "--record-dir", dir},
+      dir + "/launch.out", dir + "/launch.err");
+  auto peer = start_idlc_peer(dir);
+  EXPECT_EQ(peer->wait(20s), 0) << read_file(dir + "/peer.err") << read_file(dir + "/launch.err");
+  EXPECT_EQ(read_file(dir + "/peer.out"), "received 42\n");
+  std::this_thread::sleep_for(300ms);  // base steps on robot's latest sample
+  launch.signal(SIGINT);
+  ASSERT_EQ(launch.wait(15s), 0) << read_file(dir + "/launch.err");
+  // base's gain read what robot made of the peer's sample: 2 * 2 * 21.
+  const CliResult exported = run_cohort("export " + dir + "/base.mcap --format csv --out " + dir + "/csv");
+  ASSERT_EQ(exported.code, 0) << exported.err;
+  const std::string csv = read_file(dir + "/csv/quadrupled.out.csv");
+  EXPECT_NE(csv.find(",84\n"), std::string::npos) << csv.substr(0, 400);
+}
+
+TEST(DdsBridge, ASplitGraphReadingExternalChannelsNeedsTheWallClock) {
+  std::string text = kSplitDoubler;
+  text.replace(text.find("mode: wall"), 10, "mode: simulated");
+  const CliResult r = run_cohort("run " + graph_file("lockstep_external", text, "1") +
+                                 " --process robot --domain " + std::to_string(test_domain()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(
+      r.err.find("error: external channels (feed.out) of a graph split into processes are read from DDS on "
+                 "the wall clock only"),
+      std::string::npos)
+      << r.err;
 }
 
 TEST(DdsBridge, AKilledWritersLivelinessEndsWithinTheLease) {

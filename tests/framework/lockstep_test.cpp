@@ -151,6 +151,30 @@ TEST(Partition, ProcessKeepsItsComponentsAndReadsTheRestAsExternalChannels) {
   EXPECT_EQ(cmd->period_ticks, 100u);  // 10 Hz on a 1 ms clock
 }
 
+TEST(Partition, TheGraphsOwnExternalChannelsGoOnlyToTheProcessThatReadsThem) {
+  const auto spec = cohort::testing::load_test_graph("graphs/paper/sim1_convergence.yaml", {}, std::nullopt);
+  ASSERT_TRUE(spec);
+  GraphSpec whole = tagged(*spec);
+  ExternalSpec ext;
+  ext.topic = "outside.states";
+  whole.external.push_back(ext);
+  ConnectionSpec c;
+  c.from_component = "outside";
+  c.from_port = "states";
+  c.to_component = "nmpfc_1";
+  c.to_port = "team";
+  whole.external_connections.push_back(c);
+  auto topics = [](const GraphSpec& part) {
+    std::vector<std::string> t;
+    for (const auto& x : part.external) t.push_back(x.topic);
+    return t;
+  };
+  const std::vector<std::string> r1 = topics(partition(whole, "robot_1", cohort::testing::all_components()));
+  EXPECT_EQ(std::count(r1.begin(), r1.end(), "outside.states"), 1) << r1.size();
+  const std::vector<std::string> r2 = topics(partition(whole, "robot_2", cohort::testing::all_components()));
+  EXPECT_EQ(std::count(r2.begin(), r2.end(), "outside.states"), 0);
+}
+
 TEST(Partition, AGivenStepOrderThatBreaksTheRulesIsRefused) {
   const auto spec = cohort::testing::load_test_graph("graphs/paper/sim1_convergence.yaml", {}, std::nullopt);
   ASSERT_TRUE(spec);
