@@ -1,5 +1,6 @@
 #include "framework/cli/wall_peers.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -29,6 +30,16 @@ WallPeers::WallPeers(const DdsRunArgs& dds_args, const GraphSpec& whole, const s
   h.stopped = [this](const std::string&) { signals_.request(); };
   h.rejoined = [](const std::string& peer) {
     std::fprintf(stderr, "process %s rejoined the run\n", peer.c_str());
+  };
+  // A process this one reads from is reported gone by the bridge's readers, with the time
+  // ("dds: robot_2 gone ..."); only the others are told here, so each loss is said once.
+  h.lost = [read_from = plan.senders](const std::string& peer) {
+    if (std::find(read_from.begin(), read_from.end(), peer) != read_from.end()) return;
+    std::fprintf(
+        stderr,
+        "warning: process %s is gone (its DDS liveliness lapsed: killed, or no longer reachable); the run "
+        "goes on\n",
+        peer.c_str());
   };
   link_ = std::make_unique<dds::LockstepLink>(*participant_, std::move(p), std::move(h));
 }

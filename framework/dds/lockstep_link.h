@@ -75,6 +75,9 @@ struct LinkHandlers {
   std::function<void(const std::string& peer)> stopped;
   /// A peer came back under a new participant (LinkPlan::rejoin).
   std::function<void(const std::string& peer)> rejoined;
+  /// A peer is gone (lost before its final status). When set, it is told here instead of
+  /// through `fail`, and the link goes on (a wall-clock run, where the team works without it).
+  std::function<void(const std::string& peer)> lost;
 };
 
 class LockstepLink {

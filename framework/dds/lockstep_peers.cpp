@@ -69,6 +69,13 @@ void LockstepLink::Impl::watch() {
     deadlines.pop_front();
     if (!peer->lost) continue;                                 // it came back (restarted)
     if (peer->seen && is_final(peer->latest.state)) continue;  // its final status came after all
+    if (handlers.lost) {
+      const std::string name = peer->name;
+      lock.unlock();
+      handlers.lost(name);
+      lock.lock();
+      continue;
+    }
     const std::string why =
         "process " + peer->name + " is gone (its DDS liveliness lapsed: killed, or no longer reachable)";
     lock.unlock();
