@@ -1,6 +1,10 @@
 # Shared settings for cohort's own targets.
 
-if(COHORT_SANITIZE)
+if(COHORT_FUZZ)  # every target instrumented for coverage; the fuzz targets link libFuzzer's main
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(COHORT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
