@@ -1,10 +1,15 @@
 # cohort: the two set-up commands.
 #   make run    install what is missing, build, run graphs/demo.yaml live, record it, print its metrics
-#   make test   install what is missing, build, run every test (release, then sanitizers)
-# Also: make build, make bench, make asan, make format, make references, make clean.
+#   make test   install what is missing, build, run every test (release, then sanitizers, then a
+#               few seconds of each fuzz target)
+# Also: make build, make bench, make asan, make fuzz, make format, make references, make clean.
 
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
+FUZZ_BUILD ?= build-fuzz
+# `make fuzz`: seconds each libFuzzer target runs (`make test` runs each FUZZ_SMOKE seconds).
+FUZZ_SECONDS ?= 60
+FUZZ_SMOKE   ?= 5
 JOBS       ?= $(shell nproc)
 # graphs/demo.yaml, the whole formation story (a tree without it runs the first example).
 GRAPH      ?= $(if $(wildcard graphs/demo.yaml),graphs/demo.yaml,graphs/examples/integrator.yaml)
@@ -24,12 +29,13 @@ LIVE       ?= 127.0.0.1:8765
 # with them), gnuplot-nox (`cohort plot`), nodejs (the live page's bundle, the conformance,
 # graph-schema, live and browser tests; they also run npm, which NodeSource's nodejs includes and
 # Debian's leaves to the package npm), chromium (the browser tests run it headless), iproute2 and
-# nftables (the DDS tests across network namespaces: ip netns, a veth pair, packet loss by nft).
+# nftables (the DDS tests across network namespaces: ip netns, a veth pair, packet loss by nft),
+# clang and libclang-rt-14-dev (the fuzz targets: libFuzzer with the sanitizers).
 DEB_PACKAGES := build-essential cmake ninja-build ccache pkg-config clang-format \
   libeigen3-dev libompl-dev libsimbody-dev libccd-dev cyclonedds-dev cyclonedds-tools \
   libyaml-cpp-dev nlohmann-json3-dev libzstd-dev liblz4-dev libcli11-dev libgtest-dev \
   libbenchmark-dev libwebsocketpp-dev libasio-dev zstd lz4 gnuplot-nox nodejs chromium \
-  iproute2 nftables
+  iproute2 nftables clang libclang-rt-14-dev
 
 # ccache: paths under the checkout count as relative, so clones elsewhere share the cache.
 export CCACHE_BASEDIR ?= $(CURDIR)
@@ -38,14 +44,14 @@ export CCACHE_BASEDIR ?= $(CURDIR)
 CMAKE_LAUNCHER = $$(command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 GENERATOR = $$(command -v ninja >/dev/null 2>&1 && echo -G Ninja)
 
-.PHONY: run test build bench asan deps format clean test-release test-asan references
+.PHONY: run test build bench asan deps format clean test-release test-asan test-fuzz fuzz fuzz-build references
 
 run: build
 	@mkdir -p recordings
 	./$(BUILD)/cohort run $(GRAPH) --record $(RECORDING) $(if $(LIVE),--live $(LIVE)) $(ARGS)
 	./$(BUILD)/cohort metrics $(RECORDING)
 
-test: test-release test-asan
+test: test-release test-asan test-fuzz
 
 test-release: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
@@ -53,6 +59,19 @@ test-release: build
 test-asan: asan
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --output-on-failure -j $(JOBS) --timeout 900 -LE no-sanitize
+
+# Each libFuzzer target (fuzz/) on its corpus in $(FUZZ_BUILD)/corpus/<target> (seeded from the
+# test material, and kept: it grows run after run); what breaks a reader is written to
+# fuzz/found/<target>/, to be fixed and then kept under fuzz/regressions/<target>/ (every kept
+# input is also run by the target here and by tests/fuzz in the normal suites).
+fuzz: fuzz-build
+	@FUZZ_BUILD=$(FUZZ_BUILD) ./fuzz/run_fuzz.sh $(FUZZ_SECONDS)
+
+test-fuzz: fuzz-build
+	@FUZZ_BUILD=$(FUZZ_BUILD) ./fuzz/run_fuzz.sh $(FUZZ_SMOKE)
+
+fuzz-build: deps $(FUZZ_BUILD)/CMakeCache.txt
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzz_targets
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
@@ -69,6 +88,9 @@ $(BUILD)/CMakeCache.txt: | deps
 
 $(ASAN_BUILD)/CMakeCache.txt: | deps
 	cmake --preset asan $(GENERATOR) $(CMAKE_LAUNCHER)
+
+$(FUZZ_BUILD)/CMakeCache.txt: | deps
+	cmake --preset fuzz $(GENERATOR) $(CMAKE_LAUNCHER)
 
 # Installs the Debian packages that are missing; needs root (or sudo) only when something is.
 deps:
@@ -91,4 +113,4 @@ format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(FUZZ_BUILD)

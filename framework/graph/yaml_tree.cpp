@@ -29,8 +29,29 @@ SourceLoc at(const std::string& file, const YAML::Mark& m) {
   return {file, m.line + 1, m.column + 1};
 }
 
-void convert(const YAML::Node& n, const std::string& file, YamlNode& out, Diagnostics& diag) {
-  out.loc = at(file, n.Mark());
+/// Converts one document, counting its nodes against kMaxYamlNodes.
+class Converter {
+ public:
+  Converter(const std::string& file, Diagnostics& diag) : file_(file), diag_(diag) {}
+  void convert(const YAML::Node& n, YamlNode& out);
+
+ private:
+  const std::string& file_;
+  Diagnostics& diag_;
+  std::size_t nodes_ = 0;
+  bool over_ = false;
+};
+
+void Converter::convert(const YAML::Node& n, YamlNode& out) {
+  out.loc = at(file_, n.Mark());
+  if (over_) return;
+  if (++nodes_ > kMaxYamlNodes) {
+    over_ = true;
+    diag_.error(out.loc,
+                "the document grows past " + std::to_string(kMaxYamlNodes) +
+                    " nodes here (aliases expanded: an alias repeating aliases?); a graph file is smaller");
+    return;
+  }
   switch (n.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null: out.kind = YamlNode::Null; break;
@@ -43,21 +64,22 @@ void convert(const YAML::Node& n, const std::string& file, YamlNode& out, Diagno
       out.kind = YamlNode::Seq;
       for (const auto& item : n) {
         out.items.emplace_back();
-        convert(item, file, out.items.back(), diag);
+        convert(item, out.items.back());
       }
       break;
     case YAML::NodeType::Map:
       out.kind = YamlNode::Map;
       for (const auto& kv : n) {
         YamlNode k, v;
-        convert(kv.first, file, k, diag);
-        convert(kv.second, file, v, diag);
+        convert(kv.first, k);
+        convert(kv.second, v);
+        if (over_) return;
         if (!k.is_scalar()) {
-          diag.error(k.loc, "a mapping key must be a plain name");
+          diag_.error(k.loc, "a mapping key must be a plain name");
           continue;
         }
         if (const YamlNode* prev = out.get(k.text)) {
-          diag.error(k.loc, "duplicate key '" + k.text + "' (first at " + prev->loc.str() + ")");
+          diag_.error(k.loc, "duplicate key '" + k.text + "' (first at " + prev->loc.str() + ")");
           continue;
         }
         out.entries.emplace_back(std::move(k), std::move(v));
@@ -68,10 +90,15 @@ void convert(const YAML::Node& n, const std::string& file, YamlNode& out, Diagno
 }  // namespace
 
 bool parse_yaml(const std::string& text, const std::string& file, YamlNode& out, Diagnostics& diag) {
+  if (text.size() > kMaxGraphFileBytes) {
+    diag.error({file, 1, 1}, "the file holds " + std::to_string(text.size()) +
+                                 " bytes; a graph file is at most " + std::to_string(kMaxGraphFileBytes));
+    return false;
+  }
   try {
     const YAML::Node root = YAML::Load(text);
     const std::size_t before = diag.size();
-    convert(root, file, out, diag);
+    Converter(file, diag).convert(root, out);
     return diag.size() == before;
   } catch (const YAML::Exception& e) {
     diag.error(at(file, e.mark), "invalid YAML: " + e.msg);

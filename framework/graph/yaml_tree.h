@@ -2,6 +2,7 @@
 // lose their marks when copied or built, and include substitution needs to build new trees.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <utility>
@@ -31,8 +32,15 @@ struct YamlNode {
   const char* kind_name() const;
 };
 
+/// A graph file's size at most [bytes]: hostile input stays bounded before it is parsed.
+inline constexpr std::size_t kMaxGraphFileBytes = 1u << 20;
+/// Nodes of one YAML document at most, aliases expanded (an alias of an alias of ... would
+/// otherwise grow the tree exponentially).
+inline constexpr std::size_t kMaxYamlNodes = 100000;
+
 /// Parses YAML text; on a syntax error reports it at its place and returns false. Duplicate
-/// keys in a mapping are errors too (yaml-cpp would keep one silently).
+/// keys in a mapping are errors too (yaml-cpp would keep one silently). Text over
+/// kMaxGraphFileBytes and documents over kMaxYamlNodes are errors.
 bool parse_yaml(const std::string& text, const std::string& file, YamlNode& out, Diagnostics& diag);
 
 /// Reads a file and parses it; a missing file is reported at `from`.
