@@ -1,88 +1,17 @@
-// Reading graph files: includes with argument substitution, structure checks.
+// Reading graph files: includes (once, or repeated over a list) with argument substitution,
+// structure checks.
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
-#include <map>
 #include <set>
 
 #include "framework/graph/raw_graph.h"
+#include "framework/graph/substitute.h"
 
 namespace cohort {
 namespace {
 
 namespace fs = std::filesystem;
-
-using Env = std::map<std::string, YamlNode>;
-
-std::string names_of(const Env& env) {
-  if (env.empty()) return "(none)";
-  std::string s;
-  for (const auto& [k, v] : env) s += (s.empty() ? "" : ", ") + k;
-  return s;
-}
-
-/// Replaces ${name} in every scalar. A scalar that is exactly ${name} takes the argument's node
-/// (so a list can be passed); inside longer text the argument must be a scalar.
-YamlNode substitute(const YamlNode& n, const Env& env, Diagnostics& diag) {
-  if (n.kind == YamlNode::Seq) {
-    YamlNode out = n;
-    out.items.clear();
-    for (const auto& item : n.items) out.items.push_back(substitute(item, env, diag));
-    return out;
-  }
-  if (n.kind == YamlNode::Map) {
-    YamlNode out = n;
-    out.entries.clear();
-    for (const auto& [k, v] : n.entries) out.entries.emplace_back(k, substitute(v, env, diag));
-    return out;
-  }
-  if (n.kind != YamlNode::Scalar || n.text.find("${") == std::string::npos) return n;
-
-  const std::string& t = n.text;
-  if (t.size() > 3 && t.compare(0, 2, "${") == 0 && t.back() == '}' && t.find("${", 2) == std::string::npos) {
-    const std::string name = t.substr(2, t.size() - 3);
-    auto it = env.find(name);
-    if (it == env.end()) {
-      diag.error(n.loc, "unknown argument '${" + name + "}'; arguments here: " + names_of(env));
-      YamlNode bad = n;
-      bad.poisoned = true;
-      return bad;
-    }
-    return it->second;
-  }
-  YamlNode out = n;
-  out.text.clear();
-  std::size_t i = 0;
-  while (i < t.size()) {
-    const std::size_t open = t.find("${", i);
-    if (open == std::string::npos) {
-      out.text += t.substr(i);
-      break;
-    }
-    out.text += t.substr(i, open - i);
-    const std::size_t close = t.find('}', open);
-    if (close == std::string::npos) {
-      diag.error(n.loc, "unterminated '${' in '" + t + "'");
-      YamlNode bad = n;
-      bad.poisoned = true;
-      return bad;
-    }
-    const std::string name = t.substr(open + 2, close - open - 2);
-    auto it = env.find(name);
-    if (it == env.end()) {
-      diag.error(n.loc, "unknown argument '${" + name + "}'; arguments here: " + names_of(env));
-      out.poisoned = true;
-    } else if (!it->second.is_scalar()) {
-      diag.error(n.loc,
-                 "argument '" + name + "' is " + it->second.kind_name() + " and cannot be part of text");
-      out.poisoned = true;
-    } else {
-      out.text += it->second.text;
-    }
-    i = close + 1;
-  }
-  out.plain = n.plain;
-  return out;
-}
 
 class Reader {
  public:
@@ -199,28 +128,89 @@ class Reader {
       diag_.error(inc.loc, "'include' must be a list of {file: ..., with: {...}}");
       return;
     }
-    for (const auto& item0 : inc.items) {
-      const YamlNode item = substitute(item0, env, diag_);
-      const YamlNode* file = item.is_map() ? item.get("file") : (item.is_scalar() ? &item : nullptr);
-      if (!file || !file->is_scalar()) {
-        diag_.error(item.loc, "an include needs 'file: path/to/graph.yaml'");
-        continue;
-      }
-      Env with;
-      if (item.is_map()) {
-        for (const auto& [k, v] : item.entries)
-          if (k.text != "file" && k.text != "with")
-            diag_.error(k.loc, "unknown key '" + k.text + "' in include; expected file, with");
-        if (const YamlNode* w = item.get("with")) {
-          if (!w->is_map())
-            diag_.error(w->loc, "'with' must be a mapping of argument values");
-          else
-            for (const auto& [k, v] : w->entries) with[k.text] = v;
-        }
-      }
-      const fs::path target = fs::path(path).parent_path() / file->text;
-      read(target.lexically_normal().string(), nullptr, with, file->loc, false);
+    for (const auto& item : inc.items) {
+      if (item.is_map() && (item.get("for_each") || item.get("as")))
+        read_repeated_include(item, env, path);
+      else
+        read_include(substitute(item, env, diag_), path);
     }
+  }
+
+  /// `{file, for_each: LIST, as: NAME, with}`: the include once per item of LIST, in its order,
+  /// with `${NAME}` (and `${NAME[i]}`, `${NAME.key}`) standing for the item in `file` and `with`.
+  void read_repeated_include(const YamlNode& item, const Env& env, const std::string& path) {
+    const YamlNode* each = item.get("for_each");
+    const YamlNode* as = item.get("as");
+    if (!each) {
+      diag_.error(as->loc, "'as' names the item of a 'for_each' list; this include has no 'for_each'");
+      return;
+    }
+    const std::size_t errors_before = diag_.size();
+    const YamlNode list = substitute(*each, env, diag_);
+    if (diag_.size() != errors_before) return;
+    if (!list.is_seq()) {
+      diag_.error(each->loc, std::string("'for_each' repeats the include over a list, like ${robots}; got ") +
+                                 list.kind_name() + (list.is_scalar() ? " '" + list.text + "'" : "") +
+                                 (list.loc.line > 0 && list.loc.str() != each->loc.str()
+                                      ? " (written at " + list.loc.str() + ")"
+                                      : ""));
+      return;
+    }
+    if (!as || !as->is_scalar() || !valid_repeat_name(as->text)) {
+      diag_.error(as ? as->loc : each->loc,
+                  "'for_each' needs 'as: NAME', the name (letters, digits, '_') its item takes in 'file' "
+                  "and 'with' as ${NAME}");
+      return;
+    }
+    if (env.count(as->text)) {
+      diag_.error(as->loc, "'as: " + as->text + "' would hide the argument '" + as->text +
+                               "' of this file; choose another name");
+      return;
+    }
+    YamlNode body = item;
+    body.entries.clear();
+    for (const auto& [k, v] : item.entries)
+      if (k.text != "for_each" && k.text != "as") body.entries.emplace_back(k, v);
+    for (const YamlNode& element : list.items) {
+      Env with_item = env;
+      with_item[as->text] = element;
+      const std::size_t before = diag_.size();
+      const YamlNode one = substitute(body, with_item, diag_);
+      if (diag_.size() != before) return;  // the next items would repeat the same errors
+      repeats_.push_back(element.loc);
+      read_include(one, path);
+      repeats_.pop_back();
+    }
+  }
+
+  static bool valid_repeat_name(const std::string& s) {
+    if (s.empty()) return false;
+    for (char c : s)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+    return true;
+  }
+
+  /// One include, its arguments already substituted.
+  void read_include(const YamlNode& item, const std::string& path) {
+    const YamlNode* file = item.is_map() ? item.get("file") : (item.is_scalar() ? &item : nullptr);
+    if (!file || !file->is_scalar()) {
+      diag_.error(item.loc, "an include needs 'file: path/to/graph.yaml'");
+      return;
+    }
+    Env with;
+    if (item.is_map()) {
+      for (const auto& [k, v] : item.entries)
+        if (k.text != "file" && k.text != "with" && k.text != "for_each" && k.text != "as")
+          diag_.error(k.loc, "unknown key '" + k.text + "' in include; expected file, with, for_each, as");
+      if (const YamlNode* w = item.get("with")) {
+        if (!w->is_map())
+          diag_.error(w->loc, "'with' must be a mapping of argument values");
+        else
+          for (const auto& [k, v] : w->entries) with[k.text] = v;
+      }
+    }
+    const fs::path target = fs::path(path).parent_path() / file->text;
+    read(target.lexically_normal().string(), nullptr, with, file->loc, false);
   }
 
   void read_components(const YamlNode& comps) {
@@ -236,6 +226,7 @@ class Reader {
       }
       RawComponent rc;
       rc.loc = c.loc;
+      if (!repeats_.empty()) rc.repeat_item = repeats_.back();
       for (const auto& [k, v] : c.entries) {
         if (k.text == "name")
           rc.name = v;
@@ -281,8 +272,10 @@ class Reader {
           rc.to = v;
         else if (k.text == "qos")
           rc.qos = v;
+        else if (k.text == "except")
+          rc.except = v;
         else
-          diag_.error(k.loc, "unknown key '" + k.text + "' in connection; expected from, to, qos");
+          diag_.error(k.loc, "unknown key '" + k.text + "' in connection; expected from, to, qos, except");
       }
       if (rc.from.kind == YamlNode::Null) diag_.error(c.loc, "connection without 'from: component.output'");
       if (rc.to.kind == YamlNode::Null) diag_.error(c.loc, "connection without 'to: component.input'");
@@ -293,6 +286,7 @@ class Reader {
   RawGraph& out_;
   Diagnostics& diag_;
   std::set<std::string> stack_;
+  std::vector<SourceLoc> repeats_;  // the for_each items of the includes being read, innermost last
 };
 
 }  // namespace

@@ -15,11 +15,13 @@ struct RawComponent {
   YamlNode name, type, rate, process;                 ///< rate/process: Null when absent
   std::vector<std::pair<YamlNode, YamlNode>> params;  ///< key node, value node
   SourceLoc loc;
+  SourceLoc repeat_item;  ///< the `for_each` item whose include made it (line 0: none)
 };
 
 struct RawConnection {
   YamlNode from, to;
-  YamlNode qos;  ///< Null when absent
+  YamlNode qos;     ///< Null when absent
+  YamlNode except;  ///< channels a pattern `from` leaves out; Null when absent
   SourceLoc loc;
 };
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "framework/core/schedule.h"
+#include "framework/graph/connection_patterns.h"
 #include "framework/graph/raw_graph.h"
 
 namespace cohort {
@@ -269,7 +270,7 @@ class Validator {
 
   // --- components --------------------------------------------------------------------------
   void read_components() {
-    std::map<std::string, SourceLoc> seen;
+    std::map<std::string, const RawComponent*> seen;
     const auto types = reg_.types();
     for (const auto& rc : comps_) {
       ComponentSpec spec;
@@ -286,10 +287,9 @@ class Validator {
           diag_.error(rc.name.loc,
                       "component name " + shown(rc.name) + " must use letters, digits, '_' or '-'");
         } else if (auto it = seen.find(rc.name.text); it != seen.end()) {
-          diag_.error(rc.name.loc,
-                      "duplicate component name '" + rc.name.text + "' (first at " + it->second.str() + ")");
+          duplicate_name(rc, *it->second);
         } else {
-          seen[rc.name.text] = rc.name.loc;
+          seen[rc.name.text] = &rc;
         }
       }
       if (rc.process.kind != YamlNode::Null &&
@@ -311,6 +311,23 @@ class Validator {
       read_params(rc, schema, cs);
       read_rate(rc, schema, cs);
     }
+  }
+
+  /// A second component of the same name; one that an include repeated over a list made is
+  /// reported at the list's item that made it.
+  void duplicate_name(const RawComponent& rc, const RawComponent& first) {
+    const auto where = [](const RawComponent& c) {
+      return c.name.loc.str() +
+             (c.repeat_item.line > 0 ? ", made for the 'for_each' item at " + c.repeat_item.str() : "");
+    };
+    if (rc.repeat_item.line == 0) {
+      diag_.error(rc.name.loc,
+                  "duplicate component name '" + rc.name.text + "' (first at " + where(first) + ")");
+      return;
+    }
+    diag_.error(rc.repeat_item, "this 'for_each' item makes a second component named '" + rc.name.text +
+                                    "' (at " + rc.name.loc.str() + "; the first at " + where(first) +
+                                    "): the items must differ where they name components");
   }
 
   void read_params(const RawComponent& rc, const ComponentSchema& schema, ComponentSpec& cs) {
@@ -553,8 +570,12 @@ class Validator {
 
   void read_connections() {
     std::map<std::pair<int, int>, SourceLoc> fed;  // (component, input) -> first connection
-    for (const auto& rc : raw_.connections) {
+    for (const auto& rc : raw_.connections)
       if (rc.to.is_scalar()) attempted_.insert(rc.to.text);
+    std::vector<NamedSchema> named;
+    for (std::size_t i = 0; i < out_.components.size(); ++i)
+      named.push_back({out_.components[i].name, schemas_[i]});
+    for (const auto& rc : expand_patterns(raw_.connections, named, diag_)) {
       Endpoint from, to;
       const bool a = rc.from.kind != YamlNode::Null && endpoint(rc.from, true, from);
       const bool b = rc.to.kind != YamlNode::Null && endpoint(rc.to, false, to);

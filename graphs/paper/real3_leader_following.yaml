@@ -12,15 +12,15 @@ description: "Real experiment 3: the leader following (section 3.2.3), simulated
 clock: {mode: simulated, step: 0.001, duration: 60.0, seed: 1}
 include:
   - file: ../target_loss/search_robot.yaml
-    with: {id: 1, mate_a: 2, mate_b: 3, leader: 1, v_max: 0.7, leader_speed: 0.5, noise: true,
+    with: {id: 1, leader: 1, v_max: 0.7, leader_speed: 0.5, noise: true,
            estimator: best_ball, initial: follow, margin: [1.8, 1.8], spacing: 6.0,
            walls: [-6.0, -4.0, 6.0, 4.0]}
   - file: ../target_loss/search_robot.yaml
-    with: {id: 2, mate_a: 1, mate_b: 3, leader: 1, p_val_follow: -1.0, v_max: 0.7, leader_speed: 0.5,
+    with: {id: 2, leader: 1, p_val_follow: -1.0, v_max: 0.7, leader_speed: 0.5,
            noise: true, estimator: best_ball, initial: follow, margin: [1.8, 1.8], spacing: 6.0,
            walls: [-6.0, -4.0, 6.0, 4.0]}
   - file: ../target_loss/search_robot.yaml
-    with: {id: 3, mate_a: 1, mate_b: 2, leader: 1, p_val_follow: 0.0, v_max: 0.7, leader_speed: 0.5,
+    with: {id: 3, leader: 1, p_val_follow: 0.0, v_max: 0.7, leader_speed: 0.5,
            noise: true, estimator: best_ball, initial: follow, margin: [1.8, 1.8], spacing: 6.0,
            walls: [-6.0, -4.0, 6.0, 4.0]}
 components:

@@ -10,14 +10,14 @@ description: "Simulation 3: the leader following (section 3.1.3)"
 clock: {mode: simulated, step: 0.001, duration: 30.0, seed: 1}
 include:
   - file: ../target_loss/search_robot.yaml
-    with: {id: 1, mate_a: 2, mate_b: 3, leader: 2, p_val_follow: 1.0, initial: follow,
+    with: {id: 1, leader: 2, p_val_follow: 1.0, initial: follow,
            margin: [1.5, 1.0], spacing: 6.0,
            walls: [-9.0, -6.0, 9.0, 6.0]}
   - file: ../target_loss/search_robot.yaml
-    with: {id: 2, mate_a: 1, mate_b: 3, leader: 2, initial: follow, margin: [1.5, 1.0], spacing: 6.0,
+    with: {id: 2, leader: 2, initial: follow, margin: [1.5, 1.0], spacing: 6.0,
            walls: [-9.0, -6.0, 9.0, 6.0]}
   - file: ../target_loss/search_robot.yaml
-    with: {id: 3, mate_a: 1, mate_b: 2, leader: 2, p_val_follow: 0.0, initial: follow,
+    with: {id: 3, leader: 2, p_val_follow: 0.0, initial: follow,
            margin: [1.5, 1.0], spacing: 6.0,
            walls: [-9.0, -6.0, 9.0, 6.0]}
 components:

@@ -9,11 +9,11 @@ description: "Track past a box to a ball next to a wall"
 clock: {mode: simulated, step: 0.001, duration: 20.0, seed: 1}
 include:
   - file: ../team/robot.yaml
-    with: {id: 1, mate_a: 2, mate_b: 3, walls: [-6.0, -4.0, 6.0, 4.0]}
+    with: {id: 1, walls: [-6.0, -4.0, 6.0, 4.0]}
   - file: ../team/robot.yaml
-    with: {id: 2, mate_a: 1, mate_b: 3, walls: [-6.0, -4.0, 6.0, 4.0]}
+    with: {id: 2, walls: [-6.0, -4.0, 6.0, 4.0]}
   - file: ../team/robot.yaml
-    with: {id: 3, mate_a: 1, mate_b: 2, walls: [-6.0, -4.0, 6.0, 4.0]}
+    with: {id: 3, walls: [-6.0, -4.0, 6.0, 4.0]}
 components:
   - name: plant
     type: omni_plant

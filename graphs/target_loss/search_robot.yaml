@@ -7,8 +7,6 @@
 # B_FC, lambda_a, the estimator's noise) are robot.yaml's.
 args:
   id: null                  # robot id (1-based, as in the paper)
-  mate_a: null              # the two teammates whose cameras this robot's estimator also fuses
-  mate_b: null
   leader: null              # preferred leader in target absence (the paper's fixed leader)
   process: "robot_${id}"    # the process this robot's components run in when the team is split
   p_val: 0.0                # P_val of (18d): -1 behind the moving ball, 0 beside it, 1 in front
@@ -32,7 +30,7 @@ args:
   walls: []                 # [m] walls the NMPFC, planner and approach keep off: [x_min, y_min, x_max, y_max]; [] = none
 include:
   - file: ../team/robot.yaml
-    with: {id: "${id}", mate_a: "${mate_a}", mate_b: "${mate_b}", p_val: "${p_val}",
+    with: {id: "${id}", p_val: "${p_val}",
            p_val_follow: "${p_val_follow}", v_max: "${v_max}", noise: "${noise}",
            vision_range: "${vision_range}", estimator: "${estimator}", cmd_sink: "${cmd_sink}",
            process: "${process}", walls: "${walls}", d_val: "${d_val}"}
@@ -69,10 +67,9 @@ connections:
   - {from: "mode_${id}.mode", to: "nmpfc_${id}.mode"}
   - {from: "${team_source}.states", to: "mode_${id}.team"}
   - {from: "estimator_${id}.target", to: "mode_${id}.target"}
-  # The mates' cameras: in a team split into processes, a mate whose process dies falls silent
-  # here although the plant still publishes its body's state.
-  - {from: "vision_${mate_a}.observation", to: "mode_${id}.mates"}
-  - {from: "vision_${mate_b}.observation", to: "mode_${id}.mates"}
+  # The mates' cameras (every other camera of the graph): in a team split into processes, a mate
+  # whose process dies falls silent here although the plant still publishes its body's state.
+  - {from: "vision_*.observation", except: "vision_${id}.observation", to: "mode_${id}.mates"}
   - {from: "${team_source}.states", to: "planner_${id}.team"}
   - {from: "mode_${id}.mode", to: "planner_${id}.mode"}
   - {from: plant.obstacles, to: "planner_${id}.obstacles"}

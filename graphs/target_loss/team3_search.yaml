@@ -29,15 +29,15 @@ args:
   cmd_sink_3: plant
 include:
   - file: search_robot.yaml
-    with: {id: 1, mate_a: 2, mate_b: 3, leader: "${leader}", p_val: "${p_val_1}", p_val_follow: "${p_val_follow_1}",
+    with: {id: 1, leader: "${leader}", p_val: "${p_val_1}", p_val_follow: "${p_val_follow_1}",
            vision_range: "${vision_range}", initial: "${initial}", team_source: "${team_source}",
            cmd_sink: "${cmd_sink_1}", walls: "${nmpfc_walls}"}
   - file: search_robot.yaml
-    with: {id: 2, mate_a: 1, mate_b: 3, leader: "${leader}", p_val: "${p_val_2}", p_val_follow: "${p_val_follow_2}",
+    with: {id: 2, leader: "${leader}", p_val: "${p_val_2}", p_val_follow: "${p_val_follow_2}",
            vision_range: "${vision_range}", initial: "${initial}", team_source: "${team_source}",
            cmd_sink: "${cmd_sink_2}", walls: "${nmpfc_walls}"}
   - file: search_robot.yaml
-    with: {id: 3, mate_a: 1, mate_b: 2, leader: "${leader}", p_val: "${p_val_3}", p_val_follow: "${p_val_follow_3}",
+    with: {id: 3, leader: "${leader}", p_val: "${p_val_3}", p_val_follow: "${p_val_follow_3}",
            vision_range: "${vision_range}", initial: "${initial}", team_source: "${team_source}",
            cmd_sink: "${cmd_sink_3}", walls: "${nmpfc_walls}"}
   - file: ../team/plant.yaml

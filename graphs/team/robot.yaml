@@ -1,11 +1,10 @@
 # One robot of the paper's team (section 2, Fig. 2): its omnidirectional camera, its cooperative
-# target estimator (fusing its own and its two mates' observations) and its NMPFC, wired to the
-# plant. Included once per robot by team3.yaml, and by graphs/target_loss/search_robot.yaml, which
-# adds the target-absence layer on top.
+# target estimator (fusing its own and every mate's observations) and its NMPFC, wired to the
+# plant. Included once per robot by team3.yaml and team.yaml (any size), and by
+# graphs/target_loss/search_robot.yaml, which adds the target-absence layer on top. Its mates are
+# every other camera of the graph (`vision_*`), in the order of the graph's components.
 args:
   id: null                  # robot id (1-based, as in the paper)
-  mate_a: null              # the two teammates whose cameras this robot's estimator also fuses
-  mate_b: null
   process: "robot_${id}"  # the process this robot's components run in when the team is split
   p_val: 0.0                # P_val of (18d): -1 behind the moving ball, 0 beside it, 1 in front
   p_val_follow: 1.0         # P_val of (19c): 1 behind the leader, 0 beside it, -1 ahead of it
@@ -50,8 +49,7 @@ connections:
   - {from: plant.obstacles, to: "vision_${id}.obstacles"}
   - {from: plant.boxes, to: "vision_${id}.boxes"}
   - {from: "vision_${id}.observation", to: "estimator_${id}.own"}
-  - {from: "vision_${mate_a}.observation", to: "estimator_${id}.mates"}
-  - {from: "vision_${mate_b}.observation", to: "estimator_${id}.mates"}
+  - {from: "vision_*.observation", except: "vision_${id}.observation", to: "estimator_${id}.mates"}
   - {from: plant.states, to: "estimator_${id}.team"}
   - {from: plant.states, to: "nmpfc_${id}.team"}
   - {from: "estimator_${id}.target", to: "nmpfc_${id}.target"}

@@ -14,10 +14,10 @@ args:
   estimator: fused
 include:
   - file: robot.yaml
-    with: {id: 1, mate_a: 2, mate_b: 3, p_val: "${p_val_1}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
+    with: {id: 1, p_val: "${p_val_1}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
   - file: robot.yaml
-    with: {id: 2, mate_a: 1, mate_b: 3, p_val: "${p_val_2}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
+    with: {id: 2, p_val: "${p_val_2}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
   - file: robot.yaml
-    with: {id: 3, mate_a: 1, mate_b: 2, p_val: "${p_val_3}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
+    with: {id: 3, p_val: "${p_val_3}", v_max: "${v_max}", noise: "${noise}", estimator: "${estimator}"}
   - file: plant.yaml
     with: {robots: "${robots}", ball_position: "${ball_position}", kicks: "${kicks}", pushes: "${pushes}"}
