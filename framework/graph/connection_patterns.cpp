@@ -51,10 +51,10 @@ std::vector<std::string> matches_of(const YamlNode& from, const std::vector<Name
       without_port.push_back(c.name);
   }
   if (found.empty())
-    diag.error(from.loc,
-               "the pattern '" + text + "' matches no output of the graph's components" +
-                   (without_port.empty() ? " (no component is named like '" + glob + "')"
-                                         : " (" + joined(without_port) + " have no output '" + port + "')"));
+    diag.error(from.loc, "the pattern '" + text + "' matches no output of the graph's components" +
+                             (without_port.empty() ? " (no component is named like '" + glob + "')"
+                                                   : " (named like it, without an output '" + port +
+                                                         "': " + joined(without_port) + ")"));
   return found;
 }
 

@@ -314,20 +314,21 @@ class Validator {
   }
 
   /// A second component of the same name; one that an include repeated over a list made is
-  /// reported at the list's item that made it.
+  /// reported once at the list's item that made it.
   void duplicate_name(const RawComponent& rc, const RawComponent& first) {
-    const auto where = [](const RawComponent& c) {
-      return c.name.loc.str() +
-             (c.repeat_item.line > 0 ? ", made for the 'for_each' item at " + c.repeat_item.str() : "");
-    };
+    duplicates_.insert(rc.name.text);
     if (rc.repeat_item.line == 0) {
       diag_.error(rc.name.loc,
-                  "duplicate component name '" + rc.name.text + "' (first at " + where(first) + ")");
+                  "duplicate component name '" + rc.name.text + "' (first at " + first.name.loc.str() + ")");
       return;
     }
-    diag_.error(rc.repeat_item, "this 'for_each' item makes a second component named '" + rc.name.text +
-                                    "' (at " + rc.name.loc.str() + "; the first at " + where(first) +
-                                    "): the items must differ where they name components");
+    if (!reported_items_.insert(rc.repeat_item.str()).second) return;
+    const std::string made_first = first.repeat_item.line > 0
+                                       ? "the item at " + first.repeat_item.str() + " made"
+                                       : "the graph has at " + first.name.loc.str();
+    diag_.error(rc.repeat_item, "this 'for_each' item makes a component '" + rc.name.text + "' (" +
+                                    rc.name.loc.str() + ") that " + made_first +
+                                    " already: the items must differ where they name components");
   }
 
   void read_params(const RawComponent& rc, const ComponentSchema& schema, ComponentSpec& cs) {
@@ -590,6 +591,7 @@ class Validator {
       }
       const auto key = std::make_pair(to.component, to.port_index);
       if (auto it = fed.find(key); it != fed.end() && to.port->need != Need::Many) {
+        if (duplicates_.count(cs_name(to))) continue;  // the duplicate name is the error
         diag_.error(rc.to.loc, "input " + rc.to.text + " takes one connection and is already connected at " +
                                    it->second.str());
         continue;
@@ -617,13 +619,22 @@ class Validator {
     fed_ = std::move(fed);
   }
 
+  const std::string& cs_name(const Endpoint& e) const { return out_.components[e.component].name; }
+
+  /// Whether a connection was written into `channel`, by name or by a pattern (which is an error).
+  bool attempted(const std::string& channel) const {
+    for (const auto& a : attempted_)
+      if (a == channel || (a.find('*') != std::string::npos && glob_match(a, channel))) return true;
+    return false;
+  }
+
   void check_required_inputs() {
     for (std::size_t i = 0; i < out_.components.size(); ++i) {
       const ComponentSchema* s = schemas_[i];
       if (!s) continue;
       for (std::size_t p = 0; p < s->inputs.size(); ++p)
         if (s->inputs[p].need == Need::Required && !fed_.count({static_cast<int>(i), static_cast<int>(p)}) &&
-            !attempted_.count(out_.components[i].name + "." + s->inputs[p].name))
+            !attempted(out_.components[i].name + "." + s->inputs[p].name))
           diag_.error(out_.components[i].loc, "required input '" + out_.components[i].name + "." +
                                                   s->inputs[p].name + "' (" + s->inputs[p].type->name +
                                                   ") is not connected");
@@ -660,6 +671,8 @@ class Validator {
   std::set<std::string> attempted_;            // "component.input" targets of connections, valid or not
   std::map<std::string, int> external_index_;  // topic -> index in out_.external
   std::set<std::string> rejected_;             // external entries already reported as errors
+  std::set<std::string> duplicates_;           // component names given twice
+  std::set<std::string> reported_items_;       // for_each items already reported for a duplicate
 };
 
 }  // namespace

@@ -219,6 +219,54 @@ TEST(Includes, TeamDefinedOnceResolvesArgumentsAndOverrides) {
   EXPECT_DOUBLE_EQ(total, 1 * 1.0 + 2 * 10.0 + 3 * 1000.0);
 }
 
+TEST(Includes, RepeatedOverAListWithPatternConnectionsInListOrder) {
+  const std::string path = std::string(COHORT_SOURCE_DIR) + "/tests/graphs/good/team_repeat.yaml";
+  Diagnostics d;
+  auto g = load_graph(path, registry(), {}, d);
+  ASSERT_TRUE(g) << (d.ok() ? "" : d.items()[0].str());
+  ASSERT_EQ(g->components.size(), 7u);
+  EXPECT_EQ(g->components[2].name, "src_2");
+  EXPECT_EQ(std::get<double>(g->components[3].params.at("k")), 10.0);  // g_2, from ${m[1]}
+  EXPECT_EQ(g->components[5].process, "member_3");
+  std::vector<std::string> into_total;
+  for (const auto& c : g->connections)
+    if (c.to_component == "total") into_total.push_back(c.from_component);
+  EXPECT_EQ(into_total, (std::vector<std::string>{"g_2", "g_3"}));  // the list's order, g_1 left out
+
+  Executor ex(*g, registry());
+  double total = 0;
+  ex.subscribe(ex.find_topic("total.out"),
+               [&](const Topic&, const Slot& s) { total = static_cast<const msgs::Scalar*>(s.data)->value; });
+  ex.run({});
+  EXPECT_DOUBLE_EQ(total, 2 * 10.0 + 3 * 100.0);
+}
+
+TEST(Includes, RepeatedOverMappingsByKey) {
+  const std::string text =
+      "include:\n"
+      "  - file: team/member.yaml\n"
+      "    for_each: [{id: 4, gain: 2.0}, {id: 7, gain: 3.0}]\n"
+      "    as: m\n"
+      "    with: {id: \"${m.id}\", gain: \"${m.gain}\", process: \"p${m.id}\"}\n";
+  Diagnostics d;
+  auto g = load_graph_text(text, std::string(COHORT_SOURCE_DIR) + "/tests/graphs/good/inline.yaml",
+                           registry(), {}, d);
+  ASSERT_TRUE(g) << (d.ok() ? "" : d.items()[0].str());
+  ASSERT_EQ(g->components.size(), 4u);
+  EXPECT_EQ(g->components[2].name, "src_7");
+  EXPECT_EQ(std::get<double>(g->components[3].params.at("k")), 3.0);
+  EXPECT_EQ(g->components[3].process, "p7");
+
+  Diagnostics bad;
+  EXPECT_FALSE(load_graph_text(
+      "include:\n  - file: team/member.yaml\n    for_each: [{id: 4}]\n    as: m\n    with: {id: "
+      "\"${m.idd}\"}\n",
+      std::string(COHORT_SOURCE_DIR) + "/tests/graphs/good/inline.yaml", registry(), {}, bad));
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_NE(bad.items()[0].message.find("'m' has no key 'idd'; its keys: id"), std::string::npos)
+      << bad.items()[0].message;
+}
+
 TEST(Executor, ReportsWhichComponentFailed) {
   struct Thrower : Component {
     explicit Thrower(Builder&) {}

@@ -1,0 +1,5 @@
+include:
+  - file: ../good/team/member.yaml
+    for_each: [1, 2]
+    as: i
+    with: {id: "${j}"}

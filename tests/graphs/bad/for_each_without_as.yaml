@@ -1,0 +1,4 @@
+include:
+  - file: ../good/team/member.yaml
+    for_each: [1, 2]
+    with: {id: 1}
