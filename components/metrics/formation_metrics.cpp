@@ -188,4 +188,38 @@ CollisionCount count_collisions(const std::vector<Contact>& contacts) {
   return c;
 }
 
+double worst_gap_error(const std::vector<Pose>& robots, const Point& target) {
+  const auto gaps = angular_gaps(robots, target);
+  if (gaps.size() < 2) return 0;
+  const double even = 2 * kPi / static_cast<double>(gaps.size());
+  double worst = 0;
+  for (double g : gaps) worst = std::max(worst, std::fabs(g - even));
+  return worst;
+}
+
+double mean_speed(const std::vector<Frame>& frames, double from, double to) {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 1; k < frames.size(); ++k) {
+    if (frames[k].t < from || frames[k].t > to) continue;
+    const double dt = frames[k].t - frames[k - 1].t;
+    for (std::size_t r = 0; r < frames[k].robots.size() && r < frames[k - 1].robots.size(); ++r) {
+      const Pose& a = frames[k - 1].robots[r].pose;
+      const Pose& b = frames[k].robots[r].pose;
+      sum += std::hypot(b.x - a.x, b.y - a.y) / dt, ++n;
+    }
+  }
+  return n ? sum / n : 0;
+}
+
+std::size_t robot_wall_contacts(const std::vector<Contact>& contacts, std::size_t shapes) {
+  const int last_shape = -static_cast<int>(shapes);  // walls are below it
+  std::size_t n = 0;
+  for (const auto& k : contacts) {
+    const int lo = std::min(k.a, k.b), hi = std::max(k.a, k.b);
+    if (hi > 0 && lo < last_shape) ++n;
+  }
+  return n;
+}
+
 }  // namespace cohort::metrics

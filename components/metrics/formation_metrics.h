@@ -155,4 +155,16 @@ struct CollisionCount {
 };
 CollisionCount count_collisions(const std::vector<Contact>& contacts);
 
+// --- teams of any size ------------------------------------------------------------------------
+/// The largest |gap - 2 pi / N| over the angular_gaps of N robots around the target [rad]: how
+/// far the team is from spreading evenly; 0 with fewer than two robots.
+double worst_gap_error(const std::vector<Pose>& robots, const Point& target);
+/// The robots' mean speed over the frames stamped in [from, to] [m/s]: each robot's displacement
+/// from the frame before over its interval, averaged over robots and frames (robots matched by
+/// position in the frames); 0 when no frame falls inside.
+double mean_speed(const std::vector<Frame>& frames, double from, double to);
+/// Contacts of a robot with the field's walls, where the plant numbers `shapes` discs and boxes
+/// before the walls (shape k is id -(k+1)).
+std::size_t robot_wall_contacts(const std::vector<Contact>& contacts, std::size_t shapes);
+
 }  // namespace cohort::metrics

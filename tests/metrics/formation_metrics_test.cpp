@@ -147,5 +147,36 @@ TEST(Collisions, CountedByKind) {
   EXPECT_FALSE(count_collisions({}).first);
 }
 
+TEST(Teams, WorstGapErrorAgainstAnEvenSpread) {
+  EXPECT_EQ(worst_gap_error({around(0, 1.2)}, {0, 0}), 0.0);
+  // Four robots at 0, 90, 180 and 250 degrees: gaps 90, 90, 70, 110 against 90.
+  const double d = kPi / 180;
+  EXPECT_NEAR(
+      worst_gap_error({around(0, 1.2), around(90 * d, 1), around(180 * d, 2), around(250 * d, 1.2)}, {0, 0}),
+      20 * d, 1e-12);
+  EXPECT_NEAR(worst_gap_error({around(0, 1.2), around(120 * d, 1.2), around(240 * d, 1.2)}, {0, 0}), 0,
+              1e-12);
+}
+
+TEST(Teams, MeanSpeedOverAWindow) {
+  // Robot 1 moves 0.1 m per 0.1 s frame (1 m/s), robot 2 stands still: 0.5 m/s on average.
+  std::vector<Frame> frames;
+  for (int k = 0; k <= 10; ++k) {
+    Frame f;
+    f.t = 0.1 * k;
+    f.robots = {{1, {0.1 * k, 0, 0}}, {2, {3, 3, 0}}};
+    frames.push_back(f);
+  }
+  EXPECT_NEAR(mean_speed(frames, 0.5, 1.0), 0.5, 1e-12);
+  EXPECT_EQ(mean_speed(frames, 2.0, 3.0), 0.0);
+}
+
+TEST(Teams, WallContactsFollowTheDiscsAndBoxes) {
+  // Three discs and one box (ids -1..-4), then the walls (-5..-8).
+  const std::vector<Contact> c = {{1, 1, -1}, {2, -4, 2}, {3, 3, -5}, {4, -8, 1}, {5, 0, -6}, {6, 1, 2}};
+  EXPECT_EQ(robot_wall_contacts(c, 4), 2u);
+  EXPECT_EQ(robot_wall_contacts(c, 0), 4u);  // no discs or boxes: every shape is a wall
+}
+
 }  // namespace
 }  // namespace cohort::metrics

@@ -62,22 +62,6 @@ double mean_over(const metrics::Series& s, double from, double to) {
   return n ? sum / n : 0;
 }
 
-/// Mean speed of the robots over [from, to] from the frames' poses [m/s].
-double mean_speed(const std::vector<metrics::Frame>& frames, double from, double to) {
-  double sum = 0;
-  int n = 0;
-  for (std::size_t k = 1; k < frames.size(); ++k) {
-    if (frames[k].t < from || frames[k].t > to) continue;
-    const double dt = frames[k].t - frames[k - 1].t;
-    for (std::size_t r = 0; r < frames[k].robots.size() && r < frames[k - 1].robots.size(); ++r) {
-      const auto& a = frames[k - 1].robots[r].pose;
-      const auto& b = frames[k].robots[r].pose;
-      sum += std::hypot(b.x - a.x, b.y - a.y) / dt, ++n;
-    }
-  }
-  return n ? sum / n : 0;
-}
-
 void row(const Scenario& sc, const char* label, const Run& run) {
   metrics::Settings settings;
   settings.facing_tolerance = (sc.noisy ? 10.0 : 5.0) * kDeg;
@@ -102,7 +86,7 @@ void row(const Scenario& sc, const char* label, const Run& run) {
   std::printf(
       "%-6s %-8s | %6.1f %6.1f | %5.3f %5.3f | %5.1f | %5.3f | %6s | %3u %4.2f | %5.2f\n", sc.name, label,
       mean_over(ts.smallest_gap, t_end - window, t_end) / kDeg, gap ? gap->min / kDeg : -1, d_lo, d_hi,
-      f_hi / kDeg, mean_speed(run.frames, t_end - window, t_end),
+      f_hi / kDeg, metrics::mean_speed(run.frames, t_end - window, t_end),
       sum.team_convergence_time ? std::to_string(*sum.team_convergence_time).substr(0, 5).c_str() : "never",
       run.collisions_total, sum.min_pair_distance, roll);
   for (const auto& c : run.contacts) std::printf("    contact at %.2f s: %d - %d\n", c.t, c.a, c.b);

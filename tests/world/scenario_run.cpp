@@ -15,9 +15,28 @@
 
 namespace cohort::world_test {
 
+namespace {
+/// The graph of spec.text, read as the file spec.graph; fails the current test when it does not load.
+std::optional<GraphSpec> load_text(const RunSpec& spec) {
+  LoadOptions opts;
+  opts.overrides = spec.overrides;
+  opts.seed = spec.seed;
+  Diagnostics diag;
+  auto g = load_graph_text(spec.text, std::string(COHORT_SOURCE_DIR) + "/" + spec.graph,
+                           testing::all_components(), opts, diag);
+  if (!g) {
+    std::string all;
+    for (const auto& e : diag.items()) all += e.str() + "\n";
+    ADD_FAILURE() << "cannot load the graph text of " << spec.graph << ":\n" << all << spec.text;
+  }
+  return g;
+}
+}  // namespace
+
 Run run_scenario(const RunSpec& spec) {
   Run run;
-  auto g = testing::load_test_graph(spec.graph, spec.overrides, spec.seed);
+  auto g =
+      spec.text.empty() ? testing::load_test_graph(spec.graph, spec.overrides, spec.seed) : load_text(spec);
   if (!g) return run;
   Executor ex(*g, testing::all_components());
   const int states = ex.find_topic("plant.states");

@@ -13,6 +13,7 @@ namespace cohort::world_test {
 
 struct RunSpec {
   std::string graph;                   ///< path relative to the repository top
+  std::string text;                    ///< when set, the graph's text, read as the file `graph`
   std::vector<std::string> overrides;  ///< "component.param=value"
   std::uint64_t seed = 1;
   double frame_period = 0.1;  ///< how often a frame is taken [s]
