@@ -121,6 +121,10 @@ std::vector<Case> cases() {
       {"for_each_without_as.yaml", {{"for_each_without_as.yaml:3:15", "'for_each' needs 'as: NAME'"}}},
       {"for_each_duplicate_name.yaml",
        {{"for_each_duplicate_name.yaml:3:22", "this 'for_each' item makes a component 'src_1' ("}}},
+      {"for_each_hides_argument.yaml",
+       {{"for_each_hides_argument.yaml:5:9", "'as: id' would hide the argument 'id' of this file"}}},
+      {"as_without_for_each.yaml",
+       {{"as_without_for_each.yaml:3:9", "'as' names the item of a 'for_each' list; this include has no"}}},
       {"pattern_matches_nothing.yaml",
        {{"pattern_matches_nothing.yaml:5:12",
          "the pattern 'g_*.out' matches no output of the graph's components (no component is named like "

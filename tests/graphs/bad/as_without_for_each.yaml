@@ -1,0 +1,4 @@
+include:
+  - file: ../good/team/member.yaml
+    as: i
+    with: {id: 1}
