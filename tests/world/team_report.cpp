@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
       const Run run = run_scenario(spec);
       wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (static_cast<int>(discs.size()) < team.discs)
-        std::printf("     (seed %d: only %zu discs fit)\n", seed, discs.size());
+        std::printf("     (seed %d: only %zu of %d discs fit)\n", seed, discs.size(), team.discs);
       passed += row(seed, judge_team(run, discs.size())) ? 1 : 0;
     }
     char buf[160];
