@@ -7,6 +7,7 @@
 #include <set>
 
 #include "framework/core/schedule.h"
+#include "framework/graph/connection_patterns.h"
 #include "framework/graph/raw_graph.h"
 
 namespace cohort {
@@ -269,7 +270,7 @@ class Validator {
 
   // --- components --------------------------------------------------------------------------
   void read_components() {
-    std::map<std::string, SourceLoc> seen;
+    std::map<std::string, const RawComponent*> seen;
     const auto types = reg_.types();
     for (const auto& rc : comps_) {
       ComponentSpec spec;
@@ -286,10 +287,9 @@ class Validator {
           diag_.error(rc.name.loc,
                       "component name " + shown(rc.name) + " must use letters, digits, '_' or '-'");
         } else if (auto it = seen.find(rc.name.text); it != seen.end()) {
-          diag_.error(rc.name.loc,
-                      "duplicate component name '" + rc.name.text + "' (first at " + it->second.str() + ")");
+          duplicate_name(rc, *it->second);
         } else {
-          seen[rc.name.text] = rc.name.loc;
+          seen[rc.name.text] = &rc;
         }
       }
       if (rc.process.kind != YamlNode::Null &&
@@ -311,6 +311,24 @@ class Validator {
       read_params(rc, schema, cs);
       read_rate(rc, schema, cs);
     }
+  }
+
+  /// A second component of the same name; one that an include repeated over a list made is
+  /// reported once at the list's item that made it.
+  void duplicate_name(const RawComponent& rc, const RawComponent& first) {
+    duplicates_.insert(rc.name.text);
+    if (rc.repeat_item.line == 0) {
+      diag_.error(rc.name.loc,
+                  "duplicate component name '" + rc.name.text + "' (first at " + first.name.loc.str() + ")");
+      return;
+    }
+    if (!reported_items_.insert(rc.repeat_item.str()).second) return;
+    const std::string made_first = first.repeat_item.line > 0
+                                       ? "the item at " + first.repeat_item.str() + " made"
+                                       : "the graph has at " + first.name.loc.str();
+    diag_.error(rc.repeat_item, "this 'for_each' item makes a component '" + rc.name.text + "' (" +
+                                    rc.name.loc.str() + ") that " + made_first +
+                                    " already: the items must differ where they name components");
   }
 
   void read_params(const RawComponent& rc, const ComponentSchema& schema, ComponentSpec& cs) {
@@ -553,8 +571,12 @@ class Validator {
 
   void read_connections() {
     std::map<std::pair<int, int>, SourceLoc> fed;  // (component, input) -> first connection
-    for (const auto& rc : raw_.connections) {
+    for (const auto& rc : raw_.connections)
       if (rc.to.is_scalar()) attempted_.insert(rc.to.text);
+    std::vector<NamedSchema> named;
+    for (std::size_t i = 0; i < out_.components.size(); ++i)
+      named.push_back({out_.components[i].name, schemas_[i]});
+    for (const auto& rc : expand_patterns(raw_.connections, named, diag_)) {
       Endpoint from, to;
       const bool a = rc.from.kind != YamlNode::Null && endpoint(rc.from, true, from);
       const bool b = rc.to.kind != YamlNode::Null && endpoint(rc.to, false, to);
@@ -569,6 +591,7 @@ class Validator {
       }
       const auto key = std::make_pair(to.component, to.port_index);
       if (auto it = fed.find(key); it != fed.end() && to.port->need != Need::Many) {
+        if (duplicates_.count(cs_name(to))) continue;  // the duplicate name is the error
         diag_.error(rc.to.loc, "input " + rc.to.text + " takes one connection and is already connected at " +
                                    it->second.str());
         continue;
@@ -596,13 +619,22 @@ class Validator {
     fed_ = std::move(fed);
   }
 
+  const std::string& cs_name(const Endpoint& e) const { return out_.components[e.component].name; }
+
+  /// Whether a connection was written into `channel`, by name or by a pattern (which is an error).
+  bool attempted(const std::string& channel) const {
+    for (const auto& a : attempted_)
+      if (a == channel || (a.find('*') != std::string::npos && glob_match(a, channel))) return true;
+    return false;
+  }
+
   void check_required_inputs() {
     for (std::size_t i = 0; i < out_.components.size(); ++i) {
       const ComponentSchema* s = schemas_[i];
       if (!s) continue;
       for (std::size_t p = 0; p < s->inputs.size(); ++p)
         if (s->inputs[p].need == Need::Required && !fed_.count({static_cast<int>(i), static_cast<int>(p)}) &&
-            !attempted_.count(out_.components[i].name + "." + s->inputs[p].name))
+            !attempted(out_.components[i].name + "." + s->inputs[p].name))
           diag_.error(out_.components[i].loc, "required input '" + out_.components[i].name + "." +
                                                   s->inputs[p].name + "' (" + s->inputs[p].type->name +
                                                   ") is not connected");
@@ -639,6 +671,8 @@ class Validator {
   std::set<std::string> attempted_;            // "component.input" targets of connections, valid or not
   std::map<std::string, int> external_index_;  // topic -> index in out_.external
   std::set<std::string> rejected_;             // external entries already reported as errors
+  std::set<std::string> duplicates_;           // component names given twice
+  std::set<std::string> reported_items_;       // for_each items already reported for a duplicate
 };
 
 }  // namespace
