@@ -6,6 +6,7 @@ add_subdirectory(support)
 # Framework tests live in tests/framework; each component family keeps its tests in tests/<family>/.
 cohort_test(core_test SOURCES framework/core_test.cpp DEPS cohort_core cohort_msgs cohort_basic)
 cohort_test(graph_bad_test SOURCES framework/graph_bad_test.cpp DEPS cohort_graph cohort_basic)
+cohort_test(graph_limits_test SOURCES framework/graph_limits_test.cpp DEPS cohort_graph cohort_basic)
 cohort_test(exec_test SOURCES framework/exec_test.cpp DEPS cohort_graph cohort_exec cohort_basic)
 cohort_test(delivery_test SOURCES framework/delivery_test.cpp DEPS cohort_graph cohort_msgs cohort_basic)
 cohort_test(external_test SOURCES framework/external_test.cpp DEPS cohort_graph cohort_exec cohort_msgs)

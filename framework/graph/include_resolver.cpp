@@ -26,6 +26,7 @@ class Reader {
       diag_.error(from, "include cycle: '" + path + "' includes itself");
       return;
     }
+    if (!within_limits(path, from)) return;
     YamlNode root;
     std::string file_text;
     if (text) {
@@ -183,6 +184,26 @@ class Reader {
     }
   }
 
+  /// Whether one more file may be read at `from`; false, reported once, past kMaxIncludeDepth
+  /// or kMaxIncludeReads.
+  bool within_limits(const std::string& path, const SourceLoc& from) {
+    if (stack_.size() >= kMaxIncludeDepth) {
+      diag_.error(from, "including '" + path + "' here nests includes " +
+                            std::to_string(kMaxIncludeDepth + 1) + " files deep; at most " +
+                            std::to_string(kMaxIncludeDepth) + " are allowed");
+      return false;
+    }
+    if (++reads_ > kMaxIncludeReads) {
+      if (reads_ == kMaxIncludeReads + 1)
+        diag_.error(from, "including '" + path + "' here reads a graph file for the " +
+                              std::to_string(kMaxIncludeReads + 1) +
+                              "th time (includes and repeats counted); at most " +
+                              std::to_string(kMaxIncludeReads) + " are allowed");
+      return false;
+    }
+    return true;
+  }
+
   static bool valid_repeat_name(const std::string& s) {
     if (s.empty()) return false;
     for (char c : s)
@@ -286,6 +307,7 @@ class Reader {
   RawGraph& out_;
   Diagnostics& diag_;
   std::set<std::string> stack_;
+  std::size_t reads_ = 0;           // files read so far, for kMaxIncludeReads
   std::vector<SourceLoc> repeats_;  // the for_each items of the includes being read, innermost last
 };
 

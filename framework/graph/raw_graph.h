@@ -1,6 +1,7 @@
 // A graph after includes and substitution, before it is checked against the registry.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,8 +37,15 @@ struct RawGraph {
   std::vector<RawConnection> connections;
 };
 
+/// Files open at once along a chain of includes at most (the top-level file counts).
+inline constexpr std::size_t kMaxIncludeDepth = 16;
+/// Files read for one graph at most, every include and every repeat of a `for_each` counted:
+/// includes that each include a file twice would otherwise read 2^depth files.
+inline constexpr std::size_t kMaxIncludeReads = 1000;
+
 /// Reads the top-level file and everything it includes. Returns false if anything could not be
-/// read or resolved (errors in diag); what could be read is still in `out`.
+/// read or resolved (errors in diag); what could be read is still in `out`. Includes beyond
+/// kMaxIncludeDepth or kMaxIncludeReads are errors.
 bool read_raw_graph(const std::string& path, const std::string* text, RawGraph& out, Diagnostics& diag);
 
 /// Checks a raw graph against the registry and produces the runnable spec.
