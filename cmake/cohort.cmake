@@ -12,6 +12,10 @@ endif()
 # Warnings as errors on our own code only (outside headers are included as SYSTEM by CMake).
 function(cohort_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wno-missing-field-initializers)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")  # the fuzz build
+    # Clang reports `this` unused in a generic lambda instantiated for a message without fields.
+    target_compile_options(${target} PRIVATE -Wno-unused-lambda-capture)
+  endif()
 endfunction()
 
 # cohort_library(NAME SOURCES... [DEPS ...] [PRIVATE_DEPS ...])
