@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <exception>
 #include <string>
 
 #include "framework/core/msg_type.h"
@@ -66,6 +67,13 @@ struct Inlet {
 ///   before it and still read the previous sample, the others after it and read this one). A
 ///   source that re-creates a recorded run gives each producer the place it had
 ///   (ExternalSpec::feedthrough and ::position).
+/// Thrown by Source::settle when the run is stopped while it waits: the consumer does not step
+/// on inputs it has not got, and Executor::run ends the run there, stopped.
+class RunStopped : public std::exception {
+ public:
+  const char* what() const noexcept override { return "the run was stopped"; }
+};
+
 class Source {
  public:
   virtual ~Source() = default;
@@ -76,7 +84,8 @@ class Source {
   /// consumer within the tick, so a sample it produces at now_ns counts; otherwise only samples
   /// stamped before now_ns do. The source stages the latest sample the consumer must read, if it
   /// is not staged yet, and may block until it knows which one that is (a process of a split
-  /// graph waiting on its peers). Throws std::runtime_error when it can never know.
+  /// graph waiting on its peers). Throws std::runtime_error when it can never know, and
+  /// RunStopped when the run's stop flag ended the wait.
   virtual void settle(Inlet& inlet, std::int64_t now_ns, bool this_tick) {
     (void)inlet;
     (void)now_ns;

@@ -403,7 +403,11 @@ std::uint64_t Executor::seek_to(std::int64_t t_ns, std::uint64_t last, const std
   std::uint64_t ran = 0;
   for (; tick_ < target; ++ran) {
     if (stop && stop->load(std::memory_order_relaxed)) break;
-    tick();
+    try {
+      tick();
+    } catch (const RunStopped&) {
+      break;
+    }
   }
   return ran;
 }
@@ -475,7 +479,12 @@ RunResult Executor::run(const RunOptions& o) {
         if (tick_ >= last) break;
       }
     }
-    tick();
+    try {
+      tick();
+    } catch (const RunStopped&) {  // a source's wait was ended by the stop: this tick is not done
+      r.stopped = true;
+      break;
+    }
     ++r.ticks;
     if (o.progress && (rate > 0 || (r.ticks & 63) == 0)) {  // reading the clock every tick costs
       const auto now = clock::now();

@@ -145,7 +145,7 @@ void Inbox::wait_until_complete(Channel& c, std::uint64_t steps) {
   bool told = false;
   while (!complete(c, steps)) {
     if (!failure_.empty()) throw std::runtime_error(failure_);
-    if (stop_ && stop_->load(std::memory_order_relaxed)) return;
+    if (stop_ && stop_->load(std::memory_order_relaxed)) throw RunStopped();
     if (!told) {  // peers may be waiting on this process: tell them where it stands first
       lock.unlock();
       if (before_wait_) before_wait_();

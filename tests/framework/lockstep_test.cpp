@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <thread>
@@ -195,6 +197,35 @@ TEST(Lockstep, Sim1SplitIntoFourProcessesComputesWhatOneProcessComputes) {
   const Samples split = team.run(end_ns);
   expect_same(one, split);
   EXPECT_EQ(one.at("nmpfc_3.cmd").size(), 16u);
+}
+
+TEST(Lockstep, AStopDuringAWaitEndsTheRunBeforeTheConsumerSteps) {
+  // robot_1 alone: its peers never deliver, so its first consumer of the plant waits until the
+  // stop ends the wait; nothing that needed the plant's sample may step.
+  const auto spec = cohort::testing::load_test_graph("graphs/paper/sim1_convergence.yaml", {}, std::nullopt);
+  ASSERT_TRUE(spec);
+  const GraphSpec whole = tagged(*spec);
+  const Registry& reg = cohort::testing::all_components();
+  const lockstep::Plan plan = lockstep::make_plan(whole, "robot_1", reg);
+  Executor ex(partition(whole, "robot_1", reg), reg);
+  Samples samples;
+  record_all(ex, samples);
+  std::atomic<bool> stop{false};
+  lockstep::Outbox outbox(ex, plan, [](std::size_t, const Slot&) {});
+  lockstep::Inbox inbox(
+      ex, plan, [] {}, &stop);
+  std::thread stopper([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    stop = true;
+  });
+  RunOptions o;
+  o.stop = &stop;
+  const RunResult r = ex.run(o);
+  stopper.join();
+  EXPECT_TRUE(r.stopped);
+  EXPECT_EQ(r.ticks, 0u);
+  EXPECT_EQ(samples.count("vision_1.observation"), 0u) << "vision_1 stepped without the plant's states";
+  EXPECT_EQ(samples.count("nmpfc_1.cmd"), 0u);
 }
 
 TEST(Lockstep, FanInKeepsItsOrderAcrossProcesses) {
