@@ -16,6 +16,7 @@ option(COHORT_BENCH "Build the benchmarks" ON)
 option(COHORT_MINIMAL "Build only the framework and the basic components (for framework work)" OFF)
 
 include(cmake/cohort.cmake)
+include(cmake/cohort_abi.cmake)
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -38,3 +39,4 @@ add_subdirectory(tests)
 if(COHORT_BENCH)
   add_subdirectory(bench)
 endif()
+include(cmake/cohort_install.cmake)

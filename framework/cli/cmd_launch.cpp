@@ -11,6 +11,7 @@
 
 #include "framework/cli/commands.h"
 #include "framework/cli/load.h"
+#include "framework/cli/plugins.h"
 #include "framework/cli/processes.h"
 #include "framework/cli/run_support.h"
 #include "framework/cli/supervisor.h"
@@ -49,6 +50,8 @@ std::string self_path() {
 /// The command line of `cohort run` for process `name`.
 std::vector<std::string> run_argv(const LaunchArgs& a, const std::string& name) {
   std::vector<std::string> v = {self_path(), "run", a.graph, "--process", name};
+  if (const PluginHost* host = plugin_host())
+    for (const std::string& p : host->loaded()) v.insert(v.end(), {"--plugin", p});
   for (const std::string& s : a.sets) v.insert(v.end(), {"--set", s});
   if (a.duration > 0) v.insert(v.end(), {"--duration", std::to_string(a.duration)});
   if (a.seed >= 0) v.insert(v.end(), {"--seed", std::to_string(a.seed)});

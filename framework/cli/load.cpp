@@ -3,14 +3,29 @@
 #include <cstdio>
 #include <iostream>
 
+#include "framework/cli/plugins.h"
 #include "framework/record/run_metadata.h"
 
 namespace cohort {
 
+namespace {
+// opts with the binary's plugin host answering the graph's `plugins:` list.
+LoadOptions with_plugins(LoadOptions opts) {
+  PluginHost* host = plugin_host();
+  if (host && !opts.load_plugin)
+    opts.load_plugin = [host](const std::string& name, const std::string& graph_dir) {
+      std::string error;
+      const std::string path = PluginHost::resolve(name, graph_dir, error);
+      return error.empty() ? host->load(path) : error;
+    };
+  return opts;
+}
+}  // namespace
+
 std::optional<GraphSpec> load_or_report(const std::string& path, const Registry& reg,
                                         const LoadOptions& opts) {
   Diagnostics diag;
-  auto spec = load_graph(path, reg, opts, diag);
+  auto spec = load_graph(path, reg, with_plugins(opts), diag);
   if (!diag.ok()) {
     diag.print(std::cerr);
     std::cerr << path << ": " << diag.size() << (diag.size() == 1 ? " error" : " errors") << "\n";
@@ -54,7 +69,7 @@ std::optional<GraphSpec> recorded_graph(const record::McapReader& reader, const 
   }
   const std::string graph_path = meta->entries.count("graph_path") ? meta->entries.at("graph_path") : file;
   Diagnostics diag;
-  auto spec = load_graph_text(meta->entries.at("graph"), graph_path, reg, opts, diag);
+  auto spec = load_graph_text(meta->entries.at("graph"), graph_path, reg, with_plugins(opts), diag);
   if (!spec && command) {
     diag.print(std::cerr);
     std::fprintf(stderr, "%s: error: the recorded graph (%s) does not load\n", command, graph_path.c_str());

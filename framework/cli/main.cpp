@@ -2,11 +2,23 @@
 #include <iostream>
 
 #include "framework/cli/commands.h"
+#include "framework/cli/plugins.h"
 #include "framework/cli/version.h"
 
 int main(int argc, char** argv) {
   cohort::Registry reg;
   cohort::register_all_components(reg);
+  cohort::PluginHost plugins(reg);
+  cohort::set_plugin_host(&plugins);
+  for (const std::string& name : cohort::plugin_arguments(argc, argv)) {
+    std::string error;
+    const std::string path = cohort::PluginHost::resolve(name, "", error);
+    if (error.empty()) error = plugins.load(path);
+    if (!error.empty()) {
+      std::cerr << "cohort: error: " << error << "\n";
+      return cohort::kBadInput;
+    }
+  }
 
   CLI::App app{"cohort: a component framework for multi-robot formation control"};
   app.name("cohort");
@@ -25,6 +37,15 @@ int main(int argc, char** argv) {
   cohort::add_launch_command(app, reg, exit_code);
   cohort::add_record_command(app, reg, exit_code);
   cohort::add_report_commands(app, exit_code);
+  // Loaded above, before parsing; declared on every command that reads the registry.
+  std::vector<std::string> plugin_values;
+  for (const char* name :
+       {"run", "check", "components", "graph", "replay", "rerun", "idl", "launch", "record"})
+    app.get_subcommand(name)
+        ->add_option("--plugin", plugin_values,
+                     "load a component library (repeatable; a bare name is looked up in COHORT_PLUGIN_PATH)")
+        ->type_name("PATH")
+        ->allow_extra_args(false);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -46,6 +46,12 @@ std::map<std::string, const MsgType*> Registry::message_types() const {
   return m;
 }
 
+void Registry::absorb(Registry&& other) {
+  for (const auto& [type, entry] : other.entries_)
+    if (entries_.count(type)) throw std::logic_error("component type '" + type + "' exists already");
+  entries_.merge(other.entries_);
+}
+
 Instance Registry::make(const std::string& type, const ParamValues& values) const {
   const Entry& e = entries_.at(type);
   Builder b(type, values);

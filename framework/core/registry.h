@@ -40,6 +40,10 @@ class Registry {
   /// Every message type some registered component reads or writes, by IDL name: what a graph's
   /// external channels, `cohort export` and `cohort metrics` can decode.
   std::map<std::string, const MsgType*> message_types() const;
+  /// Moves every type of `other` into this registry (a component library's types, registered
+  /// apart first so that they can be checked); throws std::logic_error naming the first type that
+  /// exists here already, and then moves nothing.
+  void absorb(Registry&& other);
   /// Constructs a component with validated parameter values.
   Instance make(const std::string& type, const ParamValues& values) const;
 

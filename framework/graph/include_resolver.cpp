@@ -118,13 +118,13 @@ class Reader {
       return;
     }
     stack_.insert(key);
-    static const std::set<std::string> known = {"clock",       "args",        "include", "components",
-                                                "connections", "description", "external"};
+    static const std::set<std::string> known = {"clock",       "args",        "include",  "components",
+                                                "connections", "description", "external", "plugins"};
     for (const auto& [k, v] : root.entries)
       if (!known.count(k.text))
         diag_.error(k.loc, "unknown key '" + k.text +
                                "'; expected one of: clock, args, include, components, connections, external, "
-                               "description");
+                               "plugins, description");
 
     const std::size_t errors_before = diag_.size();
     const Env env = bind_args(root, with, from, top, path);
@@ -137,6 +137,12 @@ class Reader {
         out_.clock = *clock;
       else
         diag_.error(clock->loc, "'clock' may only be set in the top-level graph file");
+    }
+    if (const YamlNode* plugins = root.get("plugins")) {
+      if (top)
+        out_.plugins = *plugins;
+      else
+        diag_.error(plugins->loc, "'plugins' may only be set in the top-level graph file");
     }
     for (const auto& [k, v] : root.entries)
       if (k.text == "external") {

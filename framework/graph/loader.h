@@ -3,6 +3,7 @@
 // framework/graph/graph.schema.json for its JSON Schema.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -30,6 +31,10 @@ struct LoadOptions {
   /// What provides a graph's `external:` channels; without it such a graph is an error ("it
   /// runs only where something provides them").
   std::optional<ExternalChannels> external;
+  /// Loads the component library a graph's `plugins:` entry names, `graph_dir` being the
+  /// directory of the graph file; returns "" or why it failed. Without it a graph with
+  /// `plugins:` is an error (only the `cohort` binary loads libraries).
+  std::function<std::string(const std::string& name, const std::string& graph_dir)> load_plugin;
 };
 
 /// Loads and validates a graph file. On any error returns nullopt with every error found in

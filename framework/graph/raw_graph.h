@@ -30,6 +30,7 @@ struct RawGraph {
   YamlNode clock;          ///< Null when absent
   YamlNode external;       ///< the top-level `external:` list; Null when absent
   SourceLoc external_key;  ///< where its key is
+  YamlNode plugins;        ///< the top-level `plugins:` list of component libraries; Null when absent
   std::vector<RawComponent> components;
   std::vector<RawConnection> connections;
 };

@@ -8,8 +8,8 @@ command -v node >/dev/null || { echo "node is not installed (Debian: nodejs)"; e
 if [ ! -d "$here/node_modules/ajv" ]; then
   (cd "$here" && npm ci --no-audit --no-fund --silent) || { echo "npm ci failed: is the npm registry reachable?"; exit 1; }
 fi
-mapfile -t good < <(cd "$src" && git ls-files 'graphs/*.yaml' 'tests/graphs/good/*.yaml' 2>/dev/null | sed "s|^|$src/|")
-[ ${#good[@]} -gt 0 ] || mapfile -t good < <(find "$src/graphs" "$src/tests/graphs/good" -name '*.yaml')
+mapfile -t good < <(cd "$src" && git ls-files 'graphs/*.yaml' 'tests/graphs/good/*.yaml' 'examples/*.yaml' 2>/dev/null | sed "s|^|$src/|")
+[ ${#good[@]} -gt 0 ] || mapfile -t good < <(find "$src/graphs" "$src/tests/graphs/good" "$src/examples" -name '*.yaml')
 bad=("$src/tests/graphs/bad/unknown_top_key.yaml" "$src/tests/graphs/bad/not_a_mapping.yaml"
      "$src/tests/graphs/bad/bad_connection_syntax.yaml" "$src/tests/graphs/bad/clock_bad_mode.yaml"
      "$src/tests/graphs/bad/clock_bad_step.yaml" "$src/tests/graphs/bad/bad_qos.yaml")
