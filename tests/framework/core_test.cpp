@@ -211,3 +211,18 @@ TEST(Context, CountsWarningsWithFirstTime) {
   EXPECT_EQ(h.warnings("bad input"), 2u);
   EXPECT_EQ(h.context().warnings()[0].first_ns, 5000000);
 }
+
+TEST(Registry, AbsorbMovesEveryTypeOrNoneWhenOneExists) {
+  Registry reg;
+  reg.add<basic::Gain>("gain", "k * in");
+  Registry more;
+  more.add<basic::Sum>("sum", "adds");
+  more.add<basic::Gain>("gain", "again");
+  EXPECT_THROW(reg.absorb(std::move(more)), std::logic_error);
+  EXPECT_EQ(reg.types(), std::vector<std::string>{"gain"});
+  Registry fresh;
+  fresh.add<basic::Sum>("sum", "adds");
+  reg.absorb(std::move(fresh));
+  EXPECT_EQ(reg.types(), (std::vector<std::string>{"gain", "sum"}));
+  EXPECT_EQ(reg.schema("sum").doc.empty(), false);
+}

@@ -97,6 +97,15 @@ std::vector<Case> cases() {
        {{"clock_bad_mode.yaml:1:15", "clock.mode must be 'simulated' or 'wall', got 'fast'"}}},
       {"clock_in_included_file.yaml",
        {{"with_clock.inc.yaml:1:8", "'clock' may only be set in the top-level graph file"}}},
+      {"plugins_in_included_file.yaml",
+       {{"with_plugins.inc.yaml:1:10", "'plugins' may only be set in the top-level graph file"}}},
+      {"plugins_not_a_list.yaml",
+       {{"plugins_not_a_list.yaml:1:10", "'plugins' must be a list of component libraries; found a scalar"}}},
+      {"plugins_without_loader.yaml",
+       {{"plugins_without_loader.yaml:1:11",
+         "this program does not load component libraries (the cohort binary does)"},
+        {"plugins_without_loader.yaml:1:23",
+         "a 'plugins' entry is the path or name of a component library"}}},
       {"external_without_provider.yaml",
        {{"external_without_provider.yaml:3:1",
          "this graph reads external channels (src.out) and runs only where something provides them, such as "
@@ -156,13 +165,35 @@ TEST(BadGraph, EveryFileInTheFolderIsCovered) {
   // A bad graph file added without an expectation would silently test nothing.
   std::set<std::string> covered;
   for (const auto& c : cases()) covered.insert(c.file);
-  for (const char* helper : {"include_cycle_b.yaml", "with_clock.inc.yaml"}) covered.insert(helper);
+  for (const char* helper : {"include_cycle_b.yaml", "with_clock.inc.yaml", "with_plugins.inc.yaml"})
+    covered.insert(helper);
   std::size_t n = 0;
   for (const auto& e : std::filesystem::directory_iterator(kDir)) {
     ++n;
     EXPECT_TRUE(covered.count(e.path().filename().string())) << e.path();
   }
   EXPECT_GE(n, 20u);
+}
+
+TEST(BadGraph, PluginsAreLoadedBeforeValidationAndTheirErrorsPlacedAtTheEntry) {
+  const Registry reg = testing_components::make_registry();
+  std::vector<std::pair<std::string, std::string>> asked;
+  LoadOptions o;
+  o.load_plugin = [&](const std::string& name, const std::string& dir) {
+    asked.emplace_back(name, dir);
+    return name == "good" ? std::string() : name + ": cannot load component library: no";
+  };
+  const std::string text =
+      "plugins: [good, ./bad.so]\n"
+      "components:\n"
+      "  - {name: a, type: not_yet_known}\n";
+  Diagnostics diag;
+  EXPECT_FALSE(load_graph_text(text, "dir/inline.yaml", reg, o, diag));
+  ASSERT_EQ(diag.size(), 1u);  // the unknown type would only repeat it
+  EXPECT_EQ(diag.items()[0].str(),
+            "dir/inline.yaml:1:17: error: ./bad.so: cannot load component library: no");
+  const std::vector<std::pair<std::string, std::string>> want = {{"good", "dir"}, {"./bad.so", "dir"}};
+  EXPECT_EQ(asked, want);
 }
 
 TEST(BadGraph, ExternalChannelsAreCheckedAgainstTheirProvider) {

@@ -1,0 +1,4 @@
+include:
+  - file: with_plugins.inc.yaml
+components:
+  - {name: a, type: constant}

@@ -1,0 +1,3 @@
+plugins: [libmine.so, [nested]]
+components:
+  - {name: a, type: constant}

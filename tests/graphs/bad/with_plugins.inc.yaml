@@ -1,0 +1,3 @@
+plugins: [libmine.so]
+components:
+  - {name: b, type: constant}
