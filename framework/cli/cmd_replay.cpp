@@ -43,6 +43,7 @@
 #include "framework/cli/commands.h"
 #include "framework/cli/live_run.h"
 #include "framework/cli/load.h"
+#include "framework/cli/plugins.h"
 #include "framework/cli/replay_player.h"
 #include "framework/cli/run_support.h"
 #include "framework/exec/executor.h"
@@ -155,6 +156,7 @@ bool feed_inlets(const ReplayArgs& a, Executor& ex, record::ReplaySource& source
 record::Metadata replay_metadata(const ReplayArgs& a, const GraphSpec& spec, const Window& w) {
   record::Metadata meta =
       record::run_metadata(spec.file, spec.source_text, spec.clock.seed, overrides_of(a.sets, 0));
+  add_plugin_metadata(meta.entries);
   meta.entries["replay.recording"] = a.file;
   meta.entries["replay.start"] = seconds(w.start_ns);
   meta.entries["replay.end"] = seconds(w.end_ns);

@@ -10,6 +10,7 @@
 #include "framework/cli/live_run.h"
 #include "framework/cli/load.h"
 #include "framework/cli/lockstep_run.h"
+#include "framework/cli/plugins.h"
 #include "framework/cli/processes.h"
 #include "framework/cli/run_support.h"
 #include "framework/cli/wall_peers.h"
@@ -126,6 +127,7 @@ record::Metadata metadata_of(const RunArgs& a, const GraphSpec& spec) {
   record::Metadata m =
       record::run_metadata(spec.file, spec.source_text, spec.clock.seed, overrides_of(a.sets, a.duration));
   if (!a.process.empty()) m.entries["process"] = a.process;
+  add_plugin_metadata(m.entries);
   return m;
 }
 

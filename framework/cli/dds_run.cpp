@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "framework/cli/plugins.h"
 #include "framework/dds/dds_reader.h"
 #include "framework/dds/dds_writer.h"
 #include "framework/dds/participant.h"
@@ -110,6 +111,7 @@ dds::RunAnnouncement run_announcement(const GraphSpec& spec,
   a.process = process;
   a.files = spec.files;
   a.entries = record::run_metadata(spec.file, spec.source_text, spec.clock.seed, overrides).entries;
+  add_plugin_metadata(a.entries);
   return a;
 }
 

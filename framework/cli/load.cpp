@@ -67,6 +67,11 @@ std::optional<GraphSpec> recorded_graph(const record::McapReader& reader, const 
                    meta->entries.at("seed").c_str());
     return std::nullopt;
   }
+  const std::string plugin_error = load_recorded_plugins(meta->entries);
+  if (!plugin_error.empty()) {
+    if (command) std::fprintf(stderr, "%s: error: %s: %s\n", command, file.c_str(), plugin_error.c_str());
+    return std::nullopt;
+  }
   const std::string graph_path = meta->entries.count("graph_path") ? meta->entries.at("graph_path") : file;
   Diagnostics diag;
   auto spec = load_graph_text(meta->entries.at("graph"), graph_path, reg, with_plugins(opts), diag);

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   for (const std::string& name : cohort::plugin_arguments(argc, argv)) {
     std::string error;
     const std::string path = cohort::PluginHost::resolve(name, "", error);
-    if (error.empty()) error = plugins.load(path);
+    if (error.empty()) error = plugins.load_named(path);
     if (!error.empty()) {
       std::cerr << "cohort: error: " << error << "\n";
       return cohort::kBadInput;

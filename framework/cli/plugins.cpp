@@ -79,6 +79,13 @@ std::string PluginHost::load(const std::string& path) {
   return "";
 }
 
+std::string PluginHost::load_named(const std::string& path) {
+  const std::size_t before = order_.size();
+  std::string error = load(path);
+  if (error.empty() && order_.size() > before) named_.push_back(order_.back());
+  return error;
+}
+
 std::string PluginHost::check_and_add(void* handle, const std::string& path) {
   const auto* stamp = static_cast<const char*>(dlsym(handle, kPluginAbiSymbol));
   void* entry = dlsym(handle, kPluginEntrySymbol);
@@ -117,6 +124,27 @@ std::vector<std::string> plugin_arguments(int argc, char** argv) {
       out.push_back(a.substr(9));
   }
   return out;
+}
+
+void add_plugin_metadata(std::map<std::string, std::string>& entries) {
+  if (!g_host || g_host->named().empty()) return;
+  std::string lines;
+  for (const std::string& p : g_host->named()) lines += p + "\n";
+  entries["plugins"] = lines;
+}
+
+std::string load_recorded_plugins(const std::map<std::string, std::string>& entries) {
+  auto it = entries.find("plugins");
+  if (it == entries.end()) return "";
+  if (!g_host) return "the recording names component libraries, which this program does not load";
+  std::stringstream ss(it->second);
+  std::string path;
+  while (std::getline(ss, path))
+    if (!path.empty()) {
+      std::string error = g_host->load(path);
+      if (!error.empty()) return error;
+    }
+  return "";
 }
 
 PluginHost* plugin_host() {

@@ -56,6 +56,12 @@ unset COHORT_PLUGIN_PATH
 lib=$tmp/example/libball_monitor.so
 "$cohort" components --plugin "$lib" ball_speed >/dev/null || fail "--plugin $lib"
 mkdir -p "$tmp/g"
+# A library named by --plugin is recorded; rerun loads it again without being told.
+sed 's|plugins: \[ball_monitor\]||' "$graph" >"$tmp/g/unnamed.yaml"
+"$cohort" run "$tmp/g/unnamed.yaml" --plugin "$lib" -q --record "$tmp/named.mcap" >/dev/null 2>&1 ||
+  fail "cohort run --plugin $lib"
+"$cohort" rerun "$tmp/named.mcap" --components ball_speed | grep -q identical ||
+  fail "cohort rerun of a run with --plugin"
 sed 's|plugins: \[ball_monitor\]|plugins: [../example/libball_monitor.so]|' "$graph" >"$tmp/g/relative.yaml"
 "$cohort" check "$tmp/g/relative.yaml" >/dev/null || fail "a plugins: path relative to the graph file"
 
