@@ -17,6 +17,7 @@ option(COHORT_MINIMAL "Build only the framework and the basic components (for fr
 option(COHORT_FUZZ "Instrument for libFuzzer (clang) and build the fuzz targets (fuzz/)" OFF)
 
 include(cmake/cohort.cmake)
+include(cmake/cohort_abi.cmake)
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -42,3 +43,4 @@ add_subdirectory(tests)
 if(COHORT_BENCH)
   add_subdirectory(bench)
 endif()
+include(cmake/cohort_install.cmake)
