@@ -13,8 +13,9 @@ endif()
 function(cohort_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wno-missing-field-initializers)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")  # the fuzz build
-    # Clang reports `this` unused in a generic lambda instantiated for a message without fields.
-    target_compile_options(${target} PRIVATE -Wno-unused-lambda-capture)
+    # Clang reports `this` unused in a generic lambda instantiated for a message without fields;
+    # the GCC-only warnings turned off for GCC's false reports are unknown to it.
+    target_compile_options(${target} PRIVATE -Wno-unused-lambda-capture -Wno-unknown-warning-option)
   endif()
 endfunction()
 

@@ -9,7 +9,6 @@ namespace cohort {
 namespace basic {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// splitmix64: a tiny, well-mixed generator whose whole state is one integer.
 std::uint64_t next(std::uint64_t& s) {
