@@ -3,7 +3,7 @@
 # The entries are built in every build: tests/fuzz runs the kept inputs and the seeds through them.
 cohort_library(cohort_fuzz_entries
                SOURCES check.cpp graph_entries.cpp record_entries.cpp live_entries.cpp seeds.cpp
-               DEPS cohort_graph cohort_exec cohort_record cohort_live cohort_components)
+               DEPS cohort_graph cohort_exec cohort_record cohort_live cohort_components cohort_report)
 target_compile_definitions(cohort_fuzz_entries PRIVATE COHORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(COHORT_FUZZ)

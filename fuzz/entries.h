@@ -19,7 +19,7 @@ void graph_text(const std::uint8_t* data, std::size_t size);
 /// Up to four `--set` lines (one per line of the input) applied to graphs/paper/sim1_convergence.yaml.
 void graph_overrides(const std::uint8_t* data, std::size_t size);
 /// An MCAP file: opened (summary or recovery scan), verified, every message read in time order
-/// and decoded when its schema is a cohort message type.
+/// and decoded when its schema is a cohort message type, and its formation metrics computed.
 void mcap_file(const std::uint8_t* data, std::size_t size);
 /// CDR bytes of a message type chosen by the first byte: decoded; a message that decodes must
 /// encode to bytes that decode to an equal message.

@@ -1,4 +1,5 @@
 // The recording entries: an MCAP file, and the CDR bytes of one message.
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -7,6 +8,9 @@
 #include "framework/core/msg_type.h"
 #include "framework/record/mcap_reader.h"
 #include "fuzz/entries.h"
+#include "tools/report/formation_report.h"
+#include "tools/report/formation_series.h"
+#include "tools/report/run_data.h"
 
 namespace cohort::fuzz {
 namespace {
@@ -37,6 +41,15 @@ void decode_and_reencode(const MsgType* type, const std::uint8_t* bytes, std::si
   check(third == again, "re-encoding a message is not canonical");
 }
 
+/// What `cohort metrics` makes of the recording (its JSON, thrown away).
+void formation_metrics(record::McapReader& reader) {
+  static std::FILE* null = std::fopen("/dev/null", "w");
+  const report::RunData run = report::load_run(reader, false, null);
+  const report::MetricsSettings settings;
+  (void)report::report_json(
+      report::formation_report(run, report::formation_series(run, settings.min_speed), settings));
+}
+
 }  // namespace
 
 void mcap_file(const std::uint8_t* data, std::size_t size) {
@@ -57,6 +70,7 @@ void mcap_file(const std::uint8_t* data, std::size_t size) {
     const auto t = type_of.find(m->channel_id);
     if (t != type_of.end()) decode_and_reencode(t->second, m->data, m->size);
   }
+  formation_metrics(reader);
 }
 
 void cdr_message(const std::uint8_t* data, std::size_t size) {

@@ -1,7 +1,6 @@
 #include "components/basic/basic.h"
 
 #include <cmath>
-#include <limits>
 
 #include "framework/core/registry.h"
 
