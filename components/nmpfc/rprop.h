@@ -9,6 +9,12 @@
 //   sign changed                               ->  D_k = max(D_k eta-, D_min), skip k this time
 //   x_k -= sign(g_k) D_k, then x = project(x)
 // Only signs of the gradient are used, so a kink of a 1-norm term does not upset the step size.
+//
+// It stops when every step is below tol, or when a rejected try changes no step and was made from
+// forgotten signs: the next try would be the same point, rejected again, to the iteration limit
+// (a coordinate pressed against a limit whose gradient never changes sign keeps its large step,
+// while the one that flipped is already at D_min). Stopping there returns the same point as
+// running on.
 #pragma once
 
 #include <algorithm>
@@ -17,6 +23,29 @@
 #include "components/nmpfc/settings.h"
 
 namespace cohort::nmpfc {
+
+namespace rprop_detail {
+/// After a rejected try: shrinks the steps of the coordinates that moved and whose gradient
+/// changed sign across it (every one that moved when none did, or when shrink_all), and forgets
+/// the signs. Returns whether any step changed.
+template <class Vec>
+bool shrink_on_reject(const Vec& g, const Vec& g_trial, const Vec& dir, int n, const RpropParams& p,
+                      Vec& step, Vec& g_last) {
+  bool flipped = false;
+  for (int k = 0; k < n && !p.shrink_all_on_reject; ++k)
+    flipped = flipped || (dir[k] != 0 && g_trial[k] * g[k] < 0);
+  bool changed = false;
+  for (int k = 0; k < n; ++k) {
+    if (dir[k] != 0 && (!flipped || g_trial[k] * g[k] < 0)) {
+      const double before = step[k];
+      step[k] = std::max(step[k] * p.eta_minus, p.step_min);
+      changed = changed || step[k] != before;
+    }
+    g_last[k] = 0;
+  }
+  return changed;
+}
+}  // namespace rprop_detail
 
 /// What a minimisation did.
 struct RpropStats {
@@ -48,8 +77,9 @@ RpropStats rprop_minimize(F&& f, Project&& project, Vec& x, int n, const Vec& st
   if (trace) trace[0] = fx;
   for (int it = 0; it < p.iterations; ++it) {
     ++st.iterations;
-    bool moved = false, stationary = true;
+    bool moved = false, stationary = true, forgotten = true;
     double largest = 0;
+    for (int k = 0; k < n; ++k) forgotten = forgotten && g_last[k] == 0;
     trial = x;
     for (int k = 0; k < n; ++k) {
       const double s = g[k] * g_last[k];
@@ -81,15 +111,12 @@ RpropStats rprop_minimize(F&& f, Project&& project, Vec& x, int n, const Vec& st
         g = g_trial;
       } else {
         // Backtrack: stay where we are. The coordinates whose gradient changed sign at the trial
-        // stepped over a minimum or a kink: shrink them (if none did, shrink all that moved).
-        // Forget the signs, so the next try grows nothing.
-        bool flipped = false;
-        for (int k = 0; k < n && !p.shrink_all_on_reject; ++k)
-          flipped = flipped || (dir[k] != 0 && g_trial[k] * g[k] < 0);
-        for (int k = 0; k < n; ++k) {
-          if (dir[k] != 0 && (!flipped || g_trial[k] * g[k] < 0))
-            step[k] = std::max(step[k] * p.eta_minus, p.step_min);
-          g_last[k] = 0;
+        // stepped over a minimum or a kink: shrink them. Forget the signs, so the next try grows
+        // nothing; if it would be this one again, stop.
+        const bool changed = rprop_detail::shrink_on_reject(g, g_trial, dir, n, p, step, g_last);
+        if (!changed && forgotten) {
+          if (trace) trace[it + 1] = fx;
+          break;
         }
       }
     } else {

@@ -150,3 +150,25 @@ TEST(NmpfcSolve, SymmetricSaddleIsLeftOnTheLeft) {
   c.symmetry_break = true;
   EXPECT_EQ(solve(c, q, hold(BodyCmd{}, 2)).command.vn, 0);
 }
+
+TEST(NmpfcRprop, StopsWhenTheNextTryWouldRepeatARejectedOne) {
+  // A mate 0.5 m away pushes the robot against its turn-rate and acceleration limits: the
+  // coordinates pressed against them keep their large steps (their gradient never changes sign)
+  // and every try is rejected once the coordinate that flips is at its smallest step. Before the
+  // stop rule this ran to the iteration limit (all 1000 here, with tol = 0).
+  Problem p;
+  p.pose = Pose{-2.0, 0.5, 0.3};
+  p.previous = BodyCmd{0.8, 0.2, 0.1};
+  p.center = TargetState{Vec2(0, 0), Vec2(0.3, 0.1)};
+  p.mates[p.n_mates++] = Mate{Vec2(-2.39, 0.18), Vec2(0, 0)};
+  p.obstacles[p.n_obstacles++] = DiscObstacle{{-1.5, 1.5}, 0.3};
+  Config c;
+  c.rprop.iterations = 1000;
+  c.rprop.tol = 0;
+  const Solution s = solve(c, p, hold(p.previous, c.cost.nc));
+  EXPECT_LT(s.stats.iterations, 40);
+  EXPECT_LT(s.stats.final, 0.8 * s.stats.start);
+  // Stopped where no try helps: starting again from there finds nothing lower.
+  const Solution again = solve(c, p, s.u);
+  EXPECT_GE(again.stats.final, s.stats.final * (1 - 1e-12));
+}
