@@ -77,6 +77,11 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
       const AbsValue a = abs_of(c.d_val - d, eps);
       t.distance += w.l0 * a.value;
       if (kGrad && has_dir) g += (w.l0 * a.slope / d) * r;
+      // The target's close zone: close (1 - d / d_close_t), reported with (18b).
+      if (track && d < c.d_close_t && w.close > 0) {
+        t.distance += w.close * (1.0 - d / c.d_close_t);
+        if (kGrad && has_dir) g += (w.close / (c.d_close_t * d)) * r;
+      }
     }
     // (18c)/(19b): |delta(theta, bearing)|, the wrapped angle from the line of sight to the
     // heading, computed as one atan2 so it is wrapped by construction.

@@ -7,6 +7,7 @@
 
 #include "components/msgs/world_reading.h"
 #include "components/nmpfc/limits.h"
+#include "components/nmpfc/team.h"
 
 namespace cohort::nmpfc {
 
@@ -64,6 +65,9 @@ NmpfcComponent::NmpfcComponent(Builder& b)
                       .range(-1, 1)
                       .doc("P_val of (19c): 1 behind the leader, 0 beside, -1 ahead of it")
                       .def(1.0);
+  scale_to_team_ = b.flag("team_scaling")
+                       .doc("D_M and the close zone no wider than the team's ring spacing at D_val (README)")
+                       .def(true);
   use_detour_ = b.flag("detour")
                     .doc("in Track mode, while the `detour` input is active, head for its waypoint (README)")
                     .def(true);
@@ -88,6 +92,11 @@ NmpfcComponent::NmpfcComponent(Builder& b)
                     .range(1e-3, 100)
                     .doc("obstacle edges closer than this cost lambda_close more")
                     .def(0.55);
+  c.d_close_t = b.real("d_close_t")
+                    .unit("m")
+                    .range(0, 100)
+                    .doc("Track mode: a target closer than this costs lambda_close more (0 = none)")
+                    .def(0.6);
   c.d_wall = b.real("d_wall")
                  .unit("m")
                  .range(1e-3, 100)
@@ -326,6 +335,7 @@ void NmpfcComponent::read_obstacles(Context& ctx, StepInput& in) const {
 
 Config NmpfcComponent::config_for(const StepInput& in) const {
   Config c = config_;
+  if (scale_to_team_) c.cost = for_team(c.cost, 1 + in.problem.n_mates);
   c.cost.p_val = in.follow ? p_val_follow_ : p_val_;
   if (in.detouring) {
     c.cost.d_val = 0;

@@ -69,7 +69,8 @@ class NmpfcComponent : public Component {
   std::optional<StopReason> read_mates(const msgs::TeamStates& team, Problem& p) const;
   /// The usable discs and boxes of the inputs, and the walls.
   void read_obstacles(Context& ctx, StepInput& in) const;
-  /// The configuration of this solve: p_val by mode; D_val = 0 and no rest term on a detour.
+  /// The configuration of this solve: D_M and the close zone for the team's size (team.h), p_val
+  /// by mode; D_val = 0 and no rest term on a detour.
   Config config_for(const StepInput& in) const;
   /// Publishes cmd and the Solved plan, and keeps the solution for the next warm start.
   void publish(Context& ctx, Memory& mem, const StepInput& in, const Config& c, const Solution& sol) const;
@@ -89,7 +90,8 @@ class NmpfcComponent : public Component {
   StateHandle<Memory> memory_;
   std::int32_t id_ = 0;
   double p_val_ = 0, p_val_follow_ = 1;
-  bool use_detour_ = true;  ///< follow an active detour in Track mode
+  bool use_detour_ = true;     ///< follow an active detour in Track mode
+  bool scale_to_team_ = true;  ///< D_M and the close zone from the team's ring spacing (team.h)
   Config config_;
   int n_walls_ = 0;  ///< 4 when the `walls` parameter names a field, else 0
   std::array<Wall, 4> walls_;

@@ -87,6 +87,9 @@ struct CostSettings {
   double d_o = 1.5;         ///< D_O: obstacle edges closer than this cost [m]
   double d_close = 0.8;     ///< mates' centres closer than this cost Weights::close more [m]
   double d_close_o = 0.55;  ///< obstacle edges closer than this cost Weights::close more [m]
+  /// In Track mode, a target closer than this costs Weights::close more, as a mate does inside
+  /// d_close: mates crowding a full ring can push a robot through (18b) onto the ball (0 = none) [m].
+  double d_close_t = 0.6;
   /// Walls closer than this cost lambda_4 (1 - d / d_wall), plus the close zone [m]. Shorter than
   /// D_O: the field's edge runs along every lane, and a follower 1.2 m ahead of or beside a leader
   /// 1.8 m from the wall sits 0.6-0.8 m from it (Real 3); at D_O = 1.5 m the wall pushes it out of

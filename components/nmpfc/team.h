@@ -1,0 +1,24 @@
+// The paper's distances D_M and d_close were chosen for three robots on the 1.2 m circle, whose
+// neighbours stand 2.08 m apart. A larger team stands closer: ten robots on that circle are
+// 0.74 m apart, inside both, so a full ring costs and the last robots are shut out. These scale
+// them with the team's size; a team of up to four on the paper's circle keeps the paper's values.
+#pragma once
+
+#include "components/nmpfc/settings.h"
+
+namespace cohort::nmpfc {
+
+/// The close zone's share of the ring spacing: it starts this far inside the spacing, so
+/// neighbours evenly spread never reach it [1].
+inline constexpr double kCloseShare = 0.85;
+
+/// The distance between neighbours of n robots spread evenly on a circle of radius d_val:
+/// 2 d_val sin(pi / n) [m]; 0 for n < 2 (no neighbour).
+double ring_spacing(int n, double d_val);
+
+/// The cost settings for a team of n robots, the robot itself included: D_M no longer than the
+/// ring spacing at D_val, and the close zone no wider than kCloseShare of it. Unchanged for n < 2
+/// and for D_val = 0 (no ring).
+CostSettings for_team(const CostSettings& c, int n);
+
+}  // namespace cohort::nmpfc
