@@ -14,6 +14,10 @@ double ring_spacing(int n, double d_val) {
 
 CostSettings for_team(const CostSettings& c, int n) {
   CostSettings out = c;
+  if (n == 2) {
+    out.w.a = 0;
+    out.w.spread *= kPairSpread;
+  }
   const double spacing = ring_spacing(n, c.d_val);
   if (spacing <= 0) return out;
   out.d_m = std::min(c.d_m, spacing);

@@ -2,6 +2,7 @@
 // neighbours stand 2.08 m apart. A larger team stands closer: ten robots on that circle are
 // 0.74 m apart, inside both, so a full ring costs and the last robots are shut out. These scale
 // them with the team's size; a team of up to four on the paper's circle keeps the paper's values.
+// A pair is the one team whose best (18a) is not evenly spread: it is left to the spread term.
 #pragma once
 
 #include "components/nmpfc/settings.h"
@@ -12,13 +13,19 @@ namespace cohort::nmpfc {
 /// neighbours evenly spread never reach it [1].
 inline constexpr double kCloseShare = 0.85;
 
+/// A pair's spread weight, in lambda_spread: for two robots (18a) is best with their lines of sight
+/// at right angles, evenly spread is opposite; with (18a) off and lambda_spread alone the rest
+/// term's exact penalty stops them 2-13 deg short of opposite, with 3 lambda_spread 0-4 deg [1].
+inline constexpr double kPairSpread = 3;
+
 /// The distance between neighbours of n robots spread evenly on a circle of radius d_val:
 /// 2 d_val sin(pi / n) [m]; 0 for n < 2 (no neighbour).
 double ring_spacing(int n, double d_val);
 
 /// The cost settings for a team of n robots, the robot itself included: D_M no longer than the
-/// ring spacing at D_val, and the close zone no wider than kCloseShare of it. Unchanged for n < 2
-/// and for D_val = 0 (no ring).
+/// ring spacing at D_val, and the close zone no wider than kCloseShare of it; for a pair, (18a)
+/// off and the spread term kPairSpread times as heavy. Distances unchanged for n < 2 and for
+/// D_val = 0 (no ring).
 CostSettings for_team(const CostSettings& c, int n);
 
 }  // namespace cohort::nmpfc
