@@ -4,7 +4,7 @@
 //   BM_NmpfcSolve/exact/N     20 RPROP iterations, exact gradient (the paper's iteration count)
 //   BM_NmpfcSolve/fd/N        20 RPROP iterations, central differences (2 * 3 Nc costs each)
 //   BM_NmpfcSolve/exact100/N  100 iterations, exact gradient: must be cheaper than fd/N
-//   BM_NmpfcSolve/default/N   the component's defaults (up to 100 iterations, early stop)
+//   BM_NmpfcSolve/default/N   the component's defaults for a team of N (up to 100 iterations, early stop)
 //   BM_NmpfcSolve/exact_crowd/N, fd_crowd/N  every mate within reach (nothing culled): the worst case
 //   BM_NmpfcCost/N, BM_NmpfcCostGradient/N: one evaluation, to see what a gradient costs
 // Every solve variant runs all its iterations (tol = 0) and includes the prediction (prepare).
@@ -14,6 +14,7 @@
 #include <random>
 
 #include "components/nmpfc/controller.h"
+#include "components/nmpfc/team.h"
 
 using namespace cohort::nmpfc;
 
@@ -79,7 +80,9 @@ void BM_NmpfcSolveCrowd(benchmark::State& state, Gradient g) {
 }
 
 void BM_NmpfcSolveDefault(benchmark::State& state) {
-  run_solve(state, Config{});
+  Config c;  // as the component configures a team of N: D_M and the close zone for its ring
+  c.cost = for_team(c.cost, static_cast<int>(state.range(0)));
+  run_solve(state, c);
 }
 
 void BM_NmpfcCost(benchmark::State& state, bool gradient) {
