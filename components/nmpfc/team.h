@@ -9,6 +9,11 @@
 
 namespace cohort::nmpfc {
 
+/// D_M's share of the ring spacing: neighbours evenly spread stand a little beyond it. At the
+/// whole spacing a ring that turns never stops (kinematic loop, 10 robots: still 0.06-0.18 m/s
+/// after 25 s): each robot's predicted follower reaches D_M the moment it stops [1].
+inline constexpr double kMateShare = 0.9;
+
 /// The close zone's share of the ring spacing: it starts this far inside the spacing, so
 /// neighbours evenly spread never reach it [1].
 inline constexpr double kCloseShare = 0.85;
@@ -22,10 +27,10 @@ inline constexpr double kPairSpread = 3;
 /// 2 d_val sin(pi / n) [m]; 0 for n < 2 (no neighbour).
 double ring_spacing(int n, double d_val);
 
-/// The cost settings for a team of n robots, the robot itself included: D_M no longer than the
-/// ring spacing at D_val, and the close zone no wider than kCloseShare of it; for a pair, (18a)
-/// off and the spread term kPairSpread times as heavy. Distances unchanged for n < 2 and for
-/// D_val = 0 (no ring).
+/// The cost settings for a team of n robots, the robot itself included: D_M no longer than
+/// kMateShare of the ring spacing at D_val, and the close zone no wider than kCloseShare of it; for a pair,
+/// (18a) off and the spread term kPairSpread times as heavy. Distances unchanged for n < 2 and for D_val = 0
+/// (no ring).
 CostSettings for_team(const CostSettings& c, int n);
 
 }  // namespace cohort::nmpfc

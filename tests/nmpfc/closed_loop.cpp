@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include "components/nmpfc/team.h"
+
 namespace cohort::nmpfc::test {
 
 LoopResult run_loop(const LoopSetup& s) {
@@ -43,6 +45,7 @@ LoopResult run_loop(const LoopSetup& s) {
         continue;
       }
       Config c = s.config;
+      if (s.team_scaling) c.cost = for_team(c.cost, n);
       if (!s.p_val.empty()) c.cost.p_val = s.p_val[r];
       Problem p;
       p.mode = follow ? CostMode::Follow : CostMode::Track;
@@ -139,6 +142,19 @@ std::vector<Pose> jittered(std::vector<Pose> start, double jitter, unsigned seed
     p.theta += u(gen);
   }
   return start;
+}
+
+std::vector<Pose> random_start(int n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> x(-5.5, 5.5), y(-3.5, 3.5), heading(-kPi, kPi);
+  std::vector<Pose> out;
+  while (static_cast<int>(out.size()) < n) {
+    const Pose p{x(gen), y(gen), heading(gen)};
+    bool free = p.position().norm() >= 1.5;
+    for (const Pose& q : out) free = free && (q.position() - p.position()).norm() >= 1.0;
+    if (free) out.push_back(p);
+  }
+  return out;
 }
 
 }  // namespace cohort::nmpfc::test

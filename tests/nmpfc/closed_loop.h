@@ -11,7 +11,10 @@
 namespace cohort::nmpfc::test {
 
 struct LoopSetup {
-  Config config;              ///< every robot's controller
+  Config config;  ///< every robot's controller
+  /// Scale config's D_M and close zone for the team's size as the component does (team.h); off,
+  /// the paper's constants for any team (the decisions' runs).
+  bool team_scaling = false;
   std::vector<double> p_val;  ///< per robot (empty: config's)
   std::vector<Pose> start;    ///< initial poses
   TargetState target;         ///< the ball, moving at constant velocity
@@ -56,6 +59,10 @@ std::vector<Pose> sim1_start();
 std::vector<Pose> sim2_start();
 std::vector<Pose> real1_start();
 std::vector<Pose> real2_start();
+
+/// n robots uniformly on the 12 x 8 m field, at least 1 m apart and 1.5 m from the origin, random
+/// headings, seeded.
+std::vector<Pose> random_start(int n, unsigned seed);
 
 /// The start with each coordinate moved by up to `jitter` [m] (heading by jitter rad), seeded.
 std::vector<Pose> jittered(std::vector<Pose> start, double jitter, unsigned seed);

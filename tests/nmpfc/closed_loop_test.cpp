@@ -228,3 +228,26 @@ TEST(NmpfcClosedLoop, ANoisyEstimateOfAStillBallKeepsTheCircle) {
   RecordProperty("late_speed", std::to_string(late));
   RecordProperty("late_speed_ramp_from_zero", std::to_string(ramp));
 }
+
+TEST(NmpfcClosedLoop, TeamsOfAnySizeRingTheBallEvenly) {
+  // Random starts on the field (closed_loop.h), the controller scaled to the team (team.h): every
+  // robot on D_val facing the ball, no collision, neighbours within 15 deg of 360 / n (20 for 10).
+  // With the paper's D_M = 1.5 m and close zone 0.8 m, wider than ten robots' spacing on the
+  // 1.2 m circle (0.74 m), the ten are not all on it.
+  for (int n : {2, 5, 10}) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      LoopSetup s = scenario(random_start(n, seed), 1.5);
+      s.team_scaling = true;
+      const std::string what = std::to_string(n) + " robots, seed " + std::to_string(seed);
+      const LoopResult r = run_loop(s);
+      expect_converged(s, r, what);
+      EXPECT_LE(r.converged_at, n <= 5 ? 10.0 : 15.0) << what;
+      EXPECT_NEAR(smallest_gap_degrees(r), 360.0 / n, n <= 5 ? 15 : 20) << what;
+    }
+  }
+  LoopSetup paper = scenario(random_start(10, 1), 1.5);
+  const LoopResult r = run_loop(paper);
+  double farthest = 0;
+  for (double d : r.final_distance) farthest = std::max(farthest, std::fabs(d - 1.2));
+  EXPECT_GT(farthest, 0.1) << "the paper's constants ring ten robots: the scaling is no longer needed";
+}
