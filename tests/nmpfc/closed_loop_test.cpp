@@ -19,7 +19,8 @@ constexpr int kSeeds = 4;
 #else
 constexpr int kSeeds = 20;
 #endif
-constexpr double kJitter = 0.05;  // [m] and [rad]
+constexpr double kJitter = 0.05;    // [m] and [rad]
+constexpr unsigned kTeamSeeds = 8;  // random starts per team size
 
 LoopSetup scenario(std::vector<Pose> start, double v_max) {
   LoopSetup s;
@@ -48,6 +49,18 @@ double smallest_gap_degrees(const LoopResult& r) {
   for (std::size_t i = 0; i < a.size(); ++i)
     g = std::min(g, ((i + 1 < a.size() ? a[i + 1] : a[0] + 2 * kPi) - a[i]) * 180 / kPi);
   return g;
+}
+
+/// The largest difference of an angular gap between neighbours from 360 / n [deg].
+double gap_error_degrees(const LoopResult& r) {
+  std::vector<double> a;
+  for (const Pose& p : r.final_pose) a.push_back(std::atan2(p.y, p.x));
+  std::sort(a.begin(), a.end());
+  const double even = 360.0 / a.size();
+  double e = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    e = std::max(e, std::fabs(((i + 1 < a.size() ? a[i + 1] : a[0] + 2 * kPi) - a[i]) * 180 / kPi - even));
+  return e;
 }
 
 double gap_degrees(const LoopResult& r, int a, int b) {
@@ -235,14 +248,16 @@ TEST(NmpfcClosedLoop, TeamsOfAnySizeRingTheBallEvenly) {
   // With the paper's D_M = 1.5 m and close zone 0.8 m, wider than ten robots' spacing on the
   // 1.2 m circle (0.74 m), the ten are not all on it.
   for (int n : {2, 5, 10}) {
-    for (unsigned seed = 1; seed <= 3; ++seed) {
+    for (unsigned seed = 1; seed <= kTeamSeeds; ++seed) {
       LoopSetup s = scenario(random_start(n, seed), 1.5);
       s.team_scaling = true;
       const std::string what = std::to_string(n) + " robots, seed " + std::to_string(seed);
       const LoopResult r = run_loop(s);
       expect_converged(s, r, what);
       EXPECT_LE(r.converged_at, n <= 5 ? 10.0 : 15.0) << what;
-      EXPECT_NEAR(smallest_gap_degrees(r), 360.0 / n, n <= 5 ? 15 : 20) << what;
+      EXPECT_LE(gap_error_degrees(r), n <= 5 ? 15 : 20) << what;
+      RecordProperty("gap_error_deg_" + std::to_string(n) + "_" + std::to_string(seed),
+                     std::to_string(gap_error_degrees(r)));
     }
   }
   LoopSetup paper = scenario(random_start(10, 1), 1.5);

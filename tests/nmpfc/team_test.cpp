@@ -36,15 +36,15 @@ TEST(NmpfcTeam, ScaledConstantsByHand) {
     EXPECT_EQ(c.w.a, 300) << n;
     EXPECT_EQ(c.w.spread, 300) << n;
   }
-  // Five: D_M is 0.9 x the spacing 1.4107 m = 1.2696 m; the close zone (0.85 x 1.41 = 1.2 m)
+  // Five: D_M is 0.95 x the spacing 1.4107 m = 1.3402 m; the close zone (0.85 x 1.41 = 1.2 m)
   // stays 0.8 m.
   const CostSettings five = for_team(paper, 5);
-  EXPECT_NEAR(five.d_m, 1.269616, 1e-6);
+  EXPECT_NEAR(five.d_m, 1.340150, 1e-6);
   EXPECT_EQ(five.d_close, 0.8);
   EXPECT_EQ(five.w.a, 300);
-  // Ten: D_M 0.9 x 0.7416 = 0.6675 m, the close zone 0.85 x 0.7416 = 0.6304 m.
+  // Ten: D_M 0.95 x 0.7416 = 0.7046 m, the close zone 0.85 x 0.7416 = 0.6304 m.
   const CostSettings ten = for_team(paper, 10);
-  EXPECT_NEAR(ten.d_m, 0.667477, 1e-6);
+  EXPECT_NEAR(ten.d_m, 0.704559, 1e-6);
   EXPECT_NEAR(ten.d_close, 0.630395, 1e-6);
   EXPECT_EQ(ten.w.a, 300);
   EXPECT_EQ(ten.w.spread, 300);
@@ -86,10 +86,10 @@ TEST(NmpfcTeam, TenRobotRingMateTermByHand) {
   EXPECT_NEAR(ring_terms(ten, even).mates, 0, 1e-9);
   EXPECT_NEAR(ring_terms(CostSettings{}, even).mates, 7 * 2 * (257.8421 + 145.8980 + 30.3672), 1e-2);
   // One neighbour moved from 36 to 30 deg: 2.4 sin 15 = 0.621166 m, inside D_M and the close zone:
-  // 510 (1 - 0.621166 / 0.667477) + 2000 (1 - 0.621166 / 0.630395) = 35.3849 + 29.2799 per step.
+  // 510 (1 - 0.621166 / 0.704559) + 2000 (1 - 0.621166 / 0.630395) = 60.3647 + 29.2799 per step.
   std::vector<double> squeezed = even;
   squeezed[0] = 30;
-  EXPECT_NEAR(ring_terms(ten, squeezed).mates, 7 * (35.3849 + 29.2799), 1e-3);
+  EXPECT_NEAR(ring_terms(ten, squeezed).mates, 7 * (60.3647 + 29.2799), 1e-3);
 }
 
 TEST(NmpfcTeam, TargetCloseZoneByHand) {
