@@ -149,6 +149,16 @@ NmpfcComponent::NmpfcComponent(Builder& b)
                        .doc("target (leader) speed from which (18d)/(19c) and the rest term count it fully")
                        .def(0.3);
   if (c.moving_speed < c.still_speed) b.problem("moving_speed", "moving_speed must be >= still_speed");
+  still_.moving_speed = c.moving_speed;
+  still_.release = b.real("still_release")
+                       .unit("m")
+                       .range(0, 100)
+                       .doc(
+                           "a target at rest is held at the mean of its estimates until one is this far off "
+                           "(0 = off; README)")
+                       .def(0.15);
+  still_.window = static_cast<int>(
+      b.integer("still_window").range(1, 100000).doc("estimates in that mean, at most [steps]").def(10));
   c.smoothing = b.real("smoothing").range(0, 1).doc("epsilon smoothing every 1-norm (0 = exact)").def(0);
   c.facing = b.choice<Facing>("facing")
                  .option("predicted", Facing::Predicted)
@@ -236,6 +246,7 @@ void NmpfcComponent::step(Context& ctx) const {
   in.previous = sent_before ? mem.last : BodyCmd{};
   if (const std::optional<StopReason> why = read(ctx, mode, sent_before, in))
     return stop(ctx, mem, in.previous, *why);
+  hold_target(mem, in);
   const Config c = config_for(in);
   const Controls start = mem.has_solution ? shift(mem.u, c.cost.nc) : hold(in.previous, c.cost.nc);
   const Solution sol = solve(c, in.problem, start);
@@ -331,6 +342,14 @@ void NmpfcComponent::read_obstacles(Context& ctx, StepInput& in) const {
       p.boxes[p.n_boxes++] = make_box(Vec2(bx.center.x, bx.center.y), bx.size_x, bx.size_y, bx.theta);
   p.n_walls = n_walls_;
   p.walls = walls_;
+}
+
+void NmpfcComponent::hold_target(Memory& mem, StepInput& in) const {
+  if (in.follow || in.detouring || still_.release <= 0) {
+    mem.still.holding = false;
+    return;
+  }
+  in.problem.center = hold_still(mem.still, in.problem.center, still_);
 }
 
 Config NmpfcComponent::config_for(const StepInput& in) const {

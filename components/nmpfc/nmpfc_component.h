@@ -22,6 +22,7 @@
 #include "components/msgs/target.h"
 #include "components/msgs/world.h"
 #include "components/nmpfc/controller.h"
+#include "components/nmpfc/still_target.h"
 #include "framework/core/component.h"
 #include "framework/core/context.h"
 
@@ -33,6 +34,7 @@ struct Memory {
   bool has_solution = false;      ///< u is valid
   bool sent_last = false;         ///< a cmd was published at the previous step
   BodyCmd last;                   ///< that cmd
+  StillTarget still;              ///< the target at rest (still_target.h)
 };
 
 /// Why a step brakes instead of solving.
@@ -72,6 +74,8 @@ class NmpfcComponent : public Component {
   /// The configuration of this solve: D_M and the close zone for the team's size (team.h), p_val
   /// by mode; D_val = 0 and no rest term on a detour.
   Config config_for(const StepInput& in) const;
+  /// In Track mode (not on a detour) the target the solve sees: held at rest (still_target.h).
+  void hold_target(Memory& mem, StepInput& in) const;
   /// Publishes cmd and the Solved plan, and keeps the solution for the next warm start.
   void publish(Context& ctx, Memory& mem, const StepInput& in, const Config& c, const Solution& sol) const;
   /// Publishes the leader's plan and no cmd.
@@ -92,6 +96,7 @@ class NmpfcComponent : public Component {
   double p_val_ = 0, p_val_follow_ = 1;
   bool use_detour_ = true;     ///< follow an active detour in Track mode
   bool scale_to_team_ = true;  ///< D_M and the close zone from the team's ring spacing (team.h)
+  StillHold still_;            ///< the hold of a target at rest; release 0 = off
   Config config_;
   int n_walls_ = 0;  ///< 4 when the `walls` parameter names a field, else 0
   std::array<Wall, 4> walls_;

@@ -2,7 +2,8 @@
 # and the component through the Harness.
 cohort_library(nmpfc_test_loop SOURCES closed_loop.cpp DEPS cohort_nmpfc_algo)
 
-cohort_test(nmpfc_algo_test SOURCES models_test.cpp cost_test.cpp optimizer_test.cpp team_test.cpp DEPS cohort_nmpfc_algo)
+cohort_test(nmpfc_algo_test SOURCES models_test.cpp cost_test.cpp optimizer_test.cpp team_test.cpp still_target_test.cpp
+          DEPS cohort_nmpfc_algo)
 cohort_test(nmpfc_alloc_test SOURCES alloc_test.cpp DEPS cohort_nmpfc_algo)
 cohort_test(nmpfc_closed_loop_test SOURCES closed_loop_test.cpp DEPS nmpfc_test_loop)
 cohort_test(nmpfc_component_test SOURCES component_test.cpp DEPS cohort_nmpfc)
