@@ -10,8 +10,8 @@
 namespace cohort::nmpfc {
 
 /// D_M's share of the ring spacing: neighbours evenly spread stand a little beyond it. At the
-/// whole spacing a ring that turns need not stop (kinematic loop, 10 robots: 5 of 8 random starts
-/// still turn at 0.06-0.18 m/s after 25 s, each robot's predicted follower reaching D_M the moment
+/// whole spacing a ring that turns need not stop (kinematic loop, 10 robots: 7 of 8 random starts
+/// still turn at 0.05-0.18 m/s after 25 s, each robot's predicted follower reaching D_M the moment
 /// it stops); at 0.9 the slack between D_M and the spacing gathers in one gap (whole system, 10
 /// robots: up to 21 deg off 36 deg, at 0.95 12 deg) [1].
 inline constexpr double kMateShare = 0.95;
