@@ -20,7 +20,7 @@ CostSettings for_team(const CostSettings& c, int n) {
   }
   const double spacing = ring_spacing(n, c.d_val);
   if (spacing <= 0) return out;
-  out.d_m = std::min(c.d_m, kMateShare * spacing);
+  out.d_m = n > kPaperTeam ? kMateShare * spacing : std::min(c.d_m, kMateShare * spacing);
   out.d_close = std::min(c.d_close, kCloseShare * spacing);
   return out;
 }

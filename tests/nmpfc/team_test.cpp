@@ -28,14 +28,17 @@ TEST(NmpfcTeam, ScaledConstantsByHand) {
   EXPECT_EQ(two.d_close, 0.8);
   EXPECT_EQ(two.w.a, 0);
   EXPECT_EQ(two.w.spread, 900);
-  // Three and four: exactly the paper's values.
-  for (int n : {3, 4}) {
-    const CostSettings c = for_team(paper, n);
-    EXPECT_EQ(c.d_m, 1.5) << n;
-    EXPECT_EQ(c.d_close, 0.8) << n;
-    EXPECT_EQ(c.w.a, 300) << n;
-    EXPECT_EQ(c.w.spread, 300) << n;
-  }
+  // Three: exactly the paper's values (0.95 x 2.0785 = 1.9746 m is longer than 1.5 m).
+  const CostSettings three = for_team(paper, 3);
+  EXPECT_EQ(three.d_m, 1.5);
+  EXPECT_EQ(three.d_close, 0.8);
+  EXPECT_EQ(three.w.a, 300);
+  EXPECT_EQ(three.w.spread, 300);
+  // Four, more than the paper's team: D_M from the ring, 0.95 x 1.6971 = 1.6122 m; close zone 0.8 m.
+  const CostSettings four = for_team(paper, 4);
+  EXPECT_NEAR(four.d_m, 1.612203, 1e-6);
+  EXPECT_EQ(four.d_close, 0.8);
+  EXPECT_EQ(four.w.a, 300);
   // Five: D_M is 0.95 x the spacing 1.4107 m = 1.3402 m; the close zone (0.85 x 1.41 = 1.2 m)
   // stays 0.8 m.
   const CostSettings five = for_team(paper, 5);
