@@ -7,6 +7,7 @@
 
 #include "components/msgs/world_reading.h"
 #include "components/nmpfc/limits.h"
+#include "components/nmpfc/team.h"
 
 namespace cohort::nmpfc {
 
@@ -64,6 +65,9 @@ NmpfcComponent::NmpfcComponent(Builder& b)
                       .range(-1, 1)
                       .doc("P_val of (19c): 1 behind the leader, 0 beside, -1 ahead of it")
                       .def(1.0);
+  scale_to_team_ = b.flag("team_scaling")
+                       .doc("D_M and the close zone no wider than the team's ring spacing at D_val (README)")
+                       .def(true);
   use_detour_ = b.flag("detour")
                     .doc("in Track mode, while the `detour` input is active, head for its waypoint (README)")
                     .def(true);
@@ -88,6 +92,11 @@ NmpfcComponent::NmpfcComponent(Builder& b)
                     .range(1e-3, 100)
                     .doc("obstacle edges closer than this cost lambda_close more")
                     .def(0.55);
+  c.d_close_t = b.real("d_close_t")
+                    .unit("m")
+                    .range(0, 100)
+                    .doc("Track mode: a target closer than this costs lambda_close more (0 = none)")
+                    .def(0.6);
   c.d_wall = b.real("d_wall")
                  .unit("m")
                  .range(1e-3, 100)
@@ -140,6 +149,16 @@ NmpfcComponent::NmpfcComponent(Builder& b)
                        .doc("target (leader) speed from which (18d)/(19c) and the rest term count it fully")
                        .def(0.3);
   if (c.moving_speed < c.still_speed) b.problem("moving_speed", "moving_speed must be >= still_speed");
+  still_.moving_speed = c.moving_speed;
+  still_.release = b.real("still_release")
+                       .unit("m")
+                       .range(0, 100)
+                       .doc(
+                           "a target at rest is held at the mean of its estimates until one is this far off "
+                           "(0 = off; README)")
+                       .def(0.15);
+  still_.window = static_cast<int>(
+      b.integer("still_window").range(1, 100000).doc("estimates in that mean, at most [steps]").def(10));
   c.smoothing = b.real("smoothing").range(0, 1).doc("epsilon smoothing every 1-norm (0 = exact)").def(0);
   c.facing = b.choice<Facing>("facing")
                  .option("predicted", Facing::Predicted)
@@ -227,6 +246,7 @@ void NmpfcComponent::step(Context& ctx) const {
   in.previous = sent_before ? mem.last : BodyCmd{};
   if (const std::optional<StopReason> why = read(ctx, mode, sent_before, in))
     return stop(ctx, mem, in.previous, *why);
+  hold_target(mem, in);
   const Config c = config_for(in);
   const Controls start = mem.has_solution ? shift(mem.u, c.cost.nc) : hold(in.previous, c.cost.nc);
   const Solution sol = solve(c, in.problem, start);
@@ -324,8 +344,17 @@ void NmpfcComponent::read_obstacles(Context& ctx, StepInput& in) const {
   p.walls = walls_;
 }
 
+void NmpfcComponent::hold_target(Memory& mem, StepInput& in) const {
+  if (in.follow || in.detouring || still_.release <= 0) {
+    mem.still.holding = false;
+    return;
+  }
+  in.problem.center = hold_still(mem.still, in.problem.center, still_);
+}
+
 Config NmpfcComponent::config_for(const StepInput& in) const {
   Config c = config_;
+  if (scale_to_team_) c.cost = for_team(c.cost, 1 + in.problem.n_mates);
   c.cost.p_val = in.follow ? p_val_follow_ : p_val_;
   if (in.detouring) {
     c.cost.d_val = 0;
