@@ -36,9 +36,10 @@ function(cohort_library name)
   endif()
 endfunction()
 
-# cohort_test(NAME SOURCES... [DEPS ...] [LABELS ...]): a GoogleTest executable in CTest.
+# cohort_test(NAME SOURCES... [DEPS ...] [LABELS ...] [SERIAL]): a GoogleTest executable in CTest;
+# SERIAL runs its tests alone (wall-clock runs whose outcome depends on having the cores).
 function(cohort_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE COHORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -56,7 +57,11 @@ function(cohort_test name)
   # ("integration-no-sanitize"): ctest -L/-LE take regular expressions, so `-LE no-sanitize` and
   # `-L integration` still select it.
   string(JOIN "-" labels ${ARG_LABELS})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # cohort_bench(NAME SOURCES... [DEPS ...]): a Google Benchmark executable in build/bench/.

@@ -8,9 +8,10 @@ add_dependencies(dds_bridge_test cohort)
 cohort_test(dds_split_test SOURCES split_test.cpp launch_test.cpp split_support.cpp child_process.cpp
             DEPS cohort_record cohort_test_support cohort_test_graph_run LABELS "e2e")
 add_dependencies(dds_split_test cohort)
-# 26 s of the demo on the wall clock: too slow under the sanitizers to keep its pace.
+# 30 s of the demo on the wall clock: too slow under the sanitizers to keep its pace, and run
+# alone, since the leader's search (OMPL, time-limited) finds the ball later on a loaded machine.
 cohort_test(dds_demo_split_test SOURCES demo_split_test.cpp split_support.cpp child_process.cpp
-            DEPS cohort_record cohort_test_support nlohmann_json::nlohmann_json LABELS "e2e" "no-sanitize")
+            DEPS cohort_record cohort_test_support nlohmann_json::nlohmann_json LABELS "e2e" "no-sanitize" SERIAL)
 add_dependencies(dds_demo_split_test cohort)
 
 # Teams split into processes on the wall clock (bash drivers; e2e_lib.sh): a robot killed with

@@ -1,7 +1,7 @@
 // The demo (graphs/demo.yaml: the ball is kicked behind a barrier, lost, searched for, found) split
 // into its processes on the wall clock under `cohort launch`: each process paces itself and the
 // team talks over DDS with real latency, so the run is not the single-process one, but its
-// outcome is of the same class. 26 s of the story (the team has reconverged by ~21 s in one
+// outcome is of the same class. 30 s of the story (the team has reconverged by ~20 s in one
 // process); `cohort launch --record` records the team from the network (`cohort record`).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,7 +20,7 @@ TEST(DemoSplit, OnTheWallClockTheTeamLosesFindsAndReconvergesOnTheBall) {
   const std::string dir = scratch_path("demo_split", "run");
   std::filesystem::create_directories(dir);
   const std::string graph = std::string(COHORT_SOURCE_DIR) + "/graphs/demo.yaml";
-  const CliResult launch = run_cohort("launch " + graph + " --set clock.mode=wall --duration 26 --domain " +
+  const CliResult launch = run_cohort("launch " + graph + " --set clock.mode=wall --duration 30 --domain " +
                                       std::to_string(test_domain()) + " --record " + dir + "/team.mcap -q");
   ASSERT_EQ(launch.code, 0) << launch.err;
   const CliResult metrics = run_cohort("metrics " + dir + "/team.mcap --json");
