@@ -42,7 +42,7 @@ TEST_P(RandomStart, MeetsTheTeamThresholds) {
 
 std::vector<Case> cases() {
   std::vector<Case> v;
-  for (int n : {3, 5})
+  for (int n : {2, 3, 5, 8, 10})
     for (int seed = 1; seed <= 5; ++seed) v.push_back({n, seed});
   return v;
 }
