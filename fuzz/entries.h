@@ -19,7 +19,8 @@ void graph_text(const std::uint8_t* data, std::size_t size);
 /// Up to four `--set` lines (one per line of the input) applied to graphs/paper/sim1_convergence.yaml.
 void graph_overrides(const std::uint8_t* data, std::size_t size);
 /// An MCAP file: opened (summary or recovery scan), verified, every message read in time order
-/// and decoded when its schema is a cohort message type, and its formation metrics computed.
+/// and decoded when its schema is a cohort message type, its formation metrics computed, exported
+/// as CSV and replayed into a graph (mcap_uses.h).
 void mcap_file(const std::uint8_t* data, std::size_t size);
 /// CDR bytes of a message type chosen by the first byte: decoded; a message that decodes must
 /// encode to bytes that decode to an equal message.
@@ -28,6 +29,11 @@ void cdr_message(const std::uint8_t* data, std::size_t size);
 /// binary frame (service call request and its JSON arguments) or an HTTP request target (must
 /// never resolve outside the page's directory).
 void live_input(const std::uint8_t* data, std::size_t size);
+
+/// What one TCP client sends a running live server, by the first byte: after a valid WebSocket
+/// handshake, the rest as frames (even), or the rest as the whole request (odd). The server must
+/// go on accepting, and close every connection its client has ended.
+void live_session(const std::uint8_t* data, std::size_t size);
 
 /// Aborts with `what` on stderr unless `ok`: a property of the entry broke.
 void check(bool ok, const char* what);

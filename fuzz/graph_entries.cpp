@@ -2,22 +2,13 @@
 #include <string>
 #include <vector>
 
-#include "components/all_components.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
 #include "fuzz/entries.h"
+#include "fuzz/registry.h"
 
 namespace cohort::fuzz {
 namespace {
-
-const Registry& registry() {
-  static const Registry r = [] {
-    Registry x;
-    register_all_components(x);
-    return x;
-  }();
-  return r;
-}
 
 /// Every error names the file it is in.
 void check_diagnostics(const Diagnostics& diag) {

@@ -4,10 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "components/all_components.h"
 #include "framework/core/msg_type.h"
 #include "framework/record/mcap_reader.h"
 #include "fuzz/entries.h"
+#include "fuzz/mcap_uses.h"
+#include "fuzz/registry.h"
 #include "tools/report/formation_report.h"
 #include "tools/report/formation_series.h"
 #include "tools/report/run_data.h"
@@ -17,11 +18,7 @@ namespace {
 
 /// Every message type a registered component reads or writes, by IDL name.
 const std::map<std::string, const MsgType*>& types() {
-  static const std::map<std::string, const MsgType*> t = [] {
-    Registry r;
-    register_all_components(r);
-    return r.message_types();
-  }();
+  static const std::map<std::string, const MsgType*> t = registry().message_types();
   return t;
 }
 
@@ -65,12 +62,16 @@ void mcap_file(const std::uint8_t* data, std::size_t size) {
     const auto t = types().find(s->second.name);
     if (t != types().end()) type_of[id] = t->second;
   }
+  std::map<std::uint16_t, std::uint64_t> per_channel;
   auto cursor = reader.messages();
   while (const record::Message* m = cursor.next()) {
+    ++per_channel[m->channel_id];
     const auto t = type_of.find(m->channel_id);
     if (t != type_of.end()) decode_and_reencode(t->second, m->data, m->size);
   }
   formation_metrics(reader);
+  export_recording(reader, per_channel);
+  replay_recording(reader);
 }
 
 void cdr_message(const std::uint8_t* data, std::size_t size) {

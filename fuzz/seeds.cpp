@@ -104,6 +104,45 @@ std::vector<Bytes> live_inputs() {
           with(2, text("/src/../index.html"))};
 }
 
+/// A client's WebSocket frame: FIN, the opcode, masked with a zero mask (the payload as is).
+Bytes ws_frame(std::uint8_t opcode, const Bytes& payload) {
+  Bytes f = {static_cast<std::uint8_t>(0x80 | opcode)};
+  if (payload.size() < 126) {
+    f.push_back(static_cast<std::uint8_t>(0x80 | payload.size()));
+  } else {
+    f.push_back(0x80 | 126);
+    f.push_back(static_cast<std::uint8_t>(payload.size() >> 8));
+    f.push_back(static_cast<std::uint8_t>(payload.size() & 0xFF));
+  }
+  f.insert(f.end(), 4, 0);
+  f.insert(f.end(), payload.begin(), payload.end());
+  return f;
+}
+
+/// live_session inputs: 0 then frames after the handshake, or 1 then a whole HTTP request.
+std::vector<Bytes> live_sessions() {
+  auto session = [](std::vector<Bytes> frames) {
+    Bytes b = {0};
+    for (const Bytes& f : frames) b.insert(b.end(), f.begin(), f.end());
+    return b;
+  };
+  auto json = [](const std::string& s) { return ws_frame(1, text(s)); };
+  auto call = [](std::uint32_t service, const std::string& args) {
+    return ws_frame(2, service_call(service, service * 10, "json", args));
+  };
+  Bytes http = text("GET /index.html HTTP/1.1\r\nHost: x\r\n\r\n");
+  http.insert(http.begin(), 1);
+  return {
+      session({json(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":1},{"id":2,"channelId":3}]})"),
+               json(R"({"op":"subscribeConnectionGraph"})"),
+               json(R"({"op":"unsubscribe","subscriptionIds":[1]})")}),
+      session({call(1, "{}"), call(3, R"({"ticks": 5})"), call(4, R"({"rate": 2})"), call(2, "")}),
+      session({call(5, R"({"time_ns": 2500000000})"), call(5, R"({"time_ns": -1})"), call(9, "{}")}),
+      session({ws_frame(9, text("ping")), ws_frame(2, Bytes{1, 0, 0, 0}), ws_frame(8, Bytes{0x03, 0xE8})}),
+      session({json(std::string(200, ' ') + "{}")}),
+      http};
+}
+
 }  // namespace
 
 std::map<std::string, std::vector<Bytes>> seeds(const std::string& source_dir) {
@@ -117,6 +156,7 @@ std::map<std::string, std::vector<Bytes>> seeds(const std::string& source_dir) {
     add_messages(p, s["cdr_message"]);
   }
   s["live_input"] = live_inputs();
+  s["live_session"] = live_sessions();
   return s;
 }
 

@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -91,7 +92,10 @@ std::optional<Window> window_of(const ReplayArgs& a, const record::McapReader& r
   Window w;
   w.start_ns = std::llround(a.start * 1e9);
   const std::uint64_t last = reader.statistics().message_end_time;
-  w.end_ns = last >= origin ? static_cast<std::int64_t>(last - origin) : 0;
+  // A log time past the int64 range (any u64 is valid MCAP) ends the window at the range's end.
+  const std::uint64_t span = last >= origin ? last - origin : 0;
+  w.end_ns =
+      static_cast<std::int64_t>(std::min<std::uint64_t>(span, std::numeric_limits<std::int64_t>::max()));
   if (a.end >= 0) w.end_ns = std::llround(a.end * 1e9);
   if (a.duration > 0)
     w.end_ns = std::min<std::int64_t>(w.end_ns, w.start_ns + std::llround(a.duration * 1e9));

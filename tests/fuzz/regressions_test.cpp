@@ -16,11 +16,9 @@ namespace {
 using Entry = std::function<void(const std::uint8_t*, std::size_t)>;
 
 const std::map<std::string, Entry>& entries() {
-  static const std::map<std::string, Entry> e = {{"graph_text", graph_text},
-                                                 {"graph_overrides", graph_overrides},
-                                                 {"mcap_file", mcap_file},
-                                                 {"cdr_message", cdr_message},
-                                                 {"live_input", live_input}};
+  static const std::map<std::string, Entry> e = {
+      {"graph_text", graph_text},   {"graph_overrides", graph_overrides}, {"mcap_file", mcap_file},
+      {"cdr_message", cdr_message}, {"live_input", live_input},           {"live_session", live_session}};
   return e;
 }
 
