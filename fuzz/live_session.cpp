@@ -6,6 +6,7 @@
 #include <sys/time.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -63,14 +64,19 @@ int connect_to(std::uint16_t port) {
   a.sin_family = AF_INET;
   a.sin_port = htons(port);
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  check(::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0, "the live server stopped accepting");
+  // A connect that a signal interrupts goes on in the background: asked again, it says so.
+  int r = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  while (r != 0 && (errno == EINTR || errno == EALREADY))
+    r = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  check(r == 0 || errno == EISCONN, "the live server stopped accepting");
   return fd;
 }
 
 bool send_all(int fd, const char* p, std::size_t n) {
   while (n > 0) {
     const ssize_t w = ::send(fd, p, n, MSG_NOSIGNAL);
-    if (w <= 0) return false;  // the server closed first: it may, for a bad request
+    if (w < 0 && errno == EINTR) continue;  // libFuzzer's timer signal
+    if (w <= 0) return false;               // the server closed first: it may, for a bad request
     p += w;
     n -= static_cast<std::size_t>(w);
   }
@@ -83,6 +89,7 @@ bool read_to_close(int fd) {
   char buf[4096];
   for (;;) {
     const ssize_t r = ::recv(fd, buf, sizeof buf, 0);
+    if (r < 0 && errno == EINTR) continue;
     if (r == 0) return true;
     if (r < 0) return errno != EAGAIN && errno != EWOULDBLOCK;  // reset: closed too
   }
@@ -92,7 +99,12 @@ bool upgrade(int fd) {
   if (!send_all(fd, kHandshake, std::char_traits<char>::length(kHandshake))) return false;
   std::string reply;
   char c;
-  while (reply.find("\r\n\r\n") == std::string::npos && ::recv(fd, &c, 1, 0) == 1) reply += c;
+  while (reply.find("\r\n\r\n") == std::string::npos) {
+    const ssize_t r = ::recv(fd, &c, 1, 0);
+    if (r < 0 && errno == EINTR) continue;
+    if (r != 1) break;
+    reply += c;
+  }
   check(reply.rfind("HTTP/1.1 101", 0) == 0, "the live server refused a valid WebSocket handshake");
   return true;
 }
