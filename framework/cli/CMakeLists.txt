@@ -5,7 +5,7 @@ add_executable(cohort main.cpp load.cpp progress.cpp cmd_run.cpp cmd_inspect.cpp
                       cmd_rerun.cpp run_support.cpp live_run.cpp replay_player.cpp cmd_idl.cpp dds_run.cpp
                       processes.cpp lockstep_run.cpp wall_peers.cpp spawn.cpp supervisor.cpp cmd_launch.cpp
                       check_partition.cpp lockstep_exports.cpp net_record.cpp cmd_record.cpp plugins.cpp
-                      cmd_merge.cpp)
+                      cmd_merge.cpp graph_args.cpp)
 target_include_directories(cohort PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(cohort PRIVATE cohort_graph cohort_exec cohort_components cohort_report cohort_record cohort_live
                                      cohort_dds CLI11::CLI11 ${CMAKE_DL_LIBS})

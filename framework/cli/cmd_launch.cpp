@@ -11,6 +11,7 @@
 
 #include "framework/cli/commands.h"
 #include "framework/cli/dds_run.h"
+#include "framework/cli/graph_args.h"
 #include "framework/cli/load.h"
 #include "framework/cli/plugins.h"
 #include "framework/cli/processes.h"
@@ -21,11 +22,7 @@
 namespace cohort {
 namespace {
 
-struct LaunchArgs {
-  std::string graph;
-  std::vector<std::string> sets;
-  double duration = 0;
-  long long seed = -1;
+struct LaunchArgs : GraphArgs {
   unsigned domain = 0;
   std::string network;
   std::string record;                 ///< the whole team's topics to one MCAP file
@@ -205,10 +202,7 @@ std::vector<ChildSpec> children_of(const LaunchArgs& a, const std::vector<std::s
 
 int launch(LaunchArgs a, const Registry& reg) {
   const StopOnSignal signals;
-  LoadOptions opts;
-  opts.overrides = a.sets;
-  if (a.duration > 0) opts.duration_s = a.duration;
-  if (a.seed >= 0) opts.seed = static_cast<std::uint64_t>(a.seed);
+  LoadOptions opts = load_options(a);
   opts.external = dds_external_channels(a.graph, reg);  // what each `cohort run --process` reads
   const auto spec = load_or_report(a.graph, reg, opts);
   if (!spec) return kBadInput;
@@ -254,13 +248,7 @@ void add_launch_command(CLI::App& app, const Registry& reg, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("launch",
                                      "Run each process of a graph split by its `process:` tags as its own OS "
                                      "process (cohort run --process)");
-  cmd->add_option("graph", a->graph, "graph file (YAML)")->required();
-  cmd->add_option("--set", a->sets,
-                  "override a parameter: component.param=value (or clock.key=value); repeatable")
-      ->allow_extra_args(false);
-  cmd->add_option("--duration", a->duration, "simulated seconds to run (replaces clock.duration)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", a->seed, "graph seed (replaces clock.seed)")->check(CLI::NonNegativeNumber);
+  add_graph_options(*cmd, *a);
   cmd->add_option("--domain", a->domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232));
   cmd->add_option("--network", a->network, "use this network interface instead of loopback");
   cmd->add_option("--record", a->record,

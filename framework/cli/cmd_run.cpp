@@ -7,6 +7,7 @@
 
 #include "framework/cli/commands.h"
 #include "framework/cli/dds_run.h"
+#include "framework/cli/graph_args.h"
 #include "framework/cli/live_run.h"
 #include "framework/cli/load.h"
 #include "framework/cli/lockstep_run.h"
@@ -22,11 +23,7 @@
 namespace cohort {
 namespace {
 
-struct RunArgs {
-  std::string graph;
-  std::vector<std::string> sets;
-  double duration = 0;
-  long long seed = -1;
+struct RunArgs : GraphArgs {
   double rate = 0;  ///< simulated seconds per wall second; 0 = as fast as possible
   bool realtime = false, quiet = false, profile = false;
   std::string trace;
@@ -148,10 +145,7 @@ int run(const RunArgs& a, const Registry& reg) {
   // From the start, so that a signal during set-up also ends the run cleanly.
   const StopOnSignal signals;
   if (!arguments_agree(a)) return kBadInput;
-  LoadOptions opts;
-  opts.overrides = a.sets;
-  if (a.duration > 0) opts.duration_s = a.duration;
-  if (a.seed >= 0) opts.seed = static_cast<std::uint64_t>(a.seed);
+  LoadOptions opts = load_options(a);
   if (a.dds.on || !a.process.empty()) opts.external = dds_external_channels(a.graph, reg);
   const auto whole = load_or_report(a.graph, reg, opts);
   if (!whole) return kBadInput;
@@ -220,13 +214,7 @@ int run(const RunArgs& a, const Registry& reg) {
 void add_run_command(CLI::App& app, const Registry& reg, int& exit_code) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run a graph file");
-  cmd->add_option("graph", a->graph, "graph file (YAML)")->required();
-  cmd->add_option("--set", a->sets,
-                  "override a parameter: component.param=value (or clock.key=value); repeatable")
-      ->allow_extra_args(false);
-  cmd->add_option("--duration", a->duration, "simulated seconds to run (replaces clock.duration)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", a->seed, "graph seed (replaces clock.seed)")->check(CLI::NonNegativeNumber);
+  add_graph_options(*cmd, *a);
   cmd->add_option("--rate", a->rate,
                   "pace a simulated run: simulated seconds per wall second (default 0: as fast as possible)")
       ->check(CLI::NonNegativeNumber);
