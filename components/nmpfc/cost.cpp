@@ -108,6 +108,14 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
         const Vec2 ddot = (s.center_dir[i] - dot * ud) / d;  // d dot / d(robot - centre) direction
         g += (track ? -k * a.slope : k * a.slope) * ddot;
       }
+      // The way-round push (side.h), reported with (19c): -side D_val (angle round the leader from
+      // where the robot is at k); d angle / dp = rot90(p - centre) / d^2.
+      if (s.side != 0 && w.side > 0) {
+        const Vec2 e = -r, e0 = s.start.position() - s.center[0];
+        const double kp = -w.side * c.d_val * s.side * s.moving[i];
+        t.position += kp * std::atan2(cross(e0, e), e0.dot(e));
+        if constexpr (kGrad) g += (kp / d2) * rot90(e);
+      }
     }
     // Spread: |mean unit bearing from the target|^2; d/dp = 2 (I - b b^T) sum / d, b = -r / d.
     // It fades in as (18d) fades out: around a moving ball P_val places the robots.

@@ -7,6 +7,7 @@
 
 #include "components/msgs/world_reading.h"
 #include "components/nmpfc/limits.h"
+#include "components/nmpfc/side.h"
 #include "components/nmpfc/team.h"
 
 namespace cohort::nmpfc {
@@ -126,6 +127,10 @@ NmpfcComponent::NmpfcComponent(Builder& b)
                  .range(0, 1e12)
                  .doc("spread term: the team's mean unit bearing (README)")
                  .def(300);
+  w.side = b.real("lambda_side")
+               .range(0, 1e12)
+               .doc("Follow mode: push round the committed way to a place far round a moving leader (README)")
+               .def(250);
   c.n1 = static_cast<int>(
       b.integer("n1").range(1, kMaxHorizon).doc("N1: first predicted step that costs").def(1));
   c.np = static_cast<int>(b.integer("np").range(1, kMaxHorizon).doc("Np: prediction horizon [steps]").def(7));
@@ -248,6 +253,8 @@ void NmpfcComponent::step(Context& ctx) const {
     return stop(ctx, mem, in.previous, *why);
   hold_target(mem, in);
   const Config c = config_for(in);
+  mem.side = follow_side(c.cost, in.problem, mem.side);
+  in.problem.side = mem.side;
   const Controls start = mem.has_solution ? shift(mem.u, c.cost.nc) : hold(in.previous, c.cost.nc);
   const Solution sol = solve(c, in.problem, start);
   if (!finite(sol.command))

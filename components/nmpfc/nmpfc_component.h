@@ -35,6 +35,7 @@ struct Memory {
   bool sent_last = false;         ///< a cmd was published at the previous step
   BodyCmd last;                   ///< that cmd
   StillTarget still;              ///< the target at rest (still_target.h)
+  int side = 0;                   ///< the committed way round a moving leader (side.h)
 };
 
 /// Why a step brakes instead of solving.

@@ -151,6 +151,7 @@ void prepare(const Config& c, const Problem& p, Scene& s) {
   s.cos0 = std::cos(p.pose.theta);
   s.sin0 = std::sin(p.pose.theta);
   s.previous = clamp_speed(p.previous, c.limits);  // keeps the projection idempotent
+  s.side = p.mode == CostMode::Follow ? p.side : 0;
   predict_center(c, p, s);
   keep_mates(c, p, s);
   keep_obstacles(c, p, s);

@@ -53,6 +53,9 @@ struct Problem {
   std::array<BoxObstacle, kMaxObstacles> boxes;
   int n_walls = 0;  ///< walls around the field (boundary.h)
   std::array<Wall, 4> walls;
+  /// Follow mode: the committed way round the leader (side.h), +1 counterclockwise, -1 clockwise,
+  /// 0 none.
+  int side = 0;
 };
 
 /// The Problem predicted over the horizon; index i is step k+i (index 0 is now).
@@ -86,6 +89,7 @@ struct Scene {
   std::array<BoxObstacle, kMaxObstacles> box;
   int n_walls = 0;  ///< walls kept after culling
   std::array<Wall, 4> wall;
+  int side = 0;  ///< Problem::side in Follow mode, else 0
 };
 
 /// Predicts the problem over the horizon. Mates and obstacles (discs, boxes, walls) that cannot come within

@@ -77,6 +77,12 @@ struct Weights {
   /// it is weighted by 1 minus the still_speed ramp of (18d), which places the robots around a
   /// moving one (Sim 4's P_val = 0, 0, 1 asks for 90/90/180 degrees). Not in the paper.
   double spread = 300;
+  /// cohort's way-round push in Follow mode (side.h): a follower committed to a way round a
+  /// moving leader pays -side * D_val * (its angle round the leader) per step, a constant
+  /// sideways pull of this much at D_val, weighted like (19c) by the leader's speed; it leaves
+  /// the flat maximum of (19c) and beats its uphill start, lambda_2 sin(30 deg) / D_val = 124
+  /// at the commit angle. 0 = off. Not in the paper [1/m].
+  double side = 250;
 };
 
 /// The cost function and the prediction.

@@ -3,6 +3,7 @@
 cohort_library(nmpfc_test_loop SOURCES closed_loop.cpp DEPS cohort_nmpfc_algo)
 
 cohort_test(nmpfc_algo_test SOURCES models_test.cpp cost_test.cpp optimizer_test.cpp team_test.cpp still_target_test.cpp
+          follow_side_test.cpp
           DEPS cohort_nmpfc_algo)
 cohort_test(nmpfc_alloc_test SOURCES alloc_test.cpp DEPS cohort_nmpfc_algo)
 cohort_test(nmpfc_closed_loop_test SOURCES closed_loop_test.cpp DEPS nmpfc_test_loop)

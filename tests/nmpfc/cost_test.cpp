@@ -24,7 +24,7 @@ Config one_step() {
 
 Weights only(double Weights::*w, double value) {
   Weights z;
-  z.a = z.l0 = z.l1 = z.l2 = z.l3 = z.l4 = z.l5 = z.rest = z.close = z.spread = 0;
+  z.a = z.l0 = z.l1 = z.l2 = z.l3 = z.l4 = z.l5 = z.rest = z.close = z.spread = z.side = 0;
   z.*w = value;
   return z;
 }
@@ -170,6 +170,37 @@ TEST(NmpfcCost, FollowTermsNineteen) {
   c.cost.p_val = 1;
   eval(c, p, Controls::Zero(), &t);
   EXPECT_NEAR(t.position, 0, 1e-9);
+}
+
+// The way-round push (side.h), reported with (19c): -lambda_side D_val side (angle round the leader
+// from where the robot is at k), weighted by the leader's speed like (19c).
+TEST(NmpfcCost, WayRoundPushInFollowMode) {
+  Config c = one_step();
+  c.cost.w = only(&Weights::side, 250);
+  // Straight behind a leader moving along +x; one step of 0.1 m/s for 0.1 s along +y (heading 0,
+  // vn) takes the robot 0.01 m across while the leader moves 0.05 m on: seen from the leader that
+  // is clockwise, from -x towards +y.
+  Problem p = at_origin(0.0, Vec2(1.2, 0), Vec2(0.5, 0));
+  p.mode = CostMode::Follow;
+  p.side = -1;  // clockwise
+  Controls u = Controls::Zero();
+  u[1] = 0.1;
+  Terms t;
+  eval(c, p, u, &t);
+  const double angle = std::atan2(-1.2 * 0.01, 1.2 * 1.25);  // from (-1.2, 0) to (-1.25, 0.01)
+  EXPECT_LT(angle, 0);
+  EXPECT_NEAR(t.position, -250 * 1.2 * p.side * angle, 1e-12);
+  EXPECT_LT(t.position, 0);  // the committed way round pays less
+  p.side = 1;
+  eval(c, p, u, &t);
+  EXPECT_GT(t.position, 0);  // the other way round pays more
+  p.side = 0;
+  eval(c, p, u, &t);
+  EXPECT_EQ(t.position, 0);
+  p.side = -1;
+  p.mode = CostMode::Track;  // Track mode has no way round
+  eval(c, p, u, &t);
+  EXPECT_EQ(t.position, 0);
 }
 
 TEST(NmpfcCost, MatesAndObstaclesWithTheCloseZone) {
@@ -318,6 +349,7 @@ struct GradientCase {
   Facing facing;
   double smoothing;
   Uncertainty uncertainty = Uncertainty::Outside;
+  int side = 0;  ///< Problem::side: the way-round push (side.h)
 };
 
 }  // namespace
@@ -335,6 +367,8 @@ TEST(NmpfcCost, ExactGradientMatchesCentralDifferences) {
        Uncertainty::Bearings},
       {"bearings, intersection", CostMode::Track, Merge::Intersection, Proximity::OneSided, Facing::Predicted,
        0, Uncertainty::Bearings},
+      {"follow, way round", CostMode::Follow, Merge::Information, Proximity::OneSided, Facing::Predicted, 0,
+       Uncertainty::Outside, -1},
   };
   std::mt19937 gen(11);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -353,6 +387,7 @@ TEST(NmpfcCost, ExactGradientMatchesCentralDifferences) {
       c.cull = false;
       Problem p;
       p.mode = gc.mode;
+      p.side = gc.side;
       p.pose = Pose{3 * u(gen), 3 * u(gen), 4 * u(gen)};
       p.previous = BodyCmd{u(gen), u(gen), u(gen)};
       // Half the trials with a still target (below moving_speed), where the spread term and the

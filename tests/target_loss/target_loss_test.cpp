@@ -148,12 +148,15 @@ TEST(PaperScenario, Sim3LeaderFollowing) {
 // (round_the_leader_time: 5.4 s at 0.2-0.49 m/s relative); robot 2 beside -> 0.7 takes 4.3 s.
 // A sample is judged when the leader has gone straight that long: T_settle = 5.4 s.
 //
-// The first lane follows a reversal, after which robot 2 is straight behind: it would need
-// 11.5 s of the lane's 14.5 s to reach u.V~ = 0.7 at best, and it does not get there. Robot 3
-// comes in from the north and takes the beside place on that side, which is the way round robot
-// 2 is on; going round the other side means first climbing (19c) to straight behind, which a
-// local (19) cannot do. So on the first lane robot 2 is held to D_val only, and its inner
-// product is printed (measured -0.98: behind, 12 degrees off; components/nmpfc/README.md).
+// The first lane follows a reversal, out of which robot 2 comes 62 degrees off straight behind on
+// the north, the side robot 3 comes in on and takes the beside place. (19c) is flat straight
+// behind and (19d) holds robot 2 from passing robot 3; at best it needs 11.5 s of the lane's ~15 s
+// from straight behind to u.V~ = 0.7. The way-round rule (components/nmpfc/side.h) commits it to
+// the south, the way with no mate on it, and pushes it round: it is judged on the lane's last
+// second, within 0.3 of ahead. Without the rule (lambda_side = 0) it stays straight behind
+// (measured mean -0.98 over the lane). Robot 2 then enters the next two turns 35-40 degrees short
+// of ahead, on the south (left) side, which a right turn takes to ~130 degrees round; it is back
+// within 0.3 of ahead by the time the leader has gone straight T_settle after each.
 TEST(PaperScenario, Real3LeaderFollowing) {
   const ScenarioRun run = run_graph({"graphs/paper/real3_leader_following.yaml"});
   ASSERT_FALSE(run.samples.empty());
@@ -177,31 +180,56 @@ TEST(PaperScenario, Real3LeaderFollowing) {
   EXPECT_GT(first_turn, 15.0);
   const auto straight = straight_stretches(run, 1, 0.0, run.sim_s, settle, 5.0, 0.4);
   int judged2 = 0, judged3 = 0;
-  double lane1_ip = 0;
+  double lane1_ip = 0, lane1_end = 0, lane1_ahead = -1;
   int lane1_n = 0;
   for (const Sample* s : straight) {
     const msgs::RobotState* l = s->find(1);
     for (std::int32_t f : {2, 3}) {
       const msgs::RobotState* r = s->find(f);
       EXPECT_NEAR(distance(*r, *l), kDVal, 0.3) << "robot " << f << " at t = " << s->t;
-      if (f == 2 && s->t < first_turn) {
-        lane1_ip += follow_inner_product(*r, *l);
+      const double ip = follow_inner_product(*r, *l);
+      if (f == 2 && s->t < first_turn) {  // the first lane: judged on its last second below
+        lane1_ip += ip;
         ++lane1_n;
+        lane1_end = s->t;
+        if (lane1_ahead < 0 && ip >= 0.7) lane1_ahead = s->t;
         continue;
       }
-      EXPECT_NEAR(follow_inner_product(*r, *l), f == 2 ? 1.0 : 0.0, 0.3)
-          << "robot " << f << " at t = " << s->t;
+      EXPECT_NEAR(ip, f == 2 ? 1.0 : 0.0, 0.3) << "robot " << f << " at t = " << s->t;
       ++(f == 2 ? judged2 : judged3);
     }
   }
+  int lane1_last = 0;
+  for (const Sample* s : straight) {
+    if (s->t >= first_turn || s->t < lane1_end - 1.0) continue;
+    EXPECT_NEAR(follow_inner_product(*s->find(2), *s->find(1)), 1.0, 0.3)
+        << "robot 2 not ahead at the end of the first lane, t = " << s->t;
+    ++lane1_last;
+  }
+  EXPECT_GE(lane1_last, 10);
   // Judged on three stretches after turns (each 6.5-14.6 s long) and on the first lane for robot 3.
   EXPECT_GE(judged2, 100);
   EXPECT_GE(judged3, 280);
   expect_no_collision(run);
+
+  // Without the way-round rule robot 2 stays straight behind on the first lane.
+  RunSpec off{"graphs/paper/real3_leader_following.yaml"};
+  off.overrides.push_back("nmpfc_2.lambda_side=0");
+  const ScenarioRun behind = run_graph(off);
+  double off_ip = 0;
+  int off_n = 0;
+  for (const Sample* s : straight_stretches(behind, 1, 0.0, first_turn, settle, 5.0, 0.4)) {
+    off_ip += follow_inner_product(*s->find(2), *s->find(1));
+    ++off_n;
+  }
+  ASSERT_GT(off_n, 0);
+  EXPECT_LT(off_ip / off_n, -0.9) << "robot 2 gets ahead without the rule: the test shows nothing";
   std::printf(
       "[real3] %.0f s in %.2f s wall, settle %.2f s, judged %d (robot 2) %d (robot 3), first lane robot 2 "
-      "mean u.V~ %.2f over %d samples\n",
-      run.sim_s, run.wall_s, settle, judged2, judged3, lane1_n ? lane1_ip / lane1_n : 0.0, lane1_n);
+      "mean u.V~ %.2f over %d samples, >= 0.7 from %.2f s (lane judged to %.2f s, first turn %.2f s); "
+      "without the way-round rule mean %.2f\n",
+      run.sim_s, run.wall_s, settle, judged2, judged3, lane1_n ? lane1_ip / lane1_n : 0.0, lane1_n,
+      lane1_ahead, lane1_end, first_turn, off_ip / off_n);
 }
 
 // Boxes and walls in the NMPFC's obstacle term (graphs/target_loss/box_and_wall.yaml): Track mode,
