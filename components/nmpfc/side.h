@@ -12,7 +12,7 @@ namespace cohort::nmpfc {
 
 /// A follower this near straight behind the leader may commit to a way round [rad]. In Real 3 robot
 /// 2 comes out of the leader's reversal 62 deg off straight behind on the side robot 3 takes:
-/// committing there gets it ahead 0.6 s sooner than at 30 deg, where robot 3 has pushed it there.
+/// committing there gets it ahead 0.5 s sooner than at 30 deg, where robot 3 has pushed it there.
 inline constexpr double kSideOnAngle = 60.0 * kPi / 180.0;
 /// The committed way is kept while the place is more than this far round [rad]; nearer, (19c)'s
 /// own sideways pull, lambda_2 sin(phi) / D_val, is at least lambda_2 / D_val.

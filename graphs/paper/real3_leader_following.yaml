@@ -6,8 +6,10 @@
 # as on the real robots (there is no ball here, so they only matter once one appears). The
 # search covers the 12 x 8 m field with two lanes like Sim 3's, inset 1.8 m so that robot 2, 1.2 m
 # ahead of the leader, stays off the walls at the turns (lanes y = -2.2 and 2.2, x in +-4.2); the
-# NMPFCs keep off the walls too (`walls`), and then hold the formation on every stretch after a turn
-# (tests/target_loss/target_loss_test.cpp, PaperScenario.Real3LeaderFollowing).
+# NMPFCs keep off the walls too (`walls`), and then hold the formation on every stretch after a turn,
+# robot 2 coming out of the reversal behind the leader and getting ahead by the end of the first
+# lane by the way round (components/nmpfc/side.h; tests/target_loss/target_loss_test.cpp,
+# PaperScenario.Real3LeaderFollowing).
 description: "Real experiment 3: the leader following (section 3.2.3), simulated replica"
 clock: {mode: simulated, step: 0.001, duration: 60.0, seed: 1}
 include:
