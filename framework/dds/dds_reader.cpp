@@ -9,6 +9,7 @@
 #include "framework/dds/entities.h"
 #include "framework/dds/idl.h"
 #include "framework/dds/sertype.h"
+#include "framework/dds/take_cdr.h"
 #include "framework/dds/topic_name.h"
 
 namespace cohort::dds {
@@ -73,29 +74,16 @@ namespace {
 // Listener callbacks, on Cyclone's threads: take and queue, nothing else.
 void on_data_available(dds_entity_t reader, void* arg) {
   auto* c = static_cast<DdsReader::Channel*>(arg);
-  constexpr int kBatch = 16;
-  ddsi_serdata* data[kBatch];
-  dds_sample_info_t info[kBatch];
-  bool any = false;
-  for (;;) {
-    const dds_return_t n = dds_takecdr(reader, data, kBatch, info, DDS_ANY_STATE);
-    if (n <= 0) break;
-    std::lock_guard<std::mutex> lock(c->mutex);
-    for (dds_return_t i = 0; i < n; ++i) {
-      if (!info[i].valid_data) {
-        ddsi_serdata_unref(data[i]);
-        continue;
-      }
-      if (c->queue.size() >= kQueueLimit) {
-        ddsi_serdata_unref(c->queue.front().data);
-        c->queue.pop_front();
-        ++c->superseded;
-      }
-      c->queue.push_back({data[i], info[i].publication_handle});
-      any = true;
+  // A full queue supersedes its oldest sample: the loop reads the latest.
+  const bool any = take_all_cdr(reader, c->mutex, [c](ddsi_serdata* data, const dds_sample_info_t& info) {
+    if (c->queue.size() >= kQueueLimit) {
+      ddsi_serdata_unref(c->queue.front().data);
+      c->queue.pop_front();
+      ++c->superseded;
     }
-    if (n < kBatch) break;
-  }
+    c->queue.push_back({data, info.publication_handle});
+    return true;
+  });
   if (any) c->wakeup->notify();
 }
 

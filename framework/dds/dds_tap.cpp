@@ -8,6 +8,7 @@
 #include "framework/dds/entities.h"
 #include "framework/dds/idl.h"
 #include "framework/dds/sertype.h"
+#include "framework/dds/take_cdr.h"
 
 namespace cohort::dds {
 namespace {
@@ -64,25 +65,16 @@ namespace {
 // On Cyclone's thread: take and queue, nothing else.
 void on_data_available(dds_entity_t reader, void* arg) {
   auto* t = static_cast<DdsTap::Impl*>(arg);
-  constexpr int kBatch = 16;
-  ddsi_serdata* data[kBatch];
-  dds_sample_info_t info[kBatch];
-  bool any = false;
-  for (;;) {
-    const dds_return_t n = dds_takecdr(reader, data, kBatch, info, DDS_ANY_STATE);
-    if (n <= 0) break;
-    std::lock_guard<std::mutex> lock(t->mutex);
-    for (dds_return_t i = 0; i < n; ++i) {
-      if (!info[i].valid_data || t->queue.size() >= kQueueLimit) {
-        if (info[i].valid_data) ++t->overflowed;
-        ddsi_serdata_unref(data[i]);
-        continue;
-      }
-      t->queue.push_back({data[i], info[i].publication_handle, info[i].source_timestamp});
-      any = true;
+  // A full queue drops the new sample, counted: a recording keeps what it has, in order.
+  const bool any = take_all_cdr(reader, t->mutex, [t](ddsi_serdata* data, const dds_sample_info_t& info) {
+    if (t->queue.size() >= kQueueLimit) {
+      ++t->overflowed;
+      ddsi_serdata_unref(data);
+      return false;
     }
-    if (n < kBatch) break;
-  }
+    t->queue.push_back({data, info.publication_handle, info.source_timestamp});
+    return true;
+  });
   if (any) t->wakeup->notify();
 }
 
