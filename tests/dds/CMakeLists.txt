@@ -2,7 +2,7 @@
 # `cohort run --dds` processes, a foreign writer and a program built by idlc, and graphs split into
 # processes (`cohort run --process`, `cohort launch`; e2e).
 cohort_test(dds_codec_test SOURCES codec_test.cpp DEPS cohort_dds cohort_msgs)
-cohort_test(dds_bridge_test SOURCES bridge_test.cpp child_process.cpp DEPS cohort_dds cohort_msgs cohort_test_support
+cohort_test(dds_bridge_test SOURCES bridge_test.cpp child_process.cpp dds_peer.cpp DEPS cohort_dds cohort_msgs cohort_test_support
             LABELS "e2e")
 add_dependencies(dds_bridge_test cohort)
 cohort_test(dds_split_test SOURCES split_test.cpp launch_test.cpp split_support.cpp child_process.cpp
@@ -34,6 +34,6 @@ foreach(loss 0 20)
                    ${PROJECT_SOURCE_DIR} ${dds_e2e_out}/netns_loss${loss} ${loss})
   set_tests_properties(dds_netns_loss${loss} PROPERTIES LABELS "e2e" TIMEOUT 120 RUN_SERIAL TRUE)
 endforeach()
-cohort_test(dds_record_test SOURCES record_test.cpp child_process.cpp
+cohort_test(dds_record_test SOURCES record_test.cpp child_process.cpp dds_peer.cpp
             DEPS cohort_dds cohort_record cohort_msgs cohort_test_support LABELS "e2e")
 add_dependencies(dds_record_test cohort)

@@ -18,6 +18,7 @@
 #include "framework/dds/participant.h"
 #include "framework/dds/raw_writer.h"
 #include "tests/dds/child_process.h"
+#include "tests/dds/dds_peer.h"
 #include "tests/support/cli_run.h"
 
 namespace cohort::testing {
@@ -95,18 +96,6 @@ std::vector<double> traced_values(const std::string& trace, const std::string& t
     values.push_back(std::strtod(line.c_str() + at + key.size(), nullptr));
   }
   return values;
-}
-
-std::vector<std::uint8_t> scalar_cdr(double v) {
-  std::vector<std::uint8_t> bytes;
-  encode_cdr(msgs::Scalar{v}, bytes);
-  return bytes;
-}
-
-dds::DdsOptions test_options() {
-  dds::DdsOptions o;
-  o.domain = test_domain();
-  return o;
 }
 
 TEST(DdsBridge, AConsumerProcessReadsTheProducersTopic) {

@@ -19,6 +19,7 @@
 #include "framework/record/mcap_reader.h"
 #include "framework/record/run_metadata.h"
 #include "tests/dds/child_process.h"
+#include "tests/dds/dds_peer.h"
 #include "tests/support/cli_run.h"
 
 namespace cohort::testing {
@@ -123,18 +124,6 @@ Recorded read_recording(const std::string& path) {
   }
   if (const record::Metadata* run = reader.find_metadata(record::kRunMetadataName)) r.run = run->entries;
   return r;
-}
-
-dds::DdsOptions test_options() {
-  dds::DdsOptions o;
-  o.domain = test_domain();
-  return o;
-}
-
-std::vector<std::uint8_t> scalar_cdr(double v) {
-  std::vector<std::uint8_t> bytes;
-  encode_cdr(msgs::Scalar{v}, bytes);
-  return bytes;
 }
 
 TEST(DdsRecord, RecordsWhatTheProducersOwnRecordingHolds) {
