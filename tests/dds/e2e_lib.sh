@@ -110,4 +110,44 @@ expect_converged() {
   done
 }
 
+# expect_gone VICTIM KILL_AT LIMIT_MS MATE...: each mate prints VICTIM gone (its liveliness lost)
+# within LIMIT_MS of the wall time KILL_AT; sets OFFSET[mate] to the wall time at which that mate's
+# run clock read 0.
+declare -A OFFSET
+expect_gone() {
+  local victim=$1 kill_at=$2 limit=$3 mate line gone_ms
+  shift 3
+  for mate in "$@"; do
+    line=$(wait_for "$OUT/$mate.log" "dds: $victim gone \\(liveliness lost on cohort/" 5)
+    OFFSET[$mate]=$(run_clock_offset "$line")
+    gone_ms=$(ms "$kill_at" "${line%% *}")
+    note "$mate: '${line#* }' ${gone_ms} ms after the kill (limit ${limit} ms)"
+    ((gone_ms <= limit)) || fail "$mate saw $victim gone ${gone_ms} ms after the kill"
+  done
+}
+
+# expect_back VICTIM RESTART_AT MATE...: each mate prints VICTIM back (alive again) within 10 s.
+expect_back() {
+  local victim=$1 restart_at=$2 mate line
+  shift 2
+  for mate in "$@"; do
+    line=$(wait_for "$OUT/$mate.log" "dds: $victim back \\(alive on cohort/" 10)
+    note "$mate: '${line#* }' $(ms "$restart_at" "${line%% *}") ms after the restart"
+  done
+}
+
+# finish_restarted NAME SURVIVOR...: waits for the survivors to end cleanly, then stops NAME, a
+# restarted process: it runs the team's graph and duration (its peers check the run hash), so it
+# would end as long after them as it started later. It must end cleanly too.
+finish_restarted() {
+  local restarted=$1 p
+  shift
+  for p in "$@"; do
+    wait_end "$p" 30 || fail "$p failed: $(tail -n 5 "$OUT/$p.log")"
+  done
+  local pid_var="PID_$restarted"
+  kill -TERM "${!pid_var}"
+  wait_end "$restarted" 30 || fail "the restarted $restarted failed: $(tail -n 5 "$OUT/$restarted.log")"
+}
+
 STARTED=()

@@ -28,31 +28,14 @@ kill_hard robot_2
 kill_at=$KILLED_AT
 note "robot_2 killed $(ms "$t0" "$kill_at") ms after the start"
 
-for mate in robot_1 robot_3; do
-  line=$(wait_for "$OUT/$mate.log" 'dds: robot_2 gone \(liveliness lost on cohort/' 5)
-  gone_ms=$(ms "$kill_at" "${line%% *}")
-  note "$mate: '${line#* }' ${gone_ms} ms after the kill (lease ${LEASE_MS} ms)"
-  ((gone_ms <= LEASE_MS + MARGIN_MS)) || fail "$mate saw robot_2 gone ${gone_ms} ms after the kill"
-done
+expect_gone robot_2 "$kill_at" $((LEASE_MS + MARGIN_MS)) robot_1 robot_3
 
 sleep_until "$t0" "$RESTART_AT"
 restart_at=$EPOCHREALTIME
 start robot_2b "$COHORT" run "$GRAPH" --process robot_2 --set clock.mode=wall \
   --duration "$DURATION" --domain "$DOMAIN" -q
-declare -A OFFSET  # mate -> wall time at which its run clock read 0
-for mate in robot_1 robot_3; do
-  line=$(wait_for "$OUT/$mate.log" 'dds: robot_2 back \(alive on cohort/' 10)
-  OFFSET[$mate]=$(run_clock_offset "$line")
-  note "$mate: '${line#* }' $(ms "$restart_at" "${line%% *}") ms after the restart"
-done
-
-for p in plant robot_1 robot_3; do
-  wait_end "$p" 30 || fail "$p failed: $(tail -n 5 "$OUT/$p.log")"
-done
-# The restarted process runs the same graph, duration included (its peers check), so it would
-# end RESTART_AT s after them: it is stopped here, and must end cleanly.
-kill -TERM "$PID_robot_2b"
-wait_end robot_2b 30 || fail "the restarted robot_2 failed: $(tail -n 5 "$OUT/robot_2b.log")"
+expect_back robot_2 "$restart_at" robot_1 robot_3
+finish_restarted robot_2b plant robot_1 robot_3
 for mate in robot_1 robot_3; do
   grep -q 'dds: robot_2 was gone 1 time and came back 1 time' "$OUT/$mate.log" ||
     fail "$mate's summary does not count robot_2 gone once and back once: $(cat "$OUT/$mate.log")"

@@ -30,31 +30,14 @@ kill_hard robot_1
 kill_at=$KILLED_AT
 note "robot_1 (the leader) killed $(ms "$t0" "$kill_at") ms after the start"
 
-declare -A OFFSET  # mate -> wall time at which its run clock read 0
-for mate in robot_2 robot_3; do
-  line=$(wait_for "$OUT/$mate.log" 'dds: robot_1 gone \(liveliness lost on cohort/' 5)
-  OFFSET[$mate]=$(run_clock_offset "$line")
-  gone_ms=$(ms "$kill_at" "${line%% *}")
-  note "$mate: '${line#* }' ${gone_ms} ms after the kill (lease ${LEASE_MS} ms)"
-  ((gone_ms <= LEASE_MS + MARGIN_MS)) || fail "$mate saw robot_1 gone ${gone_ms} ms after the kill"
-done
+expect_gone robot_1 "$kill_at" $((LEASE_MS + MARGIN_MS)) robot_2 robot_3
 
 sleep_until "$t0" "$RESTART_AT"
 restart_at=$EPOCHREALTIME
 start robot_1b "$COHORT" run "$GRAPH" --process robot_1 --duration "$DURATION" \
   --domain "$DOMAIN" -q
-for mate in robot_2 robot_3; do
-  line=$(wait_for "$OUT/$mate.log" 'dds: robot_1 back \(alive on cohort/' 10)
-  note "$mate: '${line#* }' $(ms "$restart_at" "${line%% *}") ms after the restart"
-done
-
-for p in plant robot_2 robot_3; do
-  wait_end "$p" 30 || fail "$p failed: $(tail -n 5 "$OUT/$p.log")"
-done
-# The restarted process runs the same graph, duration included (its peers check), so it would
-# end RESTART_AT s after them: it is stopped here, and must end cleanly.
-kill -TERM "$PID_robot_1b"
-wait_end robot_1b 30 || fail "the restarted robot_1 failed: $(tail -n 5 "$OUT/robot_1b.log")"
+expect_back robot_1 "$restart_at" robot_2 robot_3
+finish_restarted robot_1b plant robot_2 robot_3
 
 # switch_after CSV REASON LEADER FROM_S: the time [s, run clock] of the first switch at or after
 # FROM_S with that reason and new leader, or nothing.
