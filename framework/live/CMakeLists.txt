@@ -3,7 +3,7 @@
 # silently takes Boost.Asio, whose headers are on the machine too). websocketpp needs C++17.
 find_package(websocketpp REQUIRED)
 cohort_library(cohort_live
-               SOURCES json_value.cpp protocol.cpp run_control.cpp topic_counts.cpp live_feed.cpp static_files.cpp
+               SOURCES json_value.cpp json_writer.cpp protocol.cpp run_control.cpp topic_counts.cpp live_feed.cpp static_files.cpp
                        client_queue.cpp graph_info.cpp graph_schema.cpp graph_json.cpp run_snapshot.cpp
                        live_server.cpp live_session.cpp
                DEPS cohort_core Threads::Threads

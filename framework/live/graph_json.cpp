@@ -2,64 +2,42 @@
 
 #include <algorithm>
 
-#include "framework/core/serialize.h"
+#include "framework/live/json_writer.h"
 
 namespace cohort::live {
 namespace {
 
-void append_field(std::string& out, const char* name) {
-  if (out.back() != '{') out += ',';
-  out += '"';
-  out += name;
-  out += "\":";
-}
-
-void append_ports(std::string& out, const std::vector<PortInfo>& ports, bool with_topic) {
-  out += '[';
-  for (std::size_t i = 0; i < ports.size(); ++i) {
-    if (i) out += ',';
-    out += "{\"name\":";
-    append_json_string(out, ports[i].name);
-    out += ",\"type\":";
-    append_json_string(out, ports[i].type);
-    if (with_topic) {
-      out += ",\"topic\":";
-      append_json_string(out, ports[i].topic);
-    }
-    out += '}';
+void ports(JsonWriter& w, const std::vector<PortInfo>& ports, bool with_topic) {
+  w.begin_array();
+  for (const PortInfo& p : ports) {
+    w.begin_object().key("name").string(p.name).key("type").string(p.type);
+    if (with_topic) w.key("topic").string(p.topic);
+    w.end_object();
   }
-  out += ']';
+  w.end_array();
 }
 
-void append_component(std::string& out, const ComponentInfo& c, const ComponentProgress* p) {
-  out += "{\"name\":";
-  append_json_string(out, c.name);
-  out += ",\"type\":";
-  append_json_string(out, c.type);
-  out += ",\"process\":";
-  append_json_string(out, c.process);
-  out += ",\"rate_hz\":";
-  append_number(out, c.rate_hz);
-  out += c.feedthrough ? ",\"feedthrough\":true" : ",\"feedthrough\":false";
-  out += ",\"params\":" + c.params_json + ",\"inputs\":";
-  append_ports(out, c.inputs, false);
-  out += ",\"outputs\":";
-  append_ports(out, c.outputs, true);
-  out += ",\"steps\":" + std::to_string(p ? p->steps : 0) + ",\"warnings\":[";
+void component(JsonWriter& w, const ComponentInfo& c, const ComponentProgress* p) {
+  w.begin_object().key("name").string(c.name).key("type").string(c.type).key("process").string(c.process);
+  w.key("rate_hz")
+      .number(c.rate_hz)
+      .key("feedthrough")
+      .boolean(c.feedthrough)
+      .key("params")
+      .raw(c.params_json);
+  ports(w.key("inputs"), c.inputs, false);
+  ports(w.key("outputs"), c.outputs, true);
+  w.key("steps").unsigned_integer(p ? p->steps : 0).key("warnings").begin_array();
   if (p)
-    for (std::size_t i = 0; i < p->warnings.size(); ++i) {
-      out += i ? ",{\"text\":" : "{\"text\":";
-      append_json_string(out, p->warnings[i].first);
-      out += ",\"count\":" + std::to_string(p->warnings[i].second) + "}";
-    }
-  out += "]}";
+    for (const auto& [text, count] : p->warnings)
+      w.begin_object().key("text").string(text).key("count").unsigned_integer(count).end_object();
+  w.end_array().end_object();
 }
 
-void append_topics(std::string& out, const GraphMessageParts& m) {
+void topics(JsonWriter& w, const GraphMessageParts& m) {
   const RunSnapshot& s = *m.snapshot;
   const std::int64_t now = s.taken ? s.time_ns : m.state.time_ns;
-  out += '[';
-  bool first = true;
+  w.begin_array();
   for (std::size_t k = 0; k < m.graph->topics.size(); ++k) {
     const TopicInfo& t = m.graph->topics[k];
     if (t.name.empty()) continue;
@@ -67,18 +45,17 @@ void append_topics(std::string& out, const GraphMessageParts& m) {
     std::uint64_t dropped = c.dropped;
     if (k < s.dropped.size()) dropped += s.dropped[k];
     if (m.client_dropped && k < m.client_dropped->size()) dropped += (*m.client_dropped)[k];
-    out += first ? "{\"topic\":" : ",{\"topic\":";
-    first = false;
-    append_json_string(out, t.name);
-    out += ",\"type\":";
-    append_json_string(out, t.type);
-    out += ",\"count\":" + std::to_string(c.count) + ",\"rate_hz\":";
-    append_number(out, c.rate_hz());
-    out += ",\"last_ns\":" + std::to_string(c.last_ns);
-    out += stale(c.last_ns, c.count, now, t.period_ns, s.start_ns) ? ",\"stale\":true" : ",\"stale\":false";
-    out += ",\"dropped\":" + std::to_string(dropped) + "}";
+    w.begin_object().key("topic").string(t.name).key("type").string(t.type);
+    w.key("count")
+        .unsigned_integer(c.count)
+        .key("rate_hz")
+        .number(c.rate_hz())
+        .key("last_ns")
+        .integer(c.last_ns);
+    w.key("stale").boolean(stale(c.last_ns, c.count, now, t.period_ns, s.start_ns));
+    w.key("dropped").unsigned_integer(dropped).end_object();
   }
-  out += ']';
+  w.end_array();
 }
 
 }  // namespace
@@ -96,41 +73,35 @@ bool stale(std::int64_t last_ns, std::uint64_t count, std::int64_t now_ns, std::
 std::string graph_message_json(const GraphMessageParts& m) {
   const GraphInfo& g = *m.graph;
   const RunSnapshot& s = *m.snapshot;
-  std::string out = "{";
-  append_field(out, "time_ns");
-  out += std::to_string(s.taken ? s.time_ns : m.state.time_ns);
-  append_field(out, "paused");
-  out += m.state.paused ? "true" : "false";
-  append_field(out, "rate");
-  append_number(out, m.state.rate);
-  append_field(out, "graph_file");
-  append_json_string(out, g.graph_file);
-  append_field(out, "components");
-  out += '[';
-  for (std::size_t i = 0; i < g.components.size(); ++i) {
-    if (i) out += ',';
-    append_component(out, g.components[i], i < s.components.size() ? &s.components[i] : nullptr);
-  }
-  out += ']';
-  append_field(out, "connections");
-  out += '[';
-  for (std::size_t i = 0; i < g.connections.size(); ++i) {
-    out += i ? ",{\"from\":" : "{\"from\":";
-    append_json_string(out, g.connections[i].first);
-    out += ",\"to\":";
-    append_json_string(out, g.connections[i].second);
-    out += '}';
-  }
-  out += ']';
-  append_field(out, "topics");
-  append_topics(out, m);
-  append_field(out, "replay");
+  std::string out;
+  JsonWriter w(out);
+  w.begin_object().key("time_ns").integer(s.taken ? s.time_ns : m.state.time_ns);
+  w.key("paused")
+      .boolean(m.state.paused)
+      .key("rate")
+      .number(m.state.rate)
+      .key("graph_file")
+      .string(g.graph_file);
+  w.key("components").begin_array();
+  for (std::size_t i = 0; i < g.components.size(); ++i)
+    component(w, g.components[i], i < s.components.size() ? &s.components[i] : nullptr);
+  w.end_array().key("connections").begin_array();
+  for (const auto& [from, to] : g.connections)
+    w.begin_object().key("from").string(from).key("to").string(to).end_object();
+  w.end_array();
+  topics(w.key("topics"), m);
+  w.key("replay");
   if (m.replay)
-    out += "{\"start_ns\":" + std::to_string(m.replay->first) +
-           ",\"end_ns\":" + std::to_string(m.replay->second) + "}";
+    w.begin_object()
+        .key("start_ns")
+        .integer(m.replay->first)
+        .key("end_ns")
+        .integer(m.replay->second)
+        .end_object();
   else
-    out += "null";
-  return out + "}";
+    w.null();
+  w.end_object();
+  return out;
 }
 
 }  // namespace cohort::live

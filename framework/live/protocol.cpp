@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "framework/core/serialize.h"
+#include "framework/live/json_writer.h"
 
 namespace cohort::live {
 namespace {
@@ -22,147 +22,142 @@ std::uint32_t get_u32(const char* p) {
   return v;
 }
 
-void append_string_array(std::string& out, const std::vector<std::string>& items) {
-  out += '[';
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i) out += ',';
-    append_json_string(out, items[i]);
-  }
-  out += ']';
-}
-
-void append_uint(std::string& out, std::uint64_t v) {
-  out += std::to_string(v);
+void string_array(JsonWriter& w, const std::vector<std::string>& items) {
+  w.begin_array();
+  for (const std::string& s : items) w.string(s);
+  w.end_array();
 }
 
 }  // namespace
 
 std::string server_info_json(const std::string& name, const std::string& session_id,
                              const std::vector<std::pair<std::string, std::string>>& metadata) {
-  std::string out = "{\"op\":\"serverInfo\",\"name\":";
-  append_json_string(out, name);
-  out += ",\"capabilities\":[\"time\",\"services\",\"connectionGraph\"],\"supportedEncodings\":[\"json\"]";
-  out += ",\"metadata\":{";
-  for (std::size_t i = 0; i < metadata.size(); ++i) {
-    if (i) out += ',';
-    append_json_string(out, metadata[i].first);
-    out += ':';
-    append_json_string(out, metadata[i].second);
-  }
-  out += "},\"sessionId\":";
-  append_json_string(out, session_id);
-  out += '}';
+  std::string out;
+  JsonWriter w(out);
+  w.begin_object().key("op").string("serverInfo").key("name").string(name);
+  w.key("capabilities").raw(R"(["time","services","connectionGraph"])");
+  w.key("supportedEncodings").raw(R"(["json"])");
+  w.key("metadata").begin_object();
+  for (const auto& [k, v] : metadata) w.key(k).string(v);
+  w.end_object();
+  w.key("sessionId").string(session_id).end_object();
   return out;
 }
 
 std::string advertise_json(const std::vector<ChannelInfo>& channels) {
-  std::string out = "{\"op\":\"advertise\",\"channels\":[";
-  for (std::size_t i = 0; i < channels.size(); ++i) {
-    const ChannelInfo& c = channels[i];
-    if (i) out += ',';
-    out += "{\"id\":";
-    append_uint(out, c.id);
-    out += ",\"topic\":";
-    append_json_string(out, c.topic);
-    out += ",\"encoding\":";
-    append_json_string(out, c.encoding);
-    out += ",\"schemaName\":";
-    append_json_string(out, c.schema_name);
-    out += ",\"schemaEncoding\":";
-    append_json_string(out, c.schema_encoding);
-    out += ",\"schema\":";
-    append_json_string(out, c.schema);
-    out += '}';
-  }
-  out += "]}";
+  std::string out;
+  JsonWriter w(out);
+  w.begin_object().key("op").string("advertise").key("channels").begin_array();
+  for (const ChannelInfo& c : channels)
+    w.begin_object()
+        .key("id")
+        .unsigned_integer(c.id)
+        .key("topic")
+        .string(c.topic)
+        .key("encoding")
+        .string(c.encoding)
+        .key("schemaName")
+        .string(c.schema_name)
+        .key("schemaEncoding")
+        .string(c.schema_encoding)
+        .key("schema")
+        .string(c.schema)
+        .end_object();
+  w.end_array().end_object();
   return out;
 }
 
+namespace {
+/// A service's request or response: JSON, described by a JSON Schema.
+void service_message(JsonWriter& w, const std::string& schema_name, const std::string& schema) {
+  w.begin_object()
+      .key("encoding")
+      .string("json")
+      .key("schemaName")
+      .string(schema_name)
+      .key("schemaEncoding")
+      .string("jsonschema")
+      .key("schema")
+      .string(schema)
+      .end_object();
+}
+}  // namespace
+
 std::string advertise_services_json(const std::vector<ServiceInfo>& services) {
-  std::string out = "{\"op\":\"advertiseServices\",\"services\":[";
-  for (std::size_t i = 0; i < services.size(); ++i) {
-    const ServiceInfo& s = services[i];
-    if (i) out += ',';
-    out += "{\"id\":";
-    append_uint(out, s.id);
-    out += ",\"name\":";
-    append_json_string(out, s.name);
-    out += ",\"type\":";
-    append_json_string(out, s.type);
-    out += ",\"request\":{\"encoding\":\"json\",\"schemaName\":";
-    append_json_string(out, s.type + "_Request");
-    out += ",\"schemaEncoding\":\"jsonschema\",\"schema\":";
-    append_json_string(out, s.request_schema);
-    out += "},\"response\":{\"encoding\":\"json\",\"schemaName\":";
-    append_json_string(out, s.type + "_Response");
-    out += ",\"schemaEncoding\":\"jsonschema\",\"schema\":";
-    append_json_string(out, s.response_schema);
-    out += "},\"requestSchema\":";
-    append_json_string(out, s.request_schema);
-    out += ",\"responseSchema\":";
-    append_json_string(out, s.response_schema);
-    out += '}';
+  std::string out;
+  JsonWriter w(out);
+  w.begin_object().key("op").string("advertiseServices").key("services").begin_array();
+  for (const ServiceInfo& s : services) {
+    w.begin_object().key("id").unsigned_integer(s.id).key("name").string(s.name).key("type").string(s.type);
+    service_message(w.key("request"), s.type + "_Request", s.request_schema);
+    service_message(w.key("response"), s.type + "_Response", s.response_schema);
+    // The ws-protocol's older fields, which some clients still read.
+    w.key("requestSchema").string(s.request_schema).key("responseSchema").string(s.response_schema);
+    w.end_object();
   }
-  out += "]}";
+  w.end_array().end_object();
   return out;
 }
 
 std::string status_json(int level, std::string_view message) {
-  std::string out = "{\"op\":\"status\",\"level\":";
-  out += std::to_string(level);
-  out += ",\"message\":";
-  append_json_string(out, message);
-  out += '}';
+  std::string out;
+  JsonWriter(out)
+      .begin_object()
+      .key("op")
+      .string("status")
+      .key("level")
+      .integer(level)
+      .key("message")
+      .string(message)
+      .end_object();
   return out;
 }
 
+namespace {
+/// {"name": topic, ids_key: [...]} for every topic with ids on that side.
+void edges_array(JsonWriter& w, const std::vector<TopicEdges>& topics, const char* ids_key,
+                 std::vector<std::string> TopicEdges::*ids) {
+  w.begin_array();
+  for (const TopicEdges& t : topics) {
+    if ((t.*ids).empty()) continue;
+    w.begin_object().key("name").string(t.topic).key(ids_key);
+    string_array(w, t.*ids);
+    w.end_object();
+  }
+  w.end_array();
+}
+}  // namespace
+
 std::string connection_graph_json(const std::vector<TopicEdges>& topics,
                                   const std::vector<ServiceInfo>& services, const std::string& provider) {
-  std::string out = "{\"op\":\"connectionGraphUpdate\",\"publishedTopics\":[";
-  bool first = true;
-  for (const TopicEdges& t : topics) {
-    if (t.publishers.empty()) continue;
-    if (!first) out += ',';
-    first = false;
-    out += "{\"name\":";
-    append_json_string(out, t.topic);
-    out += ",\"publisherIds\":";
-    append_string_array(out, t.publishers);
-    out += '}';
+  std::string out;
+  JsonWriter w(out);
+  w.begin_object().key("op").string("connectionGraphUpdate");
+  edges_array(w.key("publishedTopics"), topics, "publisherIds", &TopicEdges::publishers);
+  edges_array(w.key("subscribedTopics"), topics, "subscriberIds", &TopicEdges::subscribers);
+  w.key("advertisedServices").begin_array();
+  for (const ServiceInfo& s : services) {
+    w.begin_object().key("name").string(s.name).key("providerIds");
+    string_array(w, {provider});
+    w.end_object();
   }
-  out += "],\"subscribedTopics\":[";
-  first = true;
-  for (const TopicEdges& t : topics) {
-    if (t.subscribers.empty()) continue;
-    if (!first) out += ',';
-    first = false;
-    out += "{\"name\":";
-    append_json_string(out, t.topic);
-    out += ",\"subscriberIds\":";
-    append_string_array(out, t.subscribers);
-    out += '}';
-  }
-  out += "],\"advertisedServices\":[";
-  for (std::size_t i = 0; i < services.size(); ++i) {
-    if (i) out += ',';
-    out += "{\"name\":";
-    append_json_string(out, services[i].name);
-    out += ",\"providerIds\":";
-    append_string_array(out, {provider});
-    out += '}';
-  }
-  out += "],\"removedTopics\":[],\"removedServices\":[]}";
+  w.end_array().key("removedTopics").raw("[]").key("removedServices").raw("[]").end_object();
   return out;
 }
 
 std::string service_call_failure_json(std::uint32_t service, std::uint32_t call, std::string_view message) {
-  std::string out = "{\"op\":\"serviceCallFailure\",\"serviceId\":";
-  append_uint(out, service);
-  out += ",\"callId\":";
-  append_uint(out, call);
-  out += ",\"message\":";
-  append_json_string(out, message);
-  out += '}';
+  std::string out;
+  JsonWriter(out)
+      .begin_object()
+      .key("op")
+      .string("serviceCallFailure")
+      .key("serviceId")
+      .unsigned_integer(service)
+      .key("callId")
+      .unsigned_integer(call)
+      .key("message")
+      .string(message)
+      .end_object();
   return out;
 }
 

@@ -42,9 +42,16 @@ run("web_seek", async ({ cohort, repo, web, out }) => {
   await page.waitForSelector("#seek-box:not([hidden])", { timeout: 10000 });
   await page.click("#pause");
   await page.waitForFunction(() => document.getElementById("run-state").dataset.state === "paused", null, { timeout: 5000 });
+  // The plots refill from the samples after the seek: on a loaded machine they may still be
+  // empty when the field has moved, so a seek also waits for them to show something.
   const seek = async (t, poses) => {
     await page.locator("#seek").fill(String(t * 1000));
-    const s = await waitStats(page, (x) => Math.abs(x.fieldTimeNs - t * 1e9) < 1e6, `the field at ${t} s`, 10000);
+    const s = await waitStats(
+      page,
+      (x) => Math.abs(x.fieldTimeNs - t * 1e9) < 1e6 && x.plotLastS !== null,
+      `the field and the plots at ${t} s`,
+      10000,
+    );
     for (const w of poses) {
       const r = s.robots.find((x) => x.id === w.id);
       check(r && Math.abs(r.x - w.x) < 1e-9 && Math.abs(r.y - w.y) < 1e-9, `robot ${w.id} at ${JSON.stringify(r)}, the recording has ${JSON.stringify(w)} at ${t} s`);
