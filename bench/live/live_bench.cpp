@@ -32,6 +32,7 @@
 #include "bench/support/paper_graphs.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
+#include "framework/live/executor_feed.h"
 #include "framework/live/live_session.h"
 
 namespace {
@@ -110,25 +111,13 @@ Timing run_once(bool live) {
     so.server.port = 0;
     so.step_ns = ex.step_ns();
     session = std::make_unique<live::LiveSession>(so);
-    ex.subscribe(session->feed(), [](const Topic&) { return true; });
-    session->describe(live::describe_graph(ex.spec(), registry()),
-                      live::topic_edges(ex.spec(), session->feed().topics()));
-    session->on_progress([&ex](std::int64_t, std::vector<live::ComponentProgress>& out) {  // as cohort run
-      out.resize(ex.size());
-      for (std::size_t i = 0; i < ex.size(); ++i) {
-        out[i].steps = ex.stats(i).steps;
-        const auto& w = ex.context(i).warnings();
-        out[i].warnings.resize(w.size());
-        for (std::size_t j = 0; j < w.size(); ++j) out[i].warnings[j] = {w[j].what, w[j].count};
-      }
-    });
+    live::serve_executor(*session, ex, registry());  // as cohort run --live
     session->start();
     for (int i = 0; i < 2; ++i)
       clients.push_back(std::make_unique<ReadingClient>(session->port(), ex.topics().size() + 1));
     while (session->counts().connections < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the subscriptions land
-    live::LiveSession* s = session.get();
-    ro.gate = [s, &ex](double& rate) { return s->gate(ex.now_ns(), rate); };
+    ro.gate = live::session_gate(*session, ex);
   }
   const double cpu0 = thread_cpu_s();
   const RunResult r = ex.run(ro);

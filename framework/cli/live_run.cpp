@@ -8,6 +8,7 @@
 
 #include "framework/cli/commands.h"
 #include "framework/cli/load.h"
+#include "framework/live/executor_feed.h"
 
 namespace cohort {
 namespace {
@@ -67,19 +68,6 @@ bool start_and_print(live::LiveSession& s, const live::LiveOptions& lo, bool qui
   return true;
 }
 
-/// Each instance's steps and counted warnings, read on the loop thread.
-live::LiveSession::Progress executor_progress(const Executor& ex) {
-  return [&ex](std::int64_t, std::vector<live::ComponentProgress>& out) {
-    out.resize(ex.size());
-    for (std::size_t i = 0; i < ex.size(); ++i) {
-      out[i].steps = ex.stats(i).steps;
-      const auto& w = ex.context(i).warnings();
-      out[i].warnings.resize(w.size());
-      for (std::size_t j = 0; j < w.size(); ++j) out[i].warnings[j] = {w[j].what, w[j].count};
-    }
-  };
-}
-
 /// A dry replay's components: the steps the recorded run had made by then (each steps from 0 on
 /// its period); what they warned about is not recorded.
 live::LiveSession::Progress recorded_progress(const live::GraphInfo& g) {
@@ -90,12 +78,6 @@ live::LiveSession::Progress recorded_progress(const live::GraphInfo& g) {
     for (std::size_t i = 0; i < periods.size(); ++i)
       out[i].steps = now_ns >= 0 ? static_cast<std::uint64_t>(now_ns / periods[i]) + 1 : 0;
   };
-}
-
-bool unfed(const LiveGraphExtras& x, const std::string& topic) {
-  for (const auto& t : x.unfed)
-    if (t == topic) return true;
-  return false;
 }
 
 }  // namespace
@@ -159,15 +141,10 @@ std::unique_ptr<live::LiveSession> start_live(const LiveArgs& args, Executor& ex
   so.no_seek_back = extras.no_seek_back;
 
   auto s = std::make_unique<live::LiveSession>(so);
-  ex.subscribe(s->feed(), [](const Topic&) { return true; });
-  for (const Topic& t : ex.external_topics())
-    if (!unfed(extras, t.name)) ex.subscribe(t.index, s->feed());
-  s->describe(live::describe_graph(ex.spec(), reg), live::topic_edges(ex.spec(), s->feed().topics()));
-  s->on_progress(executor_progress(ex));
+  live::serve_executor(*s, ex, reg, extras.unfed);
   for (auto& d : extras.drops) s->add_drops(std::move(d));
   if (!start_and_print(*s, so.server, quiet, exit_code)) return nullptr;
-  live::LiveSession* session = s.get();
-  options.gate = [session, &ex](double& rate) { return session->gate(ex.now_ns(), rate); };
+  options.gate = live::session_gate(*s, ex);
   return s;
 }
 

@@ -1,11 +1,11 @@
 // One live run: the feed, the run control, the live graph and the server, wired together, and
 // the gate the run loop consults before each tick (or, in a dry replay, each message). Knows no
-// executor: who owns the loop passes what the graph channel needs through the callbacks below
-// (framework/cli/live_run.cpp for the cohort commands; bench/live for the benchmark).
+// executor: who owns the loop passes what the graph channel needs through the callbacks below;
+// executor_feed.h does that for a graph run by an Executor.
 //
 //   LiveSession s(options);
-//   ex.subscribe(s.feed(), ...);  s.describe(graph, edges);  s.on_progress(...);  s.start();
-//   ro.gate = [&](double& rate) { return s.gate(ex.now_ns(), rate); };
+//   serve_executor(s, ex, registry);  s.start();   // or s.describe(...), s.on_progress(...) by hand
+//   ro.gate = session_gate(s, ex);
 //   ex.run(ro);  s.finish();
 //
 // The gate costs the loop two relaxed atomic loads per tick unless a service asked for something
