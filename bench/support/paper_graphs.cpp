@@ -20,17 +20,18 @@ const Registry& registry() {
   return reg;
 }
 
+GraphSpec shipped_graph(const std::string& path) {
+  Diagnostics diag;
+  auto s = load_graph(std::string(COHORT_SOURCE_DIR) + "/" + path, registry(), {}, diag);
+  if (!s) {
+    diag.print(std::cerr);
+    std::exit(2);
+  }
+  return *s;
+}
+
 const GraphSpec& sim1() {
-  static const GraphSpec g = [] {
-    Diagnostics diag;
-    auto s = load_graph(std::string(COHORT_SOURCE_DIR) + "/graphs/paper/sim1_convergence.yaml", registry(),
-                        {}, diag);
-    if (!s) {
-      diag.print(std::cerr);
-      std::exit(2);
-    }
-    return *s;
-  }();
+  static const GraphSpec g = shipped_graph("graphs/paper/sim1_convergence.yaml");
   return g;
 }
 

@@ -2,6 +2,7 @@
 // helpers of their budget checks.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "framework/core/graph_spec.h"
@@ -11,6 +12,10 @@ namespace cohort::bench {
 
 /// A registry of every component this build has (register_all_components), built once.
 const Registry& registry();
+
+/// A graph of the source tree (path relative to its top); exits with status 2 after printing the
+/// errors when it does not load.
+GraphSpec shipped_graph(const std::string& path);
 
 /// graphs/paper/sim1_convergence.yaml, loaded once; exits with status 2 after printing the errors
 /// when it does not load.

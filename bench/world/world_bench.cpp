@@ -7,8 +7,11 @@
 // time (the real-time factor), and sim_x_cpu per second of this thread's CPU time, which the
 // other users of a shared machine disturb less.
 //
-// After the runs it prints its two budgets: the closed loop at least 35x real time and at
-// least 70% of the plant alone's speed. With --world_bench_check it exits 1 when one is missed.
+// BM_Team10ClosedLoop runs graphs/examples/team10.yaml (ten robots, 25 s) the same way.
+//
+// After the runs it prints its budgets: the closed loop at least 35x real time and at least 70%
+// of the plant alone's speed, and the ten-robot loop at least 35x real time. With --world_bench_check it
+// exits 1 when one is missed.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -68,8 +71,16 @@ void BM_Sim1PlantAlone(benchmark::State& state) {
   static const GraphSpec g = plant_alone();
   run_graph(state, g);
 }
+const GraphSpec& team10() {
+  static const GraphSpec g = bench::shipped_graph("graphs/examples/team10.yaml");
+  return g;
+}
+void BM_Team10ClosedLoop(benchmark::State& state) {
+  run_graph(state, team10());
+}
 BENCHMARK(BM_Sim1ClosedLoop)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Sim1PlantAlone)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Team10ClosedLoop)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Real-time factors of one run of g: per wall second and per CPU second.
 struct Rates {
@@ -100,9 +111,11 @@ int main(int argc, char** argv) {
     const Rates a = time_once(sim1()), b = time_once(alone);
     loop_w.push_back(a.wall), loop_c.push_back(a.cpu), plant_w.push_back(b.wall), plant_c.push_back(b.cpu);
   }
-  const double rt = median(loop_w), rt_cpu = median(loop_c);
+  std::vector<double> team_w;
+  for (int k = 0; k < 3; ++k) team_w.push_back(time_once(team10()).wall);
+  const double rt = median(loop_w), rt_cpu = median(loop_c), rt_team = median(team_w);
   const double ratio = rt / median(plant_w), ratio_cpu = rt_cpu / median(plant_c);
-  const bool ok_rt = rt >= 35, ok_ratio = ratio >= 0.70;
+  const bool ok_rt = rt >= 35, ok_ratio = ratio >= 0.70, ok_team = rt_team >= 35;
   std::printf(
       "\nworld_bench (alternating runs, medians of 7): closed loop %.1fx real time (%.1fx per CPU second), "
       "plant alone %.1fx (%.1fx)\n",
@@ -110,5 +123,9 @@ int main(int argc, char** argv) {
   std::printf("world_bench: budget >= 35x real time: %s (%.1fx)\n", ok_rt ? "met" : "MISSED", rt);
   std::printf("world_bench: budget >= 70%% of the plant alone: %s (%.0f%% wall, %.0f%% CPU)\n",
               ok_ratio ? "met" : "MISSED", 100 * ratio, 100 * ratio_cpu);
-  return check && !(ok_rt && ok_ratio) ? 1 : 0;
+  std::printf(
+      "world_bench: budget >= 35x real time with ten robots (graphs/examples/team10.yaml, median of 3): %s "
+      "(%.1fx)\n",
+      ok_team ? "met" : "MISSED", rt_team);
+  return check && !(ok_rt && ok_ratio && ok_team) ? 1 : 0;
 }
