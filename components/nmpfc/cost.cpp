@@ -150,35 +150,58 @@ double evaluate(const CostSettings& c, const Scene& s, const Controls& u, Terms*
     }
     // (18e)/(19d): mates; (18f)/(19e): obstacles, by the distance to the disc's (box's, wall's) edge.
     // Each is lambda max(1 - d/D, 0) (or the printed |1 - d/D|) plus the close zone.
+    // Each adds k times its term (k = 1 but for discs behind the robot, below) and returns the
+    // unweighted value.
     auto proximity = [&](const Vec2& e, double dist, double lambda, double inv_d, double inv_close,
-                         double& term) {
-      double slope = 0;  // d term / d dist
+                         double& term, double k = 1.0) {
+      double value = 0, slope = 0;  // unweighted term, and d (k term) / d dist
       const double h = 1.0 - dist * inv_d;
       if (one_sided) {
         if (h > 0) {
-          term += lambda * h;
-          slope -= lambda * inv_d;
+          value += lambda * h;
+          term += k * lambda * h;
+          slope -= k * lambda * inv_d;
         }
       } else {
         const AbsValue a = abs_of(h, eps);
-        term += lambda * a.value;
-        slope -= lambda * a.slope * inv_d;
+        value += lambda * a.value;
+        term += k * lambda * a.value;
+        slope -= k * lambda * a.slope * inv_d;
       }
       const double hc = 1.0 - dist * inv_close;
       if (hc > 0 && w.close > 0) {
-        term += w.close * hc;
-        slope -= w.close * inv_close;
+        value += w.close * hc;
+        term += k * w.close * hc;
+        slope -= k * w.close * inv_close;
       }
       const double n = e.norm();
       if (kGrad && n > 0) g += (slope / n) * e;
+      return value;
     };
     for (int j = 0; j < s.n_mates; ++j) {
       const Vec2 e = p - s.mate[i][j];  // eq. 13
       proximity(e, e.norm(), w.l3, inv_dm, inv_close, t.mates);
     }
+    // Discs. In Track mode around a still target a disc behind the robot, seen from the target,
+    // fades: behind = |o - c| - r_o - d is how far the disc's near edge lies beyond the robot, and
+    // the weight falls from 1 at behind <= 0 to 1 - fade at d_behind_o.
+    const double fade = track && c.d_behind_o > 0 && has_dir ? 1.0 - s.moving[i] : 0.0;
     for (int l = 0; l < s.n_obstacles; ++l) {
       const Vec2 e = p - vec(s.obstacle[l].center);  // eq. 14
-      proximity(e, e.norm() - s.obstacle[l].radius, w.l4, inv_do, inv_close_o, t.obstacles);
+      double k = 1.0, dk = 0;                        // weight and d weight / d behind
+      if (fade > 0) {
+        const double behind = (vec(s.obstacle[l].center) - s.center[i]).norm() - s.obstacle[l].radius - d;
+        const double q = behind / c.d_behind_o;
+        if (q >= 1) {
+          k = 1.0 - fade;
+        } else if (q > 0) {
+          k = 1.0 - fade * q;
+          dk = -fade / c.d_behind_o;
+        }
+      }
+      const double value =
+          proximity(e, e.norm() - s.obstacle[l].radius, w.l4, inv_do, inv_close_o, t.obstacles, k);
+      if (kGrad && dk != 0) g += (value * dk / d) * r;  // d behind / dp = r / d
     }
     // Boxes and walls the same way, by the distance to their edge (boundary.h).
     for (int l = 0; l < s.n_boxes; ++l) {

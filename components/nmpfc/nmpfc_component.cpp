@@ -97,6 +97,13 @@ NmpfcComponent::NmpfcComponent(Builder& b)
                     .range(0, 100)
                     .doc("Track mode: a target closer than this costs lambda_close more (0 = none)")
                     .def(0.6);
+  c.d_behind_o = b.real("d_behind_o")
+                     .unit("m")
+                     .range(0, 100)
+                     .doc(
+                         "Track mode, still target: discs this far beyond the robot from the target cost "
+                         "nothing in (18f) (README; 0 = never)")
+                     .def(0.4);
   c.d_wall = b.real("d_wall")
                  .unit("m")
                  .range(1e-3, 100)

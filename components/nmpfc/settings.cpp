@@ -27,6 +27,7 @@ std::string validate(const Config& c) {
   if (!positive(s.d_close) || !positive(s.d_close_o)) return "d_close and d_close_o must be > 0";
   if (!positive(s.d_wall)) return "d_wall must be > 0";
   if (!non_negative(s.d_close_t)) return "d_close_t must be >= 0";
+  if (!non_negative(s.d_behind_o)) return "d_behind_o must be >= 0";
   if (!(s.p_val >= -1 && s.p_val <= 1)) return "p_val must be in [-1, 1]";
   if (!positive(s.k1) || !positive(s.k2)) return "k1 and k2 must be > 0";
   if (!non_negative(s.b_fc) || s.b_fc > 1) return "b_fc must be in [0, 1]";

@@ -90,6 +90,11 @@ struct CostSettings {
   /// In Track mode, a target closer than this costs Weights::close more, as a mate does inside
   /// d_close: mates crowding a full ring can push a robot through (18b) onto the ball (0 = none) [m].
   double d_close_t = 0.6;
+  /// In Track mode around a still target, a disc whose near edge lies this much or more beyond
+  /// the robot, seen from the target, costs nothing in (18f); nearer to the robot's distance it
+  /// fades in linearly (0 = never fades) [m]. A robot of radius below this cannot touch such a
+  /// disc without moving away from the target; on the ring, the disc pushed it sideways.
+  double d_behind_o = 0.4;
   /// Walls closer than this cost lambda_4 (1 - d / d_wall), plus the close zone [m]. Shorter than
   /// D_O: the field's edge runs along every lane, and a follower 1.2 m ahead of or beside a leader
   /// 1.8 m from the wall sits 0.6-0.8 m from it (Real 3); at D_O = 1.5 m the wall pushes it out of

@@ -199,6 +199,32 @@ TEST(NmpfcCost, MatesAndObstaclesWithTheCloseZone) {
   EXPECT_NEAR(eval(o, q, Controls::Zero()), 500 * (1 - 0.5 / 1.5) + 2000 * (1 - 0.5 / 0.55), 1e-9);
 }
 
+TEST(NmpfcCost, ADiscBehindARobotAroundAStillTargetFades) {
+  // The robot on the ring (target 1.2 m east), a disc of radius 0.3 west of it.
+  Config o = one_step();
+  o.cost.w = only(&Weights::l4, 500);
+  o.cost.w.close = 2000;
+  const auto disc_at = [](double x, Vec2 target_velocity) {
+    Problem q = at_origin(0, Vec2(1.2, 0), target_velocity);
+    q.n_obstacles = 1;
+    q.obstacles[0] = DiscObstacle{{x, 0}, 0.3};
+    return q;
+  };
+  const auto unfaded = [](double edge) { return 500 * (1 - edge / 1.5) + 2000 * (1 - edge / 0.55); };
+  // Centre 1.9 m from the target: its near edge 0.4 m = d_behind_o beyond the robot, no cost.
+  EXPECT_EQ(o.cost.d_behind_o, 0.4);
+  EXPECT_NEAR(eval(o, disc_at(-0.7, Vec2::Zero()), Controls::Zero()), 0, 1e-9);
+  // 0.2 m beyond: half the weight.
+  EXPECT_NEAR(eval(o, disc_at(-0.5, Vec2::Zero()), Controls::Zero()), 0.5 * unfaded(0.2), 1e-9);
+  // Around a moving target (1 m/s, above moving_speed) and with d_behind_o = 0: the whole term.
+  EXPECT_NEAR(eval(o, disc_at(-0.7, Vec2(0, 1)), Controls::Zero()), unfaded(0.4), 1e-9);
+  o.cost.d_behind_o = 0;
+  EXPECT_NEAR(eval(o, disc_at(-0.7, Vec2::Zero()), Controls::Zero()), unfaded(0.4), 1e-9);
+  // A disc between the robot and the target costs in full.
+  o.cost.d_behind_o = 0.4;
+  EXPECT_NEAR(eval(o, disc_at(0.7, Vec2::Zero()), Controls::Zero()), unfaded(0.4), 1e-9);
+}
+
 TEST(NmpfcCost, EffortAndRest) {
   Config c = one_step();
   c.cost.w = only(&Weights::l5, 5);

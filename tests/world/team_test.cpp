@@ -2,11 +2,14 @@
 // held to the thresholds of tests/world/team_outcome.h: no contact of any kind, every robot
 // within 1.2 +- 0.1 m of the ball and facing it within 5 degrees at the end, neighbour gaps
 // within 15 degrees of 360/N (20 beyond five robots), the slowest robot settled within 10 s (15
-// beyond five). Here are the team sizes the controller meets them for; world_team_report prints
-// the table for every size, 2 to 12, and among random discs.
+// beyond five). Here are the team sizes the controller meets them for, and three and five robots
+// among three discs; world_team_report prints the table for every size, 2 to 12, and among
+// random discs.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "tests/world/team_outcome.h"
 #include "tests/world/team_starts.h"
@@ -17,10 +20,11 @@ namespace {
 struct Case {
   int robots;
   int seed;
+  int discs = 0;  ///< random_discs_on_the_way asks for this many
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.robots << " robots, seed " << c.seed;
+  *os << c.robots << " robots, " << c.discs << " discs, seed " << c.seed;
 }
 
 class RandomStart : public ::testing::TestWithParam<Case> {};
@@ -29,13 +33,14 @@ TEST_P(RandomStart, MeetsTheTeamThresholds) {
   const Case c = GetParam();
   const metrics::Point ball{0, 0};
   const auto robots = random_team_start(c.robots, c.seed, ball);
+  const auto discs = random_discs_on_the_way(robots, ball, c.discs, c.seed);
   RunSpec spec;
   spec.graph = team_graph_file();
-  spec.text = team_graph_text(robots, ball, {}, 25.0, c.seed);
+  spec.text = team_graph_text(robots, ball, discs, 25.0, c.seed);
   spec.seed = static_cast<std::uint64_t>(c.seed);
   const world_test::Run run = run_scenario(spec);
   ASSERT_FALSE(run.frames.empty());
-  const TeamOutcome o = judge_team(run, 0);
+  const TeamOutcome o = judge_team(run, discs.size());
   EXPECT_EQ(o.robots, c.robots);
   EXPECT_EQ(team_failures(o), "") << spec.text;
 }
@@ -47,9 +52,22 @@ std::vector<Case> cases() {
   return v;
 }
 
-INSTANTIATE_TEST_SUITE_P(Teams, RandomStart, ::testing::ValuesIn(cases()), [](const auto& info) {
+// Three and five robots among three discs on their ways, which stand 1.9 m or more from the ball:
+// the ring is free, and a disc behind a robot on it must not push it round (nmpfc README,
+// decision 16).
+std::vector<Case> disc_cases() {
+  std::vector<Case> v;
+  for (int n : {3, 5})
+    for (int seed = 1; seed <= 5; ++seed) v.push_back({n, seed, 3});
+  return v;
+}
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   return std::to_string(info.param.robots) + "_robots_seed_" + std::to_string(info.param.seed);
-});
+}
+
+INSTANTIATE_TEST_SUITE_P(Teams, RandomStart, ::testing::ValuesIn(cases()), case_name);
+INSTANTIATE_TEST_SUITE_P(AmongDiscs, RandomStart, ::testing::ValuesIn(disc_cases()), case_name);
 
 TEST(RandomStart, StartsKeepTheirDistancesAndRepeat) {
   const metrics::Point ball{0.5, -0.5};
