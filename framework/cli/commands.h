@@ -25,7 +25,7 @@ void register_all_components(Registry& r);
 /// Defined by tools/report (recording analysis that needs the robotics messages and metrics):
 /// adds its subcommands (export, metrics, plot). Named here, defined there, so that no framework
 /// file includes components/.
-void add_report_commands(CLI::App& app, int& exit_code);
+void add_report_commands(CLI::App& app, const Registry& registry, int& exit_code);
 
 /// Each add_* registers a subcommand whose callback stores its exit code in `exit_code`.
 void add_run_command(CLI::App& app, const Registry& reg, int& exit_code);

@@ -1,5 +1,7 @@
 // cohort: run, check and inspect component graphs.
 #include <iostream>
+#include <set>
+#include <string>
 
 #include "framework/cli/commands.h"
 #include "framework/cli/plugins.h"
@@ -37,16 +39,17 @@ int main(int argc, char** argv) {
   cohort::add_launch_command(app, reg, exit_code);
   cohort::add_record_command(app, reg, exit_code);
   cohort::add_merge_command(app, exit_code);
-  cohort::add_report_commands(app, exit_code);
+  cohort::add_report_commands(app, reg, exit_code);
   // Loaded above, before parsing; declared on every command that reads the registry.
   std::vector<std::string> plugin_values;
-  for (const char* name :
-       {"run", "check", "components", "graph", "replay", "rerun", "idl", "launch", "record"})
-    app.get_subcommand(name)
-        ->add_option("--plugin", plugin_values,
-                     "load a component library (repeatable; a bare name is looked up in COHORT_PLUGIN_PATH)")
-        ->type_name("PATH")
-        ->allow_extra_args(false);
+  const std::set<std::string> with_plugins = {"run",   "check", "components", "graph",  "replay",
+                                              "rerun", "idl",   "launch",     "record", "export"};
+  for (CLI::App* cmd : app.get_subcommands([](CLI::App*) { return true; }))  // export: not in a minimal build
+    if (with_plugins.count(cmd->get_name()))
+      cmd->add_option("--plugin", plugin_values,
+                      "load a component library (repeatable; a bare name is looked up in COHORT_PLUGIN_PATH)")
+          ->type_name("PATH")
+          ->allow_extra_args(false);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

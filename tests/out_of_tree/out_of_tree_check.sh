@@ -39,6 +39,12 @@ grep -q 'ball faster than the limit' "$tmp/run.log" || { cat "$tmp/run.log"; fai
 "$cohort" info "$tmp/run.mcap" | grep -q 'ball_speed.speed.*ball_monitor::BallSpeed' ||
   fail "the recording has no ball_speed.speed channel"
 "$cohort" rerun "$tmp/run.mcap" --components ball_speed | grep -q identical || fail "cohort rerun differs"
+# export decodes the library's own message when given the library, and says how when not.
+"$cohort" export "$tmp/run.mcap" --plugin ball_monitor --out "$tmp/csv" >/dev/null 2>&1 || fail "cohort export --plugin"
+head -n 1 "$tmp/csv/ball_speed.speed.csv" | grep -q '^log_time_s,raw,filtered,over_limit$' ||
+  fail "export did not decode ball_monitor::BallSpeed: $(head -n 1 "$tmp/csv/ball_speed.speed.csv")"
+"$cohort" export "$tmp/run.mcap" --out "$tmp/csv_raw" 2>&1 | grep -q "ball_speed.speed.*given with --plugin" ||
+  fail "export without the library does not say to give it"
 cat >"$tmp/replay.yaml" <<YAML
 plugins: [ball_monitor]
 external: [plant.ball]

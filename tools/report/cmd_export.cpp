@@ -10,7 +10,7 @@
 
 namespace cohort::report {
 
-void add_export_command(CLI::App& app, int& exit_code) {
+void add_export_command(CLI::App& app, const Registry& registry, int& exit_code) {
   struct Opts {
     std::string file, format = "csv", out;
   };
@@ -21,7 +21,7 @@ void add_export_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"csv"}))
       ->capture_default_str();
   sub->add_option("--out", o->out, "directory for the files (created if missing)")->required();
-  sub->callback([o, &exit_code] {
+  sub->callback([o, &registry, &exit_code] {
     record::McapReader reader;
     if (!record::open_or_report(o->file, reader, "export")) {
       exit_code = kBadInput;
@@ -30,8 +30,8 @@ void add_export_command(CLI::App& app, int& exit_code) {
     const std::size_t issues = reader.issues().size();
     ExportResult result;
     std::string error;
-    const bool ok =
-        export_csv(reader, registered_types(), o->out, result, error, ReadProgress::stderr_is_tty(), stderr);
+    const bool ok = export_csv(reader, registry.message_types(), o->out, result, error,
+                               ReadProgress::stderr_is_tty(), stderr);
     record::report_issues(reader, issues);
     for (const auto& w : result.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!ok) {

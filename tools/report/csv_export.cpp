@@ -102,10 +102,12 @@ const MsgType* decoder_of(const record::McapReader& reader, const record::Channe
   if (s != reader.schemas().end() && s->second.encoding == "omgidl" && ch.message_encoding == "cdr")
     type = find_msg_type(types, schema);
   if (!type)
-    result.warnings.push_back("channel '" + ch.topic + "': schema '" + schema + "' (" +
-                              (s == reader.schemas().end() ? std::string("none") : s->second.encoding) +
-                              ", " + ch.message_encoding +
-                              ") is the message type of no component: exported as raw bytes (data_hex)");
+    result.warnings.push_back(
+        "channel '" + ch.topic + "': schema '" + schema + "' (" +
+        (s == reader.schemas().end() ? std::string("none") : s->second.encoding) + ", " +
+        ch.message_encoding +
+        ") is the message type of no component: exported as raw bytes (data_hex; a component "
+        "library's type is decoded when the library is given with --plugin)");
   return type;
 }
 

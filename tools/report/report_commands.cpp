@@ -8,13 +8,14 @@
 
 namespace cohort {
 
-void add_report_commands(CLI::App& app, int& exit_code) {
+void add_report_commands(CLI::App& app, const Registry& registry, int& exit_code) {
 #ifdef COHORT_REPORT_TOOLS
-  report::add_export_command(app, exit_code);
+  report::add_export_command(app, registry, exit_code);
   report::add_metrics_command(app, exit_code);
   report::add_plot_command(app, exit_code);
 #else
   (void)app;
+  (void)registry;
   (void)exit_code;
 #endif
 }
