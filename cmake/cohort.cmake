@@ -61,7 +61,11 @@ function(cohort_test name)
   if(ARG_SERIAL)
     set(serial TRUE)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
+  # Scratch files (::testing::TempDir(), tests/support scratch_path) go into the build tree, which a
+  # clean build removes, instead of piling up in /tmp run after run.
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/test-tmp)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" RUN_SERIAL ${serial} ENVIRONMENT
+                       "TEST_TMPDIR=${PROJECT_BINARY_DIR}/test-tmp/" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # cohort_bench(NAME SOURCES... [DEPS ...]): a Google Benchmark executable in build/bench/.

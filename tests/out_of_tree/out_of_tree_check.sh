@@ -4,6 +4,8 @@
 # its graph with the installed `cohort` (listing, validation, recording, rerun, replay, IDL) and
 # checks that each library `cohort` must refuse is refused with its file named and exit status 2.
 set -euo pipefail
+# Matches are checked with `grep PATTERN >/dev/null`, not `grep -q`: grep -q stops reading at the
+# first match, and a cohort still writing then dies of SIGPIPE, which pipefail reports as failure.
 src=$1 build=$2 cmake=$3 cxx=$4
 tmp=$(mktemp -d)
 trap '[ -n "${KEEP:-}" ] || rm -rf "$tmp"' EXIT
@@ -29,22 +31,22 @@ done
 # The example's graph and `--plugin ball_monitor`: the library found through COHORT_PLUGIN_PATH.
 graph=$src/examples/out_of_tree/graphs/kicked_ball.yaml
 export COHORT_PLUGIN_PATH=$tmp/nowhere:$tmp/example
-"$cohort" components --plugin ball_monitor | grep -q '^ *ball_speed' || fail "cohort components does not list ball_speed"
-"$cohort" components --plugin ball_monitor ball_speed | grep -q 'speed *ball_monitor::BallSpeed' ||
+"$cohort" components --plugin ball_monitor | grep '^ *ball_speed' >/dev/null || fail "cohort components does not list ball_speed"
+"$cohort" components --plugin ball_monitor ball_speed | grep 'speed *ball_monitor::BallSpeed' >/dev/null ||
   fail "cohort components ball_speed does not show its output type"
 "$cohort" check "$graph" >/dev/null || fail "cohort check $graph"
-"$cohort" idl --plugin ball_monitor | grep -q 'struct BallSpeed' || fail "cohort idl lacks BallSpeed"
+"$cohort" idl --plugin ball_monitor | grep 'struct BallSpeed' >/dev/null || fail "cohort idl lacks BallSpeed"
 "$cohort" run "$graph" -q --record "$tmp/run.mcap" >"$tmp/run.log" 2>&1 || { cat "$tmp/run.log"; fail "cohort run"; }
 grep -q 'ball faster than the limit' "$tmp/run.log" || { cat "$tmp/run.log"; fail "the kick was not flagged"; }
-"$cohort" info "$tmp/run.mcap" | grep -q 'ball_speed.speed.*ball_monitor::BallSpeed' ||
+"$cohort" info "$tmp/run.mcap" | grep 'ball_speed.speed.*ball_monitor::BallSpeed' >/dev/null ||
   fail "the recording has no ball_speed.speed channel"
-"$cohort" rerun "$tmp/run.mcap" --components ball_speed | grep -q identical || fail "cohort rerun differs"
+"$cohort" rerun "$tmp/run.mcap" --components ball_speed | grep identical >/dev/null || fail "cohort rerun differs"
 # export decodes the library's own message when given the library, and says how when not.
 "$cohort" export "$tmp/run.mcap" --plugin ball_monitor --out "$tmp/csv" >/dev/null 2>&1 || fail "cohort export --plugin"
-head -n 1 "$tmp/csv/ball_speed.speed.csv" | grep -q '^log_time_s,raw,filtered,over_limit$' ||
+head -n 1 "$tmp/csv/ball_speed.speed.csv" | grep '^log_time_s,raw,filtered,over_limit$' >/dev/null ||
   fail "export did not decode ball_monitor::BallSpeed: $(head -n 1 "$tmp/csv/ball_speed.speed.csv")"
-"$cohort" export "$tmp/run.mcap" --out "$tmp/csv_raw" 2>&1 | grep -q "ball_speed.speed.*given with --plugin" ||
-  fail "export without the library does not say to give it"
+raw=$("$cohort" export "$tmp/run.mcap" --out "$tmp/csv_raw" 2>&1) || fail "cohort export without the library"
+grep -q "ball_speed.speed.*given with --plugin" <<<"$raw" || fail "export without the library does not say to give it: $raw"
 cat >"$tmp/replay.yaml" <<YAML
 plugins: [ball_monitor]
 external: [plant.ball]
@@ -55,7 +57,7 @@ connections:
 YAML
 "$cohort" replay "$tmp/run.mcap" --graph "$tmp/replay.yaml" --rate 0 --record "$tmp/replay.mcap" >"$tmp/replay.log" 2>&1 ||
   fail "cohort replay --graph"
-"$cohort" info "$tmp/replay.mcap" | grep -q 'ball_speed.speed' || fail "the replay recorded no ball_speed.speed"
+"$cohort" info "$tmp/replay.mcap" | grep 'ball_speed.speed' >/dev/null || fail "the replay recorded no ball_speed.speed"
 
 # --plugin PATH and a graph's relative path, without the search path.
 unset COHORT_PLUGIN_PATH
@@ -66,7 +68,7 @@ mkdir -p "$tmp/g"
 sed 's|plugins: \[ball_monitor\]||' "$graph" >"$tmp/g/unnamed.yaml"
 "$cohort" run "$tmp/g/unnamed.yaml" --plugin "$lib" -q --record "$tmp/named.mcap" >/dev/null 2>&1 ||
   fail "cohort run --plugin $lib"
-"$cohort" rerun "$tmp/named.mcap" --components ball_speed | grep -q identical ||
+"$cohort" rerun "$tmp/named.mcap" --components ball_speed | grep identical >/dev/null ||
   fail "cohort rerun of a run with --plugin"
 sed 's|plugins: \[ball_monitor\]|plugins: [../example/libball_monitor.so]|' "$graph" >"$tmp/g/relative.yaml"
 "$cohort" check "$tmp/g/relative.yaml" >/dev/null || fail "a plugins: path relative to the graph file"
