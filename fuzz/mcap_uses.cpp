@@ -76,16 +76,18 @@ std::int64_t window_end(const record::McapReader& reader, std::uint64_t origin) 
 void export_recording(record::McapReader& reader, const std::map<std::uint16_t, std::uint64_t>& per_channel) {
   report::ExportResult result;
   std::string error;
-  if (!report::export_csv(reader, report::registered_types(), scratch_dir(), result, error, false,
-                          null_stream()))
-    return;
-  std::uint64_t exported = 0, counted = 0;
-  for (const auto& f : result.files) {
-    check(std::filesystem::path(f.path).parent_path() == scratch_dir(), "a CSV file outside its directory");
-    exported += f.rows + f.undecodable;
+  if (report::export_csv(reader, report::registered_types(), scratch_dir(), result, error, false,
+                         null_stream())) {
+    std::uint64_t exported = 0, counted = 0;
+    for (const auto& f : result.files) {
+      check(std::filesystem::path(f.path).parent_path() == scratch_dir(), "a CSV file outside its directory");
+      exported += f.rows + f.undecodable;
+    }
+    for (const auto& [id, n] : per_channel) counted += reader.channels().count(id) ? n : 0;
+    check(exported == counted, "the CSV export lost or invented messages");
   }
-  for (const auto& [id, n] : per_channel) counted += reader.channels().count(id) ? n : 0;
-  check(exported == counted, "the CSV export lost or invented messages");
+  std::error_code ec;
+  std::filesystem::remove_all(scratch_dir(), ec);  // nothing left behind, input after input
 }
 
 void replay_recording(record::McapReader& reader) {

@@ -11,7 +11,7 @@ namespace cohort::fuzz {
 
 /// Exports every channel as CSV into a scratch directory; every message of a channel (counted
 /// in `per_channel`, by channel id) is either a row or counted as undecodable, and every file
-/// lies in the directory.
+/// lies in the directory, which is removed afterwards.
 void export_recording(record::McapReader& reader, const std::map<std::uint16_t, std::uint64_t>& per_channel);
 
 /// Replays the first half second of the recording into an estimator fed from its plant and
