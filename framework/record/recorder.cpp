@@ -51,11 +51,13 @@ std::uint16_t Recorder::add_channel(const std::string& topic, const MsgType* typ
   Slot& s = blocks_[id / kBlock].load(std::memory_order_relaxed)[id % kBlock];
   s.topic = topic;
   s.type = type;
+  // The slot is published before the writer thread is told of it: that thread's apply_commands()
+  // looks the slot up by id, and an id past channel_count_ is no slot.
+  channel_count_.store(id, std::memory_order_release);  // publishes the slot to push() and slot()
   {
     std::lock_guard<std::mutex> c(commands_mutex_);
     new_channels_.push_back(static_cast<std::uint16_t>(id));
   }
-  channel_count_.store(id, std::memory_order_release);  // publishes the slot to push()
   return static_cast<std::uint16_t>(id);
 }
 

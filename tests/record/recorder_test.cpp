@@ -212,3 +212,27 @@ TEST(Recorder, AnUnwritablePathThrowsAtOnce) {
   ScratchDir dir;
   EXPECT_THROW(Recorder(dir.file("missing/dir/x.mcap")), RecordError);
 }
+
+// Channels added while the writer thread runs: it looks each new channel up as soon as it hears
+// of it, so the channel must be there by then. A stress of that interleaving: the writer once
+// heard of a channel before it was published and met a null slot (UBSan saw it, rarely, in the
+// sanitizer suite; the window is a few instructions wide).
+TEST(Recorder, ChannelsAddedWhileTheWriterRunsAreAllWritten) {
+  ScratchDir dir;
+  const std::string path = dir.file("many.mcap");
+  Recorder rec(path, {});
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    const auto id = rec.add_channel("/c" + std::to_string(i), msg_type<msgs::RobotState>());
+    const msgs::RobotState s = robot_state(i);
+    ASSERT_TRUE(rec.push(id, i, &s));
+    if (i % 16 == 0) std::this_thread::yield();  // lets the writer thread in between adds
+  }
+  const RecordSummary sum = rec.finish();
+  EXPECT_TRUE(sum.ok()) << sum.error;
+  EXPECT_EQ(sum.written, static_cast<std::uint64_t>(n));
+  EXPECT_EQ(sum.dropped, 0u);
+  McapReader r;
+  ASSERT_TRUE(r.open(path)) << r.error();
+  EXPECT_EQ(r.channels().size(), static_cast<std::size_t>(n));
+}
