@@ -14,10 +14,10 @@ class JsonWriter {
   /// Appends to `out`, which must outlive the writer.
   explicit JsonWriter(std::string& out) : out_(out) {}
 
-  JsonWriter& begin_object();
-  JsonWriter& end_object();
-  JsonWriter& begin_array();
-  JsonWriter& end_array();
+  JsonWriter& begin_object() { return open('{'); }
+  JsonWriter& end_object() { return close('}'); }
+  JsonWriter& begin_array() { return open('['); }
+  JsonWriter& end_array() { return close(']'); }
   /// A member's name, inside an object; its value comes next.
   JsonWriter& key(std::string_view name);
 
@@ -33,6 +33,8 @@ class JsonWriter {
 
  private:
   void before_value();  // the comma before an element or a member, unless it is the first
+  JsonWriter& open(char bracket);
+  JsonWriter& close(char bracket);
   std::string& out_;
   bool first_ = true;  // nothing written yet in the innermost object or array (or after a key)
 };
