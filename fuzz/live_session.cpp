@@ -1,29 +1,23 @@
 // The live server as a client reaches it: one LiveServer runs on a loopback port for the whole
 // fuzz process, and each input is what one TCP client sends it.
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <sys/socket.h>
-#include <sys/time.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "components/msgs/robot.h"
 #include "components/msgs/target.h"
 #include "framework/core/msg_type.h"
 #include "framework/live/live_server.h"
 #include "fuzz/entries.h"
+#include "tests/support/ws_client.h"
 
 namespace cohort::fuzz {
 namespace {
-
-const char* const kHandshake =
-    "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-    "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
-    "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n";
 
 /// A server as `cohort replay --live` runs one: two channels, the graph channel, and every
 /// service, seek included. Nothing ticks: the run control only takes the requests.
@@ -56,31 +50,9 @@ Server& server() {
 }
 
 int connect_to(std::uint16_t port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  check(fd >= 0, "no socket");
-  timeval tv{5, 0};  // an answer the server never finishes is a hang
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(port);
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  // A connect that a signal interrupts goes on in the background: asked again, it says so.
-  int r = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  while (r != 0 && (errno == EINTR || errno == EALREADY))
-    r = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  check(r == 0 || errno == EISCONN, "the live server stopped accepting");
+  const int fd = testing::connect_loopback(port, 5);  // an answer the server never finishes is a hang
+  check(fd >= 0, "the live server stopped accepting");
   return fd;
-}
-
-bool send_all(int fd, const char* p, std::size_t n) {
-  while (n > 0) {
-    const ssize_t w = ::send(fd, p, n, MSG_NOSIGNAL);
-    if (w < 0 && errno == EINTR) continue;  // libFuzzer's timer signal
-    if (w <= 0) return false;               // the server closed first: it may, for a bad request
-    p += w;
-    n -= static_cast<std::size_t>(w);
-  }
-  return true;
 }
 
 /// Reads what the server sends until it closes the connection; false when it still has not
@@ -95,30 +67,16 @@ bool read_to_close(int fd) {
   }
 }
 
-bool upgrade(int fd) {
-  if (!send_all(fd, kHandshake, std::char_traits<char>::length(kHandshake))) return false;
-  std::string reply;
-  char c;
-  while (reply.find("\r\n\r\n") == std::string::npos) {
-    const ssize_t r = ::recv(fd, &c, 1, 0);
-    if (r < 0 && errno == EINTR) continue;
-    if (r != 1) break;
-    reply += c;
-  }
-  check(reply.rfind("HTTP/1.1 101", 0) == 0, "the live server refused a valid WebSocket handshake");
-  return true;
-}
-
 }  // namespace
 
 void live_session(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return;
   const int fd = connect_to(server().server->port());
-  const bool frames = data[0] % 2 == 0;  // else the bytes are the whole request, HTTP or not
-  if (!frames || upgrade(fd)) {
-    if (send_all(fd, reinterpret_cast<const char*>(data + 1), size - 1)) ::shutdown(fd, SHUT_WR);
-    check(read_to_close(fd), "the live server kept a connection open after its client ended it");
-  }
+  if (data[0] % 2 == 0)  // frames after a valid handshake; else the bytes are the whole request
+    check(testing::ws_upgrade(fd), "the live server refused a valid WebSocket handshake");
+  if (testing::send_all(fd, std::string_view(reinterpret_cast<const char*>(data + 1), size - 1)))
+    ::shutdown(fd, SHUT_WR);
+  check(read_to_close(fd), "the live server kept a connection open after its client ended it");
   ::close(fd);
 }
 

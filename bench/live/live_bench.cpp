@@ -11,9 +11,7 @@
 // time of the loop's thread alone, which other load on the machine changes less than wall time:
 // on a machine whose cores are all busy, the server's and the clients' threads take wall time
 // from the loop that they do not take on an idle one.
-#include <arpa/inet.h>
 #include <benchmark/benchmark.h>
-#include <netinet/in.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
@@ -34,6 +32,7 @@
 #include "framework/graph/loader.h"
 #include "framework/live/executor_feed.h"
 #include "framework/live/live_session.h"
+#include "tests/support/ws_client.h"
 
 namespace {
 
@@ -47,25 +46,15 @@ using bench::sim1;
 class ReadingClient {
  public:
   ReadingClient(std::uint16_t port, std::size_t channels) {
-    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_port = htons(port);
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) throw std::runtime_error("connect");
-    send_all(
-        "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-        "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
-        "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n");
+    fd_ = testing::connect_loopback(port);
+    if (fd_ < 0) throw std::runtime_error("connect");
+    if (!testing::ws_upgrade(fd_)) throw std::runtime_error("WebSocket upgrade refused");
     std::string json = R"({"op":"subscribe","subscriptions":[)";
     for (std::size_t k = 1; k <= channels; ++k)
       json += (k > 1 ? "," : "") + std::string(R"({"id":)") + std::to_string(k) + R"(,"channelId":)" +
               std::to_string(k) + "}";
     json += "]}";
-    std::string f = {static_cast<char>(0x81), static_cast<char>(0x80 | 126),
-                     static_cast<char>(json.size() >> 8), static_cast<char>(json.size() & 0xFF)};
-    f += std::string(4, '\0');  // mask 0: the payload as is
-    send_all(f + json);
+    if (!testing::send_all(fd_, testing::ws_client_frame(0x1, json))) throw std::runtime_error("write");
     reader_ = std::thread([this] {
       std::vector<char> buf(1 << 16);
       for (ssize_t n; (n = ::read(fd_, buf.data(), buf.size())) > 0;) bytes_ += static_cast<std::size_t>(n);
@@ -79,9 +68,6 @@ class ReadingClient {
   std::size_t bytes() const { return bytes_.load(); }
 
  private:
-  void send_all(const std::string& s) {
-    if (::write(fd_, s.data(), s.size()) != static_cast<ssize_t>(s.size())) throw std::runtime_error("write");
-  }
   int fd_ = -1;
   std::thread reader_;
   std::atomic<std::size_t> bytes_{0};

@@ -4,7 +4,7 @@
 # live_protocol, live_robust, live_graph and live_replay: Node clients built on Foxglove's own
 # packages (pinned in client/) against `cohort run --live` (the protocol, hostile clients, the
 # /cohort/graph channel) and `cohort replay --live` (seeks); they need node and npm.
-cohort_test(live_test SOURCES live_parts_test.cpp live_graph_test.cpp DEPS cohort_live)
+cohort_test(live_test SOURCES live_parts_test.cpp live_graph_test.cpp DEPS cohort_live cohort_ws_client)
 
 find_program(NODE_EXECUTABLE node)
 find_program(NPM_EXECUTABLE npm)

@@ -1,8 +1,6 @@
 // The live server's parts alone, and a LiveServer in process with a raw TCP WebSocket client
 // that subscribes and never reads: its samples are held (latest per channel, the rest counted as
 // dropped) and the feed, on the loop's side, never waits for it.
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -23,9 +21,15 @@
 #include "framework/live/protocol.h"
 #include "framework/live/run_control.h"
 #include "framework/live/static_files.h"
+#include "tests/support/ws_client.h"
 
 namespace cohort::live {
 namespace {
+
+using testing::connect_loopback;
+using testing::send_all;
+using testing::ws_client_frame;
+using testing::ws_upgrade;
 
 struct Blob {
   std::array<double, 512> v{};  // 4 kB a sample
@@ -164,32 +168,8 @@ TEST(LiveRunControl, PausesStepsAndChangesRate) {
 
 /// A blocking TCP WebSocket client: handshake, one masked text frame, then nothing.
 int connect_and_subscribe(std::uint16_t port, const std::string& json, int rcvbuf) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(port);
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) return -1;
-  const std::string hs =
-      "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-      "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
-      "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n";
-  if (::write(fd, hs.data(), hs.size()) != static_cast<ssize_t>(hs.size())) return -1;
-  std::string reply;
-  char c;
-  while (reply.find("\r\n\r\n") == std::string::npos && ::read(fd, &c, 1) == 1) reply += c;
-  if (reply.rfind("HTTP/1.1 101", 0) != 0) return -1;
-  std::string f = {static_cast<char>(0x81)};
-  if (json.size() < 126) {
-    f += static_cast<char>(0x80 | json.size());
-  } else {
-    f += {static_cast<char>(0x80 | 126), static_cast<char>(json.size() >> 8),
-          static_cast<char>(json.size() & 0xFF)};
-  }
-  f += std::string(4, '\0');  // mask 0: the payload as is
-  f += json;
-  if (::write(fd, f.data(), f.size()) != static_cast<ssize_t>(f.size())) return -1;
+  const int fd = connect_loopback(port, 0, rcvbuf);
+  if (fd < 0 || !ws_upgrade(fd) || !send_all(fd, ws_client_frame(0x1, json))) return -1;
   return fd;
 }
 
