@@ -2,8 +2,8 @@
 # with COHORT_FUZZ (clang, the `fuzz` preset), one libFuzzer target per entry in build-fuzz/fuzz/.
 # The entries are built in every build: tests/fuzz runs the kept inputs and the seeds through them.
 cohort_library(cohort_fuzz_entries
-               SOURCES check.cpp registry.cpp graph_entries.cpp record_entries.cpp mcap_uses.cpp live_entries.cpp live_session.cpp seeds.cpp
-               DEPS cohort_graph cohort_exec cohort_record cohort_live cohort_components cohort_report)
+               SOURCES check.cpp graph_entries.cpp record_entries.cpp mcap_uses.cpp live_entries.cpp live_session.cpp seeds.cpp
+               DEPS cohort_graph cohort_exec cohort_record cohort_live cohort_components cohort_report cohort_ws_client)
 target_compile_definitions(cohort_fuzz_entries PRIVATE COHORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(COHORT_FUZZ)

@@ -2,10 +2,10 @@
 #include <string>
 #include <vector>
 
+#include "components/all_components.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
 #include "fuzz/entries.h"
-#include "fuzz/registry.h"
 
 namespace cohort::fuzz {
 namespace {
@@ -20,7 +20,7 @@ void check_diagnostics(const Diagnostics& diag) {
 /// parameters. A component may refuse its parameters with an exception; that is an answer.
 void build(const GraphSpec& spec) {
   try {
-    Executor ex(spec, registry());
+    Executor ex(spec, built_in_components());
   } catch (const std::exception&) {
   }
 }
@@ -30,7 +30,8 @@ void build(const GraphSpec& spec) {
 void graph_text(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   Diagnostics diag;
-  const auto spec = load_graph_text(text, COHORT_SOURCE_DIR "/graphs/fuzz.yaml", registry(), {}, diag);
+  const auto spec =
+      load_graph_text(text, COHORT_SOURCE_DIR "/graphs/fuzz.yaml", built_in_components(), {}, diag);
   if (!spec) return check_diagnostics(diag);
   build(*spec);
 }
@@ -47,7 +48,8 @@ void graph_overrides(const std::uint8_t* data, std::size_t size) {
     }
   }
   Diagnostics diag;
-  const auto spec = load_graph(COHORT_SOURCE_DIR "/graphs/paper/sim1_convergence.yaml", registry(), o, diag);
+  const auto spec =
+      load_graph(COHORT_SOURCE_DIR "/graphs/paper/sim1_convergence.yaml", built_in_components(), o, diag);
   if (!spec) return check_diagnostics(diag);
   build(*spec);
 }

@@ -11,11 +11,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "components/all_components.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
 #include "framework/record/replay_source.h"
 #include "fuzz/entries.h"
-#include "fuzz/registry.h"
 #include "tools/report/csv_export.h"
 #include "tools/report/known_types.h"
 
@@ -53,13 +53,10 @@ std::optional<GraphSpec> replay_graph(const record::McapReader& reader) {
   LoadOptions o;
   o.external.emplace();
   o.external->name = "the recording fuzz.mcap";
-  for (const auto& [id, ch] : reader.channels()) {
-    const auto s = reader.schemas().find(ch.schema_id);
-    o.external->channels.emplace_back(ch.topic, s != reader.schemas().end() ? s->second.name : std::string());
-  }
+  o.external->channels = record::recorded_channels(reader);
   Diagnostics diag;
-  auto spec =
-      load_graph_text(kReplayGraph, COHORT_SOURCE_DIR "/graphs/fuzz_replay.yaml", registry(), o, diag);
+  auto spec = load_graph_text(kReplayGraph, COHORT_SOURCE_DIR "/graphs/fuzz_replay.yaml",
+                              built_in_components(), o, diag);
   for (const Diagnostic& d : diag.items()) check(!d.loc.file.empty(), "an error without its file");
   return spec;
 }
@@ -93,7 +90,7 @@ void export_recording(record::McapReader& reader, const std::map<std::uint16_t, 
 void replay_recording(record::McapReader& reader) {
   const auto spec = replay_graph(reader);
   if (!spec) return;
-  Executor ex(*spec, registry());
+  Executor ex(*spec, built_in_components());
   const std::uint64_t origin = record::time_origin(reader);
   record::ReplaySource source(reader, origin);
   for (Inlet* in : ex.inlets()) source.feed(*in);

@@ -8,18 +8,17 @@
 #include "framework/record/mcap_reader.h"
 #include "fuzz/entries.h"
 #include "fuzz/mcap_uses.h"
-#include "fuzz/registry.h"
 #include "tools/report/formation_report.h"
 #include "tools/report/formation_series.h"
+#include "tools/report/known_types.h"
 #include "tools/report/run_data.h"
 
 namespace cohort::fuzz {
 namespace {
 
-/// Every message type a registered component reads or writes, by IDL name.
-const std::map<std::string, const MsgType*>& types() {
-  static const std::map<std::string, const MsgType*> t = registry().message_types();
-  return t;
+/// Every message type a built-in component reads or writes, by IDL name.
+const report::MsgTypes& types() {
+  return report::registered_types();
 }
 
 /// Decodes `bytes` as `type`; when that succeeds, the message encodes to bytes that decode to an

@@ -5,8 +5,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "components/all_components.h"
 #include "framework/record/mcap_reader.h"
+#include "tests/support/ws_client.h"
+#include "tools/report/known_types.h"
 
 namespace cohort::fuzz {
 namespace {
@@ -45,9 +46,7 @@ void add_recording(const Bytes& whole, std::vector<Bytes>& out) {
 /// The first few messages of each channel of a recording, as cdr_message inputs: the index of
 /// the channel's type among the registered message types, then the bytes.
 void add_messages(const fs::path& recording, std::vector<Bytes>& out) {
-  Registry r;
-  register_all_components(r);
-  const auto types = r.message_types();
+  const auto& types = report::registered_types();
   record::McapReader reader;
   if (!reader.open(recording.string())) return;
   std::map<std::uint16_t, int> taken;
@@ -104,19 +103,10 @@ std::vector<Bytes> live_inputs() {
           with(2, text("/src/../index.html"))};
 }
 
-/// A client's WebSocket frame: FIN, the opcode, masked with a zero mask (the payload as is).
+/// A client's WebSocket frame of `opcode` carrying `payload` (tests/support/ws_client.h).
 Bytes ws_frame(std::uint8_t opcode, const Bytes& payload) {
-  Bytes f = {static_cast<std::uint8_t>(0x80 | opcode)};
-  if (payload.size() < 126) {
-    f.push_back(static_cast<std::uint8_t>(0x80 | payload.size()));
-  } else {
-    f.push_back(0x80 | 126);
-    f.push_back(static_cast<std::uint8_t>(payload.size() >> 8));
-    f.push_back(static_cast<std::uint8_t>(payload.size() & 0xFF));
-  }
-  f.insert(f.end(), 4, 0);
-  f.insert(f.end(), payload.begin(), payload.end());
-  return f;
+  return text(testing::ws_client_frame(
+      opcode, std::string_view(reinterpret_cast<const char*>(payload.data()), payload.size())));
 }
 
 /// live_session inputs: 0 then frames after the handshake, or 1 then a whole HTTP request.

@@ -12,12 +12,7 @@
 namespace cohort::bench {
 
 const Registry& registry() {
-  static const Registry reg = [] {
-    Registry r;
-    register_all_components(r);
-    return r;
-  }();
-  return reg;
+  return built_in_components();
 }
 
 GraphSpec shipped_graph(const std::string& path) {

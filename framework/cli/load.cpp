@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "framework/cli/plugins.h"
+#include "framework/record/replay_source.h"
 #include "framework/record/run_metadata.h"
 
 namespace cohort {
@@ -37,10 +38,7 @@ ExternalChannels channels_of(const record::McapReader& reader, const std::string
   ExternalChannels rc;
   rc.name = "the recording " + file;
   rc.listing = "`cohort info " + file + "` lists its channels";
-  for (const auto& [id, ch] : reader.channels()) {
-    auto s = reader.schemas().find(ch.schema_id);
-    rc.channels.emplace_back(ch.topic, s != reader.schemas().end() ? s->second.name : std::string());
-  }
+  rc.channels = record::recorded_channels(reader);
   return rc;
 }
 

@@ -8,6 +8,15 @@
 
 namespace cohort::record {
 
+std::vector<std::pair<std::string, std::string>> recorded_channels(const McapReader& reader) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [id, ch] : reader.channels()) {
+    const auto s = reader.schemas().find(ch.schema_id);
+    out.emplace_back(ch.topic, s != reader.schemas().end() ? s->second.name : std::string());
+  }
+  return out;
+}
+
 std::uint64_t time_origin(const McapReader& reader) {
   if (reader.find_metadata(kRunMetadataName)) return 0;
   return reader.statistics().message_start_time;

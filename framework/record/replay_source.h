@@ -20,12 +20,17 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "framework/core/io.h"
 #include "framework/record/mcap_reader.h"
 
 namespace cohort::record {
+
+/// Every channel of the recording as (topic, schema name), "" for a channel without a schema:
+/// what it can provide to a graph's external channels (LoadOptions::external).
+std::vector<std::pair<std::string, std::string>> recorded_channels(const McapReader& reader);
 
 /// Log time [ns] of graph time 0 for a replay of this recording: 0 when it holds the cohort.run
 /// metadata of a cohort run, else the first message's log time.

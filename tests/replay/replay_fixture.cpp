@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "components/all_components.h"
 #include "framework/cli/commands.h"
 #include "framework/exec/executor.h"
 #include "framework/graph/loader.h"
@@ -18,8 +19,7 @@ namespace cohort::replay_testing {
 std::map<std::string, std::uint64_t> record_graph(const std::string& graph, const std::string& out,
                                                   const std::vector<std::string>& sets, double duration_s,
                                                   const std::string& topics) {
-  Registry reg;
-  register_all_components(reg);
+  const Registry& reg = built_in_components();
   LoadOptions opts;
   opts.overrides = sets;
   std::map<std::string, std::string> overrides;

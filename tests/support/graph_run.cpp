@@ -10,12 +10,7 @@
 namespace cohort::testing {
 
 const Registry& all_components() {
-  static const Registry reg = [] {
-    Registry r;
-    register_all_components(r);
-    return r;
-  }();
-  return reg;
+  return built_in_components();
 }
 
 std::optional<GraphSpec> load_test_graph(const std::string& graph, const std::vector<std::string>& overrides,

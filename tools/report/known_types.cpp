@@ -5,11 +5,7 @@
 namespace cohort::report {
 
 const MsgTypes& registered_types() {
-  static const MsgTypes types = [] {
-    Registry reg;
-    register_all_components(reg);
-    return reg.message_types();
-  }();
+  static const MsgTypes types = built_in_components().message_types();
   return types;
 }
 
