@@ -2,11 +2,14 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 namespace cohort::testing {
@@ -64,7 +67,21 @@ void ChildProcess::signal(int sig) {
 }
 
 unsigned test_domain() {
-  return 1 + static_cast<unsigned>(getpid()) % 230;
+  static const unsigned domain = [] {
+    const std::string dir = "/tmp/cohort_test_domains";
+    ::mkdir(dir.c_str(), 0777);
+    const unsigned first = static_cast<unsigned>(getpid()) % 230;
+    for (unsigned k = 0; k < 230; ++k) {
+      const unsigned d = 1 + (first + k) % 230;
+      const int fd =
+          ::open((dir + "/" + std::to_string(d) + ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+      if (fd < 0) continue;
+      if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return d;  // fd stays open: the lock lasts as long as we do
+      ::close(fd);
+    }
+    return 1 + first;  // every domain held: share one, as before
+  }();
+  return domain;
 }
 
 }  // namespace cohort::testing

@@ -35,8 +35,10 @@ class ChildProcess {
   int status_ = -1;
 };
 
-/// A DDS domain id for this test process (ctest runs tests in parallel processes): 1-230 from
-/// the pid, so concurrent tests do not hear each other.
+/// A DDS domain id for this test process (ctest runs tests in parallel processes), 1-230, that no
+/// other test process running now holds: the first free one from the pid on, held by an exclusive
+/// lock on /tmp/cohort_test_domains/<id>.lock until this process ends. (From the pid alone, two
+/// concurrent tests sometimes shared a domain and saw each other's processes.)
 unsigned test_domain();
 
 }  // namespace cohort::testing
